@@ -1,0 +1,53 @@
+/* OBJ control-mesh reader (C99; allocates with malloc — it is not part of
+ * the core library). Reads `v`, `vt` and `f` records (v, v/vt, v//vn,
+ * v/vt/vn forms; negative indices count back from the last record) and
+ * OpenSubdiv's `t` tags; other records are ignored. Errors name the file,
+ * the line and the reason: "mesh.obj:12: face index 9 beyond 8 vertices". */
+#ifndef CCS_OBJ_READER_H
+#define CCS_OBJ_READER_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ccs_obj {
+    int vertex_count;
+    double *positions;        /* 3 * vertex_count */
+    int texcoord_count;
+    double *texcoords;        /* 2 * texcoord_count */
+    int face_count;
+    int *face_sizes;          /* face_count */
+    int *face_vertices;       /* sum(face_sizes), 0-based */
+    int *face_texcoords;      /* like face_vertices, -1 where a corner has no
+                                 vt; NULL when no face uses vt */
+    int *face_lines;          /* source line of each face (for messages) */
+    /* OpenSubdiv tags (0-based indices, as in the files). */
+    int interpolate_boundary; /* `t interpolateboundary`: -1 when absent */
+    int corner_count;
+    int *corner_vertices;     /* `t corner` vertices */
+    double *corner_sharpness;
+    int hole_count;
+    int *hole_faces;          /* `t hole` faces */
+    char ignored_tags[256];   /* comma-separated names of tags not honoured
+                                 (e.g. "crease,vertexedit"), "" when none */
+} ccs_obj;
+
+/* Parses OBJ text. `name` is used in messages. Returns 0, or -1 with a
+ * message "name:line: reason" in err (errlen bytes, always terminated); on
+ * error *obj is left empty (nothing to free). */
+int ccs_obj_parse(const char *text, size_t length, const char *name,
+                  ccs_obj *obj, char *err, size_t errlen);
+
+/* Reads and parses a file; a missing or unreadable file is an error
+ * "path: No such file or directory". */
+int ccs_obj_load(const char *path, ccs_obj *obj, char *err, size_t errlen);
+
+void ccs_obj_free(ccs_obj *obj);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

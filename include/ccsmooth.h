@@ -1,0 +1,292 @@
+/*
+ * ccsmooth — exact evaluation of Catmull–Clark subdivision surfaces with
+ * smoother extraordinary points (the modified scheme of "Catmull-Clark
+ * Subdivision Surfaces with Smoother Extra-ordinary Points", corrected by
+ * SPEC.md), in dependency-free C99.
+ *
+ * Entry points, in call order:
+ *
+ *   Patch level (fixed memory, no mesh):
+ *     ccs_patch_evaluate()      P and derivatives of one patch from its
+ *                               2n+8 control points (SPEC §2 order)
+ *     ccs_patch_normal()        unit normal, also at the extraordinary vertex
+ *     ccs_patch_evaluate_table()  the same with a run-time table
+ *
+ *   Tables for schemes without a static table (any delta, any valence up to
+ *   CCS_VALENCE_HARD_CAP):
+ *     ccs_table_bytes()  ->  ccs_table_compute()
+ *
+ *   Mesh level (caller-owned memory, no allocation inside):
+ *     ccs_surface_memory_bound()  ->  ccs_surface_build()
+ *     ccs_surface_evaluate()      batch of (face, u, v) samples
+ *     ccs_surface_bytes(), ccs_surface_ptex_face_count(), ...
+ *
+ * Conventions (see README.md):
+ *   - ptex addressing: a quad is one face; an n-gon (n != 4) is n
+ *     consecutive sub-faces, sub-face k being the quad at its k-th corner.
+ *   - In a quad, (0,0) is its first vertex, u runs along its first edge
+ *     (vertex 0 -> vertex 1) and v along its last edge (vertex 0 -> vertex
+ *     n-1), as in OpenSubdiv. In sub-face k of an n-gon, (0,0) is corner k,
+ *     u runs towards the midpoint of edge (k, k+1), v towards the midpoint of
+ *     edge (k-1, k); (1,1) is the face centre.
+ *   - Faces are counter-clockwise seen from the side the normal Su x Sv
+ *     points to.
+ *
+ * Thread safety: every function is reentrant. A built surface and the
+ * static tables are read-only during evaluation, so any number of threads may
+ * evaluate one surface at once.
+ */
+#ifndef CCSMOOTH_H
+#define CCSMOOTH_H
+
+#include <stddef.h>
+
+#define CCSMOOTH_VERSION_MAJOR 0
+#define CCSMOOTH_VERSION_MINOR 1
+#define CCSMOOTH_VERSION_PATCH 0
+/* Numeric version: 0xMMmmpp. */
+#define CCSMOOTH_VERSION 0x000100
+
+#ifndef CCS_API
+#  if defined(_WIN32) && defined(CCS_BUILDING_DLL)
+#    define CCS_API __declspec(dllexport)
+#  elif defined(__GNUC__)
+#    define CCS_API __attribute__((visibility("default")))
+#  else
+#    define CCS_API
+#  endif
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Largest valence that any table can be computed for. Above it every entry
+ * point answers ccs_status_valence_too_high. The static tables cover
+ * 3..ccs_max_static_valence() (the Meson option max_valence). */
+#define CCS_VALENCE_HARD_CAP 128
+
+/* Status codes. Values are stable and never renumbered. */
+typedef enum ccs_status {
+    ccs_status_ok = 0,
+    /* Success at (u,v) = (0,0) of an extraordinary patch: P is the limit
+     * point, every derivative is 0 (they tend to 0 or infinity, SPEC §9);
+     * ccs_patch_normal() / the N output give the limit normal. */
+    ccs_status_ok_corner = 1,
+    ccs_status_invalid_argument = 2,  /* NULL pointer, count < 0, ... */
+    ccs_status_invalid_scheme = 3,    /* unknown rule or delta outside [0,1] */
+    ccs_status_valence_too_high = 4,  /* above CCS_VALENCE_HARD_CAP */
+    ccs_status_invalid_valence = 5,   /* valence < 3 */
+    ccs_status_no_static_table = 6,   /* scheme/valence needs a run-time table */
+    ccs_status_table_failed = 7,      /* eigen residual check failed */
+    ccs_status_workspace_too_small = 8,
+    ccs_status_uv_out_of_range = 9,   /* u or v outside [0,1], or NaN */
+    ccs_status_face_out_of_range = 10,
+    ccs_status_index_out_of_range = 11,  /* face vertex index outside [0,V) */
+    ccs_status_face_too_small = 12,   /* face with fewer than 3 vertices */
+    ccs_status_face_too_large = 13,   /* more than CCS_MAX_FACE_SIZE vertices */
+    ccs_status_repeated_vertex = 14,  /* a face uses one vertex twice */
+    ccs_status_non_manifold_edge = 15,  /* edge used by more than two faces */
+    ccs_status_inconsistent_orientation = 16, /* edge used twice in one direction */
+    ccs_status_non_manifold_vertex = 17,  /* faces at a vertex form >1 fan */
+    ccs_status_boundary_not_supported = 18,  /* edge used by one face only */
+    ccs_status_non_finite_coordinate = 19,  /* NaN or Inf in a position */
+    ccs_status_mesh_too_large = 20,   /* counts overflow the index types */
+    ccs_status_count_                 /* number of codes, not a status */
+} ccs_status;
+
+/* Largest face size accepted by ccs_surface_build(). */
+#define CCS_MAX_FACE_SIZE CCS_VALENCE_HARD_CAP
+
+/* Whether a status means success (ok or ok_corner). */
+#define CCS_SUCCEEDED(s) ((s) == ccs_status_ok || (s) == ccs_status_ok_corner)
+
+/* Name of a status code, e.g. "non_manifold_edge"; "unknown" otherwise. */
+CCS_API const char *ccs_status_string(ccs_status status);
+
+/* Subdivision rules. Values are stable. */
+typedef enum ccs_rule {
+    ccs_rule_catmull_clark = 0,  /* plain Catmull–Clark; delta ignored */
+    ccs_rule_paper = 1           /* the paper's face-point blend, delta in [0,1] */
+} ccs_rule;
+
+/* delta value that selects the per-valence default delta*(n) of SPEC §8. */
+#define CCS_DELTA_DEFAULT (-1.0)
+
+/* A scheme. All-zero is plain Catmull–Clark. Pass NULL wherever a scheme is
+ * taken for the library default: the paper's rule at delta*(n). */
+typedef struct ccs_scheme {
+    ccs_rule rule;
+    double delta;  /* in [0,1], or CCS_DELTA_DEFAULT; 1 = plain CC */
+} ccs_scheme;
+
+/* The default delta*(n) of SPEC §8 for valence n (3 <= n <= hard cap):
+ * the delta in [0,1] bringing mu/lambda1^2 closest to 1 while lambda1 stays
+ * strictly subdominant. Returns -1 for an invalid valence; 1 for n = 4. */
+CCS_API double ccs_default_delta(int valence);
+
+/* Static table range: 3..ccs_max_static_valence() (Meson option). */
+CCS_API int ccs_max_static_valence(void);
+
+/* ------------------------------------------------------------------------ */
+/* Per-valence tables (SPEC §4, §7).                                         */
+
+/* A table: the eigen-structure of one (rule, delta, valence). Opaque; the
+ * static ones live in read-only memory, run-time ones in caller memory. */
+typedef struct ccs_table ccs_table;
+
+/* Static table for (scheme, valence), or NULL when there is none (then
+ * compute one with ccs_table_compute). NULL scheme = library default. */
+CCS_API const ccs_table *ccs_static_table(const ccs_scheme *scheme, int valence);
+
+/* Bytes ccs_table_compute() needs for valence n (table plus its scratch),
+ * 0 for an invalid valence. The table itself fills the first
+ * ccs_table_size(t) bytes; the rest is scratch, free after the call. */
+CCS_API size_t ccs_table_bytes(int valence);
+
+/* Computes the table of (scheme, valence) into memory (8-byte aligned,
+ * `bytes` >= ccs_table_bytes(valence)) and checks the eigen residuals
+ * (|A X - X L|, |X^-1 X - I| <= 1e-12), answering ccs_status_table_failed
+ * when they fail. The table does not point outside `memory`, so it may be
+ * moved with memcpy. */
+CCS_API ccs_status ccs_table_compute(const ccs_scheme *scheme, int valence,
+                                     void *memory, size_t bytes,
+                                     const ccs_table **out_table);
+
+/* Bytes a table occupies (its prefix of the memory it was computed into). */
+CCS_API size_t ccs_table_size(const ccs_table *table);
+
+/* Valence and the scheme a table was made for (delta resolved). */
+CCS_API int ccs_table_valence(const ccs_table *table);
+CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
+
+/* ------------------------------------------------------------------------ */
+/* Patch level.                                                             */
+
+/* Evaluates one patch at (u,v) in [0,1]^2.
+ *
+ * ctrl: 3*(2n+8) doubles (xyz), in the order of SPEC §2:
+ *   [V, E_1..E_n, F_1..F_n, I_1..I_7]. For n = 4 these 16 points are the
+ *   regular 4x4 grid (F_3 at (-1,-1)) and the patch is the plain bicubic
+ *   B-spline, for every rule.
+ * out: 18 doubles: P, Su, Sv, Suu, Suv, Svv (xyz each).
+ * Returns ccs_status_ok, or ccs_status_ok_corner at (0,0) of an
+ * extraordinary patch (P = limit point, derivatives 0). Errors leave `out`
+ * untouched. NULL scheme = library default (paper at delta*(n)). Needs a
+ * static table (ccs_status_no_static_table otherwise; see
+ * ccs_patch_evaluate_table). No allocation; stack below 4 KiB. */
+CCS_API ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,
+                                      const double *ctrl, double u, double v,
+                                      double *out);
+
+/* As ccs_patch_evaluate() with an explicit table (static or computed);
+ * the valence is the table's. */
+CCS_API ccs_status ccs_patch_evaluate_table(const ccs_table *table,
+                                            const double *ctrl, double u,
+                                            double v, double *out);
+
+/* Unit normal of the patch at (u,v), from Su x Sv normalised, and at (0,0)
+ * of an extraordinary patch the limit normal from the subdominant
+ * eigen-components (SPEC §9). Finite for every (u,v) in [0,1]^2 unless the
+ * control net is degenerate. table NULL: the static table of (scheme,
+ * valence) is used as in ccs_patch_evaluate. */
+CCS_API ccs_status ccs_patch_normal(const ccs_scheme *scheme, int valence,
+                                    const double *ctrl, double u, double v,
+                                    double *out_normal);
+
+/* ------------------------------------------------------------------------ */
+/* Mesh level.                                                              */
+
+/* A control mesh described by caller arrays (read during build only). */
+typedef struct ccs_mesh {
+    int vertex_count;
+    const double *positions;   /* xyz of vertex i at positions + i*stride */
+    size_t position_stride;    /* in bytes; 0 means 3*sizeof(double) */
+    int face_count;
+    const int *face_sizes;     /* face_count entries, each >= 3 */
+    const int *face_vertices;  /* sum(face_sizes) 0-based indices, CCW */
+} ccs_mesh;
+
+/* Where and why a mesh was rejected. -1 in a field means "not applicable". */
+typedef struct ccs_error {
+    ccs_status status;
+    int face;          /* input face (or ptex face for evaluation errors) */
+    int vertex;        /* input vertex */
+    int edge_v0, edge_v1;  /* an edge by its end vertices */
+    long long sample;  /* index of the offending sample in a batch */
+    size_t bytes_needed;   /* for ccs_status_workspace_too_small */
+    char message[160];     /* human-readable, names the element */
+} ccs_error;
+
+typedef struct ccs_surface ccs_surface;
+
+/* Upper bound of the bytes ccs_surface_build() needs for this mesh and
+ * scheme, computed from the counts and face sizes only (it does not look at
+ * the topology). Fails with ccs_status_mesh_too_large when sizes overflow. */
+CCS_API ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh,
+                                            const ccs_scheme *scheme,
+                                            size_t *out_bytes);
+
+/* Validates the mesh and builds the surface into `memory` (8-byte aligned).
+ * The mesh must be a closed, consistently oriented 2-manifold (vertices in
+ * no face are allowed and ignored). Non-quads and neighbouring
+ * extraordinary vertices are handled by up to two plain Catmull–Clark steps
+ * (SPEC §1). Run-time tables needed by the scheme are computed into the same
+ * memory. On success *out_surface points into `memory`; the surface uses
+ * its first ccs_surface_bytes() bytes and contains no pointers into the
+ * rest, so the caller may shrink the block (realloc) or memcpy the surface
+ * elsewhere and use ccs_surface_at() there. On failure `err` (optional) says
+ * which element and why. No allocation. */
+CCS_API ccs_status ccs_surface_build(const ccs_mesh *mesh,
+                                     const ccs_scheme *scheme, void *memory,
+                                     size_t bytes, ccs_surface **out_surface,
+                                     ccs_error *err);
+
+/* Bytes the built surface occupies. */
+CCS_API size_t ccs_surface_bytes(const ccs_surface *surface);
+
+/* The surface whose bytes were copied to `memory` (checks a magic tag;
+ * NULL if the bytes are not a surface). */
+CCS_API ccs_surface *ccs_surface_at(void *memory);
+
+/* Number of ptex faces (valid face indices for evaluation). */
+CCS_API int ccs_surface_ptex_face_count(const ccs_surface *surface);
+
+/* Input face and sub-face (0 for quads) of a ptex face; -1 when out of
+ * range. */
+CCS_API int ccs_surface_ptex_base_face(const ccs_surface *surface, int ptex);
+CCS_API int ccs_surface_ptex_first(const ccs_surface *surface, int base_face);
+
+/* Plain Catmull–Clark steps the build applied before forming patches (0..2). */
+CCS_API int ccs_surface_isolation_level(const ccs_surface *surface);
+
+/* One evaluation request. */
+typedef struct ccs_sample {
+    int face;   /* ptex face index */
+    double u, v;
+} ccs_sample;
+
+/* Flags per sample (ccs_outputs.flags). */
+#define CCS_FLAG_CORNER 1u  /* at an extraordinary vertex: derivatives 0 */
+
+/* Output arrays of a batch; each NULL (skipped) or count*3 doubles (xyz per
+ * sample), except flags (count bytes). */
+typedef struct ccs_outputs {
+    double *P, *Su, *Sv, *Suu, *Suv, *Svv;
+    double *N;              /* unit normal, limit normal at EVs */
+    unsigned char *flags;   /* CCS_FLAG_* */
+} ccs_outputs;
+
+/* Evaluates `count` samples. Derivatives are with respect to the ptex
+ * face's (u,v). All samples are checked first: on an invalid one nothing is
+ * written and err->sample names it. No allocation; stack below 4 KiB. */
+CCS_API ccs_status ccs_surface_evaluate(const ccs_surface *surface,
+                                        const ccs_sample *samples,
+                                        size_t count, const ccs_outputs *out,
+                                        ccs_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CCSMOOTH_H */

@@ -1,0 +1,47 @@
+project('ccsmooth', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>=1.1',
+  default_options: ['c_std=c99', 'warning_level=3', 'buildtype=release'])
+
+cc = meson.get_compiler('c')
+libm = cc.find_library('m', required: false)
+add_project_arguments(cc.get_supported_arguments(
+  '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes',
+  '-Wno-unused-parameter'), language: 'c')
+
+max_valence = get_option('max_valence')
+inc = include_directories('include')
+
+subdir('lib')
+
+cli_opt = get_option('cli')
+have_cpp = add_languages('cpp', required: cli_opt.enabled() or get_option('opensubdiv').enabled(), native: false)
+if have_cpp
+  cxx = meson.get_compiler('cpp')
+endif
+
+# OpenSubdiv: the peer we measure against and the oracle for delta = 1.
+have_osd = false
+osd_dep = dependency('', required: false)
+if have_cpp and not get_option('opensubdiv').disabled()
+  osd_lib = cxx.find_library('osdCPU', required: get_option('opensubdiv'))
+  if osd_lib.found() and cxx.has_header('opensubdiv/far/topologyRefiner.h')
+    have_osd = true
+    osd_dep = osd_lib
+  endif
+endif
+
+subdir('cli')
+subdir('opencl')
+if get_option('tests')
+  subdir('tests')
+endif
+
+summary({
+  'max_valence': max_valence,
+  'cli': build_cli,
+  'opencl': build_opencl,
+  'opensubdiv oracle': have_osd,
+  'tests': get_option('tests'),
+}, section: 'ccsmooth')

@@ -1,0 +1,14 @@
+# Test suites: unit, oracle, opensubdiv, cli, opencl. Benchmarks are built,
+# not run by `meson test`.
+shared_dir = meson.project_source_root() / '..' / 'shared'
+test_c_args = ['-DCCS_SHARED_DIR="' + shared_dir + '"',
+               '-DCCS_SOURCE_DIR="' + meson.project_source_root() + '"']
+test_inc = [inc, include_directories('common'), include_directories('../lib'),
+            include_directories('../cli')]
+test_dep = [ccsmooth_dep, libm]
+
+subdir('unit')
+subdir('oracle')
+subdir('osd')
+subdir('cli')
+subdir('bench')
