@@ -13,6 +13,7 @@ core_sources = files(
   'linalg.c',
   'eigen.c',
   'table_compute.c',
+  'patch_kernels.c',
   'patch_eval.c',
   'mesh_topology.c',
   'mesh_refine.c',

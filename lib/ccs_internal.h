@@ -1,0 +1,217 @@
+/* Internal declarations shared by the core's files. Not installed. */
+#ifndef CCS_INTERNAL_H
+#define CCS_INTERNAL_H
+
+#include "ccsmooth.h"
+#include "ccs_config.h"
+
+#include <stddef.h>
+
+#define CCS_HIDDEN
+
+/* Size of the local control net of a valence-n patch (SPEC §2). */
+#define CCS_NET_SIZE(n) (2 * (n) + 8)
+/* Points of the level m+1 grid that the 12 subpatches of level m use (SPEC §3). */
+#define CCS_NET45 45
+
+#define CCS_TABLE_MAGIC 0x43435354u   /* "CCST" */
+#define CCS_SURFACE_MAGIC 0x43435346u /* "CCSF" */
+
+/* ---- rules (rules.c) ---------------------------------------------------- */
+
+/* Resolved parameters of a local rule at one valence. */
+typedef struct ccs_rule_params {
+    int rule;      /* ccs_rule */
+    int n;
+    double delta;  /* paper: resolved blend weight */
+} ccs_rule_params;
+
+/* Resolves a public scheme at valence n (NULL = default); checks it. */
+ccs_status ccs__rule_params(const ccs_scheme *scheme, int n, ccs_rule_params *out);
+
+/* The rule's new extraordinary-vertex point from level k-1 sums. */
+double ccs__rule_vertex(const ccs_rule_params *p, double V, double sum_e, double sum_f);
+
+/* The rule's modification of the new 1-ring, applied on steps producing
+ * level >= 2: f[n] holds the standard new face points and is replaced by the
+ * modified ones; e[n] receives the modified edge points, from the old
+ * vertex and old edge neighbours (v_old, e_old[n]). Index j is sector/ray j.
+ * Returns 0 when the rule leaves the ring as standard Catmull–Clark. */
+int ccs__rule_ring(const ccs_rule_params *p, double v_old, const double *e_old,
+                   double *f, double *e, double *tmp);
+
+/* ---- local sector nets (sector_net.c) ----------------------------------- */
+
+/* Builds, by refining unit vectors on a sector-grid model of the
+ * neighbourhood, the local maps of SPEC §4: A (plain step) and Abar
+ * (modified step) on the 2n+8 net (K x K, row-major, y = A x), and the
+ * two-step maps to the 45 grid points of level m+1: W1 (plain then modified)
+ * and Psi (modified twice), each 45 x K. scratch: ccs__local_maps_scratch(n)
+ * doubles. Returns 0, or -1 if a map reached outside the closed net. */
+int ccs__local_maps(const ccs_rule_params *p, double *A, double *Abar,
+                    double *W1, double *Psi, double *scratch);
+size_t ccs__local_maps_scratch(int n);
+
+/* Index (0..44) of level m+1 grid point (i,j), i,j in [-1,5], or -1. */
+int ccs__net45_index(int i, int j);
+/* The 16 net45 indices of cell (cu,cv), max(cu,cv) >= 2, row-major in v. */
+extern const signed char ccs__cell_points[4][4][16];
+
+/* ---- small dense linear algebra (linalg.c) ------------------------------ */
+
+/* Inverts the n x n row-major matrix a into inv; work: 2*n*n doubles.
+ * Returns 0, or -1 when singular. */
+int ccs__invert(int n, const double *a, double *inv, double *work);
+/* Null space of the n x n matrix m (destroyed) of expected dimension d:
+ * writes d column vectors (length n, unit max-norm) into ns[d][n].
+ * Returns 0, or -1 when the rank is not n - d. */
+int ccs__null_space(int n, double *m, int d, double *ns, double tol);
+/* Solves the n x n system m x = b allowing a singular but consistent m
+ * (free variables 0). m and b are destroyed. Returns 0 or -1. */
+int ccs__solve_consistent(int n, double *m, double *b, double *x, double tol);
+/* c = a * b for row-major a (r x k) and b (k x c). */
+void ccs__matmul(int r, int k, int c, const double *a, const double *b, double *out);
+
+/* ---- eigen-structure (eigen.c) ------------------------------------------ */
+
+/* Eigen-decomposition of Abar (K x K) from its closed-form Fourier blocks
+ * and the fixed I block: lambda[K], X[K x K] (row-major, columns are
+ * eigenvectors). Column 0 is the all-ones lambda = 1 vector, columns 1,2
+ * the subdominant omega = +-1 pair. scratch: ccs__eigen_scratch(n) doubles.
+ * Returns 0 or -1. */
+int ccs__eigen(int n, const double *Abar, double *lambda, double *X, double *scratch);
+size_t ccs__eigen_scratch(int n);
+
+/* ---- tables (table_compute.c, static_lookup.c) -------------------------- */
+
+struct ccs_table {
+    unsigned magic;
+    int valence;
+    int K;
+    int rule;
+    double delta;          /* resolved */
+    double lambda_max;     /* max |lambda_j| over j >= 1 */
+    double lambda1;        /* subdominant eigenvalue (columns 1, 2) */
+    int c1_spectrum;       /* lambda1 strictly above every other j >= 3 */
+    int reserved;
+    size_t size;           /* bytes of the table including its data */
+    const double *data;    /* static tables: the data; run-time: NULL */
+    size_t data_offset;    /* run-time tables: data at (char*)table + offset */
+};
+
+/* Data layout (doubles): lambda[K] | proj[K*K] | phi45[45*K] | w1[45*K]. */
+#define CCS_TABLE_DOUBLES(K) ((size_t)(K) * (K) + 91u * (size_t)(K))
+
+static inline const double *ccs__table_data(const ccs_table *t) {
+    return t->data ? t->data : (const double *)((const char *)t + t->data_offset);
+}
+
+/* Computes the table data of (params) into data (CCS_TABLE_DOUBLES(K)) with
+ * scratch of ccs__table_scratch(n) doubles; fills the header fields except
+ * size/data/data_offset. Returns ccs_status_ok or ccs_status_table_failed;
+ * residuals (if non-NULL) receive |Abar X - X L|max and |Xinv X - I|max. */
+ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
+                           double *scratch, double residuals[2]);
+size_t ccs__table_scratch(int n);
+
+/* Static table directory (generated): index [rule][n], NULL where absent. */
+const ccs_table *ccs__static_lookup(int rule, int n);
+
+/* ---- evaluation kernels (patch_eval.c) ---------------------------------- */
+
+/* What to compute: bit 0 P, bit 1 first derivatives, bit 2 second. */
+#define CCS_WANT_P 1
+#define CCS_WANT_D1 2
+#define CCS_WANT_D2 4
+
+/* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
+ * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */
+void ccs__bspline16(const double *pts, double s, double t, int want, double *out);
+
+/* Level m >= 1 and cell of (u,v) != (0,0) in an EV patch (SPEC §3). */
+int ccs__locate(double u, double v, int *cu, int *cv, double *s, double *t);
+
+/* Evaluates an EV patch at level m >= 2 from its coefficient points
+ * c[K][3] (c is overwritten). out: 18 doubles in patch (u,v) scaling;
+ * nrm: unit normal direction (unnormalised allowed) or NULL. */
+void ccs__ev_deep(const ccs_table *t, double *c, int m, int cu, int cv,
+                  double s, double tt, int want, double *out, double *nrm);
+
+/* Evaluates a subpatch cell of a given 45-point net (level m = 1 or 2 or a
+ * cached level): scale = 2^(m+1). */
+void ccs__ev_net45(const double *net45, int m, int cu, int cv, double s,
+                   double t, int want, double *out, double *nrm);
+
+/* Limit point, and unit limit normal at the EV, from coefficient points c. */
+void ccs__ev_corner(const double *c, double *P, double *nrm);
+
+/* c = proj * G for a control net given by a fetch callback-free gather:
+ * ctrl[K][3] contiguous. */
+void ccs__coefficients(const ccs_table *t, const double *ctrl, double *c);
+
+void ccs__normalize3(double *v);
+void ccs__cross3(const double *a, const double *b, double *c);
+
+
+/* ---- arena over caller memory (surface_build.c) ------------------------- */
+
+/* Persistent data grows from the front, scratch from the back. */
+typedef struct ccs_arena {
+    char *base;
+    size_t cap, front, back; /* back: bytes used at the end */
+    int failed;
+} ccs_arena;
+
+void *ccs__front(ccs_arena *a, size_t bytes);
+void *ccs__back(ccs_arena *a, size_t bytes);
+
+/* ---- half-edge meshes (mesh_topology.c, mesh_refine.c) ------------------- */
+
+/* Where a face sits in its ptex face: depth d (the face covers a 2^-d
+ * square), cell (ci, cj), and the cell corner r of its first loop vertex. */
+typedef struct ccs_ptexinfo {
+    int ptex;          /* -1: a level-0 non-quad (not a ptex face itself) */
+    unsigned char depth, r, ci, cj;
+} ccs_ptexinfo;
+
+typedef struct ccs_hemesh {
+    int V, F, H;
+    double *pos;         /* 3V */
+    const int *vert;     /* H: origin vertex of each half-edge */
+    int *face_start;     /* F+1 */
+    int *face_of;        /* H */
+    int *twin;           /* H */
+    int *valence;        /* V: outgoing half-edges (0: unused vertex) */
+    int *out_he;         /* V: one outgoing half-edge, -1 when unused */
+    ccs_ptexinfo *pinfo; /* F */
+} ccs_hemesh;
+
+static inline int ccs__next(const ccs_hemesh *m, int h)
+{
+    int f = m->face_of[h];
+    return h + 1 == m->face_start[f + 1] ? m->face_start[f] : h + 1;
+}
+static inline int ccs__prev(const ccs_hemesh *m, int h)
+{
+    int f = m->face_of[h];
+    return h == m->face_start[f] ? m->face_start[f + 1] - 1 : h - 1;
+}
+static inline int ccs__dest(const ccs_hemesh *m, int h) { return m->vert[ccs__next(m, h)]; }
+
+/* Validates the input and builds its half-edge mesh in scratch (positions
+ * copied, ptex info of quads set). Fills err on failure. */
+ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *out,
+                            int *ptex_first, ccs_error *err);
+/* Bytes of scratch ccs__mesh_level0 takes for these counts. */
+size_t ccs__level0_bytes(size_t V, size_t F, size_t H);
+
+/* One plain Catmull–Clark step of a closed mesh (any polygons) into quads.
+ * ptex_first: first ptex face of each input face (for sub-faces of n-gons). */
+ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out);
+/* Bytes of scratch ccs__refine takes for the refined counts. */
+size_t ccs__refine_bytes(size_t V, size_t E, size_t F, size_t H);
+
+void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
+                    int v0, int v1, const char *fmt, ...);
+
+#endif

@@ -1,0 +1,180 @@
+/* Input validation and the level-0 half-edge mesh: every check of the
+ * public header's error list, each naming the element. Twins are found
+ * through an open-addressing hash of directed edges held in scratch. */
+#include "ccs_internal.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
+                    int v0, int v1, const char *fmt, ...)
+{
+    if (!err) return;
+    err->status = st;
+    err->face = face;
+    err->vertex = vertex;
+    err->edge_v0 = v0;
+    err->edge_v1 = v1;
+    err->sample = -1;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+}
+
+static size_t hash_size(size_t H)
+{
+    size_t t = 16;
+    while (t < 2 * H) t <<= 1;
+    return t;
+}
+
+size_t ccs__level0_bytes(size_t V, size_t F, size_t H)
+{
+    /* pos, face_start, face_of, twin, valence, out_he, pinfo, hash; each
+     * rounded up to 8 bytes by the arena. */
+    return 8 * (3 * V) + 4 * (F + 1) + 4 * H + 4 * H + 4 * V + 4 * V
+         + sizeof(ccs_ptexinfo) * F + 4 * hash_size(H) + 8 * 8;
+}
+
+static size_t edge_hash(int a, int b, size_t mask)
+{
+    unsigned long long k = ((unsigned long long)(unsigned)a << 32) | (unsigned)b;
+    k ^= k >> 33; k *= 0xff51afd7ed558ccdULL; k ^= k >> 33; k *= 0xc4ceb9fe1a85ec53ULL; k ^= k >> 33;
+    return (size_t)k & mask;
+}
+
+ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
+                            int *ptex_first, ccs_error *err)
+{
+    int V = mesh->vertex_count, F = mesh->face_count;
+    size_t stride = mesh->position_stride ? mesh->position_stride : 3 * sizeof(double);
+    const int *fv = mesh->face_vertices;
+
+    /* Faces: sizes, indices, repeated vertices. */
+    long long H = 0;
+    int P = 0;
+    for (int f = 0; f < F; ++f) {
+        int n = mesh->face_sizes[f];
+        if (n < 3) {
+            ccs__set_error(err, ccs_status_face_too_small, f, -1, -1, -1, "face %d has %d vertices (at least 3 needed)", f, n);
+            return ccs_status_face_too_small;
+        }
+        if (n > CCS_MAX_FACE_SIZE) {
+            ccs__set_error(err, ccs_status_face_too_large, f, -1, -1, -1, "face %d has %d vertices (at most %d)", f, n, CCS_MAX_FACE_SIZE);
+            return ccs_status_face_too_large;
+        }
+        for (int k = 0; k < n; ++k) {
+            int v = fv[H + k];
+            if (v < 0 || v >= V) {
+                ccs__set_error(err, ccs_status_index_out_of_range, f, v, -1, -1,
+                               "face %d uses vertex index %d, outside [0,%d)", f, v, V);
+                return ccs_status_index_out_of_range;
+            }
+            for (int q = 0; q < k; ++q)
+                if (fv[H + q] == v) {
+                    ccs__set_error(err, ccs_status_repeated_vertex, f, v, -1, -1, "face %d uses vertex %d twice", f, v);
+                    return ccs_status_repeated_vertex;
+                }
+        }
+        ptex_first[f] = P;
+        P += n == 4 ? 1 : n;
+        H += n;
+    }
+    ptex_first[F] = P;
+    for (int v = 0; v < V; ++v) {
+        const double *p = (const double *)((const char *)mesh->positions + (size_t)v * stride);
+        if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))) {
+            ccs__set_error(err, ccs_status_non_finite_coordinate, -1, v, -1, -1, "vertex %d has a non-finite coordinate", v);
+            return ccs_status_non_finite_coordinate;
+        }
+    }
+
+    m->V = V; m->F = F; m->H = (int)H;
+    m->pos = ccs__back(a, sizeof(double) * 3 * (size_t)V);
+    m->face_start = ccs__back(a, sizeof(int) * ((size_t)F + 1));
+    m->face_of = ccs__back(a, sizeof(int) * (size_t)H);
+    m->twin = ccs__back(a, sizeof(int) * (size_t)H);
+    m->valence = ccs__back(a, sizeof(int) * (size_t)V);
+    m->out_he = ccs__back(a, sizeof(int) * (size_t)V);
+    m->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F);
+    size_t T = hash_size((size_t)H), mask = T - 1;
+    int *table = ccs__back(a, sizeof(int) * T);
+    if (a->failed) return ccs_status_workspace_too_small;
+    m->vert = fv;
+
+    for (int v = 0; v < V; ++v) {
+        const double *p = (const double *)((const char *)mesh->positions + (size_t)v * stride);
+        memcpy(m->pos + 3 * (size_t)v, p, sizeof(double) * 3);
+        m->valence[v] = 0;
+        m->out_he[v] = -1;
+    }
+    int h = 0;
+    for (int f = 0; f < F; ++f) {
+        int n = mesh->face_sizes[f];
+        m->face_start[f] = h;
+        ccs_ptexinfo pi = {n == 4 ? ptex_first[f] : -1, 0, 0, 0, 0};
+        m->pinfo[f] = pi;
+        for (int k = 0; k < n; ++k, ++h) {
+            m->face_of[h] = f;
+            if (m->out_he[fv[h]] < 0) m->out_he[fv[h]] = h;
+            m->valence[fv[h]]++;
+        }
+    }
+    m->face_start[F] = h;
+
+    /* Directed-edge hash; every half-edge is kept, so a probe sequence sees
+     * all half-edges of its key. */
+    for (size_t k = 0; k < T; ++k) table[k] = -1;
+    for (int e = 0; e < H; ++e) {
+        size_t s = edge_hash(fv[e], ccs__dest(m, e), mask);
+        while (table[s] >= 0) s = (s + 1) & mask;
+        table[s] = e;
+    }
+    for (int e = 0; e < H; ++e) {
+        int o = fv[e], d = ccs__dest(m, e);
+        int same = 0, opp = 0, tw = -1;
+        for (size_t s = edge_hash(o, d, mask); table[s] >= 0; s = (s + 1) & mask) {
+            int x = table[s];
+            if (fv[x] == o && ccs__dest(m, x) == d) ++same;
+        }
+        for (size_t s = edge_hash(d, o, mask); table[s] >= 0; s = (s + 1) & mask) {
+            int x = table[s];
+            if (fv[x] == d && ccs__dest(m, x) == o) { ++opp; tw = x; }
+        }
+        int f = m->face_of[e];
+        if (same + opp > 2) {
+            ccs__set_error(err, ccs_status_non_manifold_edge, f, -1, o, d,
+                           "edge (%d,%d) is used by %d faces (face %d among them)", o, d, same + opp, f);
+            return ccs_status_non_manifold_edge;
+        }
+        if (same > 1) {
+            ccs__set_error(err, ccs_status_inconsistent_orientation, f, -1, o, d,
+                           "edge (%d,%d) is used twice in the same direction (face %d): faces are not consistently oriented", o, d, f);
+            return ccs_status_inconsistent_orientation;
+        }
+        if (opp == 0) {
+            ccs__set_error(err, ccs_status_boundary_not_supported, f, -1, o, d,
+                           "edge (%d,%d) of face %d is a boundary edge: only closed meshes are supported", o, d, f);
+            return ccs_status_boundary_not_supported;
+        }
+        m->twin[e] = tw;
+    }
+    /* Vertices: the faces around each must form one fan. */
+    for (int v = 0; v < V; ++v) {
+        if (m->out_he[v] < 0) continue;
+        int h0 = m->out_he[v], x = h0, steps = 0;
+        do {
+            x = m->twin[ccs__prev(m, x)];
+            ++steps;
+        } while (x != h0 && steps <= m->valence[v]);
+        if (steps != m->valence[v]) {
+            ccs__set_error(err, ccs_status_non_manifold_vertex, m->face_of[h0], v, -1, -1,
+                           "vertex %d is non-manifold: its faces form more than one fan", v);
+            return ccs_status_non_manifold_vertex;
+        }
+    }
+    return ccs_status_ok;
+}

@@ -1,0 +1,54 @@
+/* Layout of a built surface (private to surface_build.c / surface_eval.c).
+ * Everything is addressed by byte offsets from the surface itself, so the
+ * block may be moved with memcpy; static tables are referenced by pointer. */
+#ifndef CCS_SURFACE_H
+#define CCS_SURFACE_H
+
+#include "ccs_internal.h"
+
+typedef struct ccs_tref {
+    const ccs_table *ptr;  /* static table, or NULL */
+    size_t off;            /* run-time table at this offset, 0 = none */
+} ccs_tref;
+
+typedef struct ccs_patch {
+    int valence;   /* 4: regular (48 doubles: the 4x4 grid in ptex orientation) */
+    int rot;       /* EV at cell corner rot (0..3) */
+    int sector;    /* EV: the patch's E_1 is the ring's E_{sector} */
+    int pad;
+    size_t data;   /* offset in doubles into the data array */
+    size_t ring;   /* EV: offset in doubles of its vertex's ring record */
+} ccs_patch;
+
+/* EV patch data: net45 of level 1, net45 of level 2, the 7 I points. */
+#define CCS_EV_NET1 0
+#define CCS_EV_NET2 (3 * CCS_NET45)
+#define CCS_EV_I (6 * CCS_NET45)
+#define CCS_EV_DOUBLES (6 * CCS_NET45 + 21)
+/* Ring record: limit point, limit normal, V, E_0..E_{n-1}, F_0..F_{n-1}. */
+#define CCS_RING_DOUBLES(n) (6 + 3 * (2 * (n) + 1))
+
+struct ccs_surface {
+    unsigned magic, version;
+    size_t bytes;
+    int base_faces, ptex_count, patch_count, isolation;
+    ccs_scheme scheme;
+    size_t off_tables;     /* ccs_tref[CCS_VALENCE_HARD_CAP + 1] */
+    size_t off_base_ptex;  /* int[base_faces + 1] */
+    size_t off_ptex_base;  /* int[ptex_count] */
+    size_t off_ptex_patch; /* int[ptex_count + 1] */
+    size_t off_ptex_depth; /* unsigned char[ptex_count] */
+    size_t off_patches;    /* ccs_patch[patch_count] */
+    size_t off_data;       /* double[] */
+};
+
+#define CCS_AT(s, off, type) ((type *)((char *)(s) + (off)))
+#define CCS_CAT(s, off, type) ((const type *)((const char *)(s) + (off)))
+
+static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
+{
+    const ccs_tref *r = CCS_CAT(s, s->off_tables, ccs_tref) + n;
+    return r->ptr ? r->ptr : (r->off ? CCS_CAT(s, r->off, ccs_table) : NULL);
+}
+
+#endif
