@@ -32,6 +32,7 @@ typedef struct ccs_obj {
     int *hole_faces;          /* `t hole` faces */
     char ignored_tags[256];   /* comma-separated names of tags not honoured
                                  (e.g. "crease,vertexedit"), "" when none */
+    int *vertex_lines;        /* source line of each `v` record */
 } ccs_obj;
 
 /* Parses OBJ text. `name` is used in messages. Returns 0, or -1 with a
