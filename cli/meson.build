@@ -1,4 +1,44 @@
 # OBJ reader (C99, used by the CLI and the tests) and the ccsmooth tool.
 obj_reader_lib = static_library('ccs_obj_reader', 'obj_reader.c',
   include_directories: inc)
+
+# The tool is C++17 around the C99 core. It writes glTF itself (streamed,
+# every write checked), so it needs no third-party library; tinygltf is only
+# used by the tests that read its output back.
 build_cli = false
+if have_cpp and not cli_opt.disabled()
+  build_cli = true
+  cli_cpp_args = cxx.get_supported_arguments('-Wshadow', '-Wno-unused-parameter')
+
+  # Everything but main(), also linked by tests/cli and the benchmark.
+  cli_core_lib = static_library('ccs_cli_core',
+    'args.cpp',
+    'atomic_file.cpp',
+    'cmd_eval.cpp',
+    'cmd_info.cpp',
+    'cmd_tessellate.cpp',
+    'curvature.cpp',
+    'face_triangulation.cpp',
+    'gltf_writer.cpp',
+    'progress.cpp',
+    'ptex_topology.cpp',
+    'surface_loader.cpp',
+    'surface_sampler.cpp',
+    'tess_rates.cpp',
+    'tessellator.cpp',
+    include_directories: inc,
+    cpp_args: cli_cpp_args,
+    link_with: obj_reader_lib,
+    dependencies: ccsmooth_dep,
+    override_options: ['cpp_std=c++17'])
+  cli_core_dep = declare_dependency(
+    link_with: [cli_core_lib, obj_reader_lib],
+    include_directories: [inc, include_directories('.')],
+    dependencies: ccsmooth_dep)
+
+  ccsmooth_exe = executable('ccsmooth', 'main.cpp',
+    cpp_args: cli_cpp_args,
+    dependencies: cli_core_dep,
+    override_options: ['cpp_std=c++17'],
+    install: true)
+endif

@@ -1,0 +1,32 @@
+// Small helpers for command-line parsing shared by the subcommands.
+#ifndef CCS_CLI_ARGS_H
+#define CCS_CLI_ARGS_H
+
+#include <string>
+
+#include "surface_loader.h"
+
+namespace ccs_cli {
+
+// Exit codes.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;  // input, evaluation or output error
+constexpr int kExitUsage = 2;    // bad arguments
+
+// Whole-string number parsers; false on junk, overflow or NaN.
+bool parse_double_arg(const std::string &s, double *out);
+bool parse_int_arg(const std::string &s, int *out);
+
+// Parses --scheme/--delta at argv[*i] (advancing *i past a value). Returns
+// 1 when consumed, 0 when argv[*i] is not a scheme option, -1 on error.
+int parse_scheme_option(int argc, char **argv, int *i, SchemeChoice &scheme,
+                        bool *delta_given, std::string &err);
+// Checks the combination after all options are read.
+bool finish_scheme(SchemeChoice &scheme, bool rule_given, bool delta_given, std::string &err);
+
+// Prints "ccsmooth: message" and a hint to stderr; returns kExitUsage.
+int usage_error(const std::string &command, const std::string &message);
+
+}  // namespace ccs_cli
+
+#endif

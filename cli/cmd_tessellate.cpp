@@ -1,0 +1,223 @@
+// `ccsmooth tessellate`: the limit surface as a glTF 2.0 triangle mesh.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "commands.h"
+#include "curvature.h"
+#include "gltf_writer.h"
+#include "progress.h"
+#include "surface_loader.h"
+#include "tess_rates.h"
+#include "tessellator.h"
+
+namespace ccs_cli {
+
+namespace {
+
+const char kHelp[] =
+    "Usage: ccsmooth tessellate IN.obj -o OUT.glb|OUT.gltf [options]\n"
+    "\n"
+    "Tessellates the limit surface of a closed Catmull-Clark control mesh into a\n"
+    "glTF 2.0 triangle mesh (.glb: one file; .gltf: JSON plus OUT.bin). Points on\n"
+    "shared edges and corners are evaluated once and shared, so a closed input\n"
+    "gives a closed, consistently oriented triangle mesh.\n"
+    "\n"
+    "Options:\n"
+    "  -o, --output FILE   output file, .glb or .gltf (required)\n"
+    "  --level N           uniform: each ptex face split into 2^N x 2^N quads,\n"
+    "                      2 triangles each (default 3; 0..12). A quad's side\n"
+    "                      next to an n-gon gets twice the points to match the\n"
+    "                      n-gon's smaller ptex faces.\n"
+    "  --tolerance T       adaptive: segment counts per edge chosen from the limit\n"
+    "                      surface so the chord error stays below T (model units);\n"
+    "                      both faces along an edge sample it identically\n"
+    "  --scheme cc|paper   subdivision rule (default: paper, default delta per\n"
+    "                      valence)\n"
+    "  --delta D           the paper's blend weight in [0,1] (implies paper)\n"
+    "  --curvature         COLOR_0 from mean curvature (Moreland cool-warm map,\n"
+    "                      symmetric range written to asset.extras.ccsmooth), plus\n"
+    "                      float attributes _MEAN_CURVATURE and _GAUSSIAN_CURVATURE\n"
+    "                      (from Su, Sv, Suu, Suv, Svv; at an extraordinary vertex,\n"
+    "                      where curvature is undefined, taken 1/1024 inside the\n"
+    "                      face)\n"
+    "  --ptex-uv           TEXCOORD_0 = the ptex face's own (u,v) (vertices split\n"
+    "                      along ptex face borders)\n"
+    "  --quiet             no progress and no summary on stderr\n"
+    "  -h, --help          this help\n"
+    "\n"
+    "Attributes: POSITION, NORMAL (the library's unit normal: the limit normal at\n"
+    "extraordinary vertices), and TEXCOORD_0 when the OBJ has vt: bilinear in each\n"
+    "control face's texture coordinates over each ptex (sub-)face (an n-gon's\n"
+    "sub-face k spans corner k, the two edge midpoints and the average), with v\n"
+    "flipped to glTF's top-left origin; vertices are split only at texture seams.\n"
+    "Indices are uint16 when they fit, else uint32.\n"
+    "The output is written to a temporary file beside it and renamed at the end:\n"
+    "an error never leaves a partial file.\n";
+
+std::string base_name(const std::string &path)
+{
+    size_t s = path.find_last_of('/');
+    std::string b = s == std::string::npos ? path : path.substr(s + 1);
+    size_t dot = b.find_last_of('.');
+    return dot == std::string::npos || dot == 0 ? b : b.substr(0, dot);
+}
+
+std::string json_number(double d)
+{
+    if (!std::isfinite(d)) return "null";
+    char b[40];
+    std::snprintf(b, sizeof b, "%.9g", d);
+    return b;
+}
+
+}  // namespace
+
+int run_tessellate(int argc, char **argv)
+{
+    const std::string cmd = "tessellate";
+    std::string input, output;
+    TessOptions opt;
+    SchemeChoice scheme;
+    bool rule_given = false, delta_given = false, level_given = false, quiet = false;
+    bool ptex_uv = false;
+    for (int i = 0; i < argc; ++i) {
+        std::string a = argv[i], err;
+        if (a == "-h" || a == "--help") {
+            std::fputs(kHelp, stdout);
+            return kExitOk;
+        }
+        int s = parse_scheme_option(argc, argv, &i, scheme, &delta_given, err);
+        if (s < 0) return usage_error(cmd, err);
+        if (s > 0) {
+            if (a == "--scheme") rule_given = true;
+            continue;
+        }
+        if (a == "-o" || a == "--output" || a == "--level" || a == "--tolerance") {
+            if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
+            std::string v = argv[++i];
+            if (a == "-o" || a == "--output") {
+                output = v;
+            } else if (a == "--level") {
+                if (!parse_int_arg(v, &opt.level) || opt.level < 0 || opt.level > kMaxLevel)
+                    return usage_error(cmd, "--level must be an integer in 0.." +
+                                                std::to_string(kMaxLevel) + ", not '" + v + "'");
+                level_given = true;
+            } else {
+                if (!parse_double_arg(v, &opt.tolerance) || !(opt.tolerance > 0))
+                    return usage_error(cmd, "--tolerance must be a positive number, not '" + v + "'");
+            }
+        } else if (a == "--curvature") {
+            opt.curvature = true;
+        } else if (a == "--ptex-uv") {
+            ptex_uv = true;
+        } else if (a == "--quiet") {
+            quiet = true;
+        } else if (!a.empty() && a[0] == '-' && a != "-") {
+            return usage_error(cmd, "unknown option '" + a + "'");
+        } else if (input.empty()) {
+            input = a;
+        } else {
+            return usage_error(cmd, "unexpected argument '" + a + "'");
+        }
+    }
+    if (input.empty()) return usage_error(cmd, "no input OBJ file");
+    if (output.empty()) return usage_error(cmd, "no output file (-o OUT.glb or OUT.gltf)");
+    if (level_given && opt.tolerance > 0)
+        return usage_error(cmd, "--level and --tolerance exclude each other");
+    {
+        std::string err;
+        if (!finish_scheme(scheme, rule_given, delta_given, err)) return usage_error(cmd, err);
+        bool binary;
+        if (!gltf_name_ok(output, &binary))
+            return usage_error(cmd, "output name must end in .glb or .gltf: '" + output + "'");
+    }
+
+    Progress progress(!quiet);
+    std::string err;
+    // Create the output's temporary files first: an unwritable target fails
+    // before any work.
+    GltfOutput out;
+    if (!out.open(output, err)) {
+        std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
+        return kExitFailure;
+    }
+    LoadedMesh mesh;
+    if (!mesh.load(input, err) || !mesh.build(scheme, err)) {
+        std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
+        return kExitFailure;
+    }
+    if (!quiet) std::fputs(mesh.tag_warnings().c_str(), stderr);
+
+    opt.tex = ptex_uv ? TexMode::ptex : (mesh.obj().face_texcoords ? TexMode::obj : TexMode::none);
+    opt.progress = [&](const char *phase, long long done, long long total) {
+        progress.update(phase, done, total);
+    };
+    TessMesh tm;
+    if (!tessellate(mesh.obj(), mesh.surface(), opt, tm, err)) {
+        progress.finish();
+        std::fprintf(stderr, "ccsmooth: %s: %s\n", input.c_str(), err.c_str());
+        return kExitFailure;
+    }
+    progress.finish();
+    if (!quiet && tm.rate_capped_sides > 0)
+        std::fprintf(stderr,
+                     "ccsmooth: warning: %d ptex faces needed more than %d segments per side; the "
+                     "tolerance is not met there\n",
+                     tm.rate_capped_sides, opt.max_rate);
+
+    const bool identity = tm.vertex_point.size() == tm.samples.size() && !tm.has_texcoord();
+    const uint32_t *remap = identity ? nullptr : tm.vertex_point.data();
+    GltfMesh gm;
+    gm.name = base_name(input);
+    gm.generator = "ccsmooth " + std::to_string(CCSMOOTH_VERSION_MAJOR) + "." +
+                   std::to_string(CCSMOOTH_VERSION_MINOR) + "." +
+                   std::to_string(CCSMOOTH_VERSION_PATCH);
+    gm.vertex_count = tm.vertex_count();
+    gm.attributes.push_back({"POSITION", 3, tm.position.data(), remap});
+    gm.attributes.push_back({"NORMAL", 3, tm.normal.data(), remap});
+    if (tm.has_texcoord()) gm.attributes.push_back({"TEXCOORD_0", 2, tm.texcoord.data(), nullptr});
+
+    std::string extras = "{\"ccsmooth\":{\"source\":" + json_string(input) +
+                         ",\"scheme\":" + json_string(scheme.describe());
+    if (opt.tolerance > 0) extras += ",\"tolerance\":" + json_number(opt.tolerance);
+    else extras += ",\"level\":" + std::to_string(opt.level);
+    if (opt.tex == TexMode::ptex) extras += ",\"texcoord\":\"ptex (u,v)\"";
+    else if (opt.tex == TexMode::obj) extras += ",\"texcoord\":\"obj vt, v flipped\"";
+    std::vector<float> colour;
+    if (opt.curvature) {
+        for (float &h : tm.mean_curvature) if (!std::isfinite(h)) h = 0;
+        for (float &k : tm.gaussian_curvature) if (!std::isfinite(k)) k = 0;
+        double m = symmetric_range(tm.mean_curvature);
+        colour.resize(3 * tm.mean_curvature.size());
+        for (size_t i = 0; i < tm.mean_curvature.size(); ++i)
+            cool_warm(0.5 + 0.5 * tm.mean_curvature[i] / m, &colour[3 * i]);
+        gm.attributes.push_back({"COLOR_0", 3, colour.data(), remap});
+        gm.attributes.push_back({"_MEAN_CURVATURE", 1, tm.mean_curvature.data(), remap});
+        gm.attributes.push_back({"_GAUSSIAN_CURVATURE", 1, tm.gaussian_curvature.data(), remap});
+        extras += ",\"color_map\":\"Moreland cool-warm (blue negative, grey 0, red positive mean "
+                  "curvature)\",\"mean_curvature_range\":[" +
+                  json_number(-m) + "," + json_number(m) + "]";
+    }
+    extras += "}}";
+    gm.asset_extras_json = extras;
+    gm.indices = tm.indices.data();
+    gm.index_count = tm.indices.size();
+
+    if (!out.write(gm, err)) {
+        std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
+        return kExitFailure;
+    }
+    if (!quiet)
+        std::fprintf(stderr,
+                     "ccsmooth: %s: %d faces (%d ptex), %zu vertices, %zu triangles, %.3f s -> %s "
+                     "(%llu bytes)\n",
+                     input.c_str(), mesh.obj().face_count, tm.ptex_faces, tm.vertex_count(),
+                     tm.indices.size() / 3, progress.seconds(), output.c_str(),
+                     static_cast<unsigned long long>(out.bytes_written()));
+    return kExitOk;
+}
+
+}  // namespace ccs_cli

@@ -1,0 +1,117 @@
+#include "face_triangulation.h"
+
+namespace ccs_cli {
+
+bool face_is_grid(int r0, int r1, int r2, int r3, int nu, int nv)
+{
+    return r0 == nu && r2 == nu && r1 == nv && r3 == nv;
+}
+
+namespace {
+
+void tri(std::vector<uint32_t> &out, uint32_t a, uint32_t b, uint32_t c)
+{
+    out.push_back(a);
+    out.push_back(b);
+    out.push_back(c);
+}
+
+// Stitches an outer polyline (r+1 vertices, parameters p/r) to an inner one
+// (n-1 vertices, parameters q/n, q = 1..n-1), both running in the direction
+// that keeps the face interior on the left, by merging them by parameter.
+void zipper(const std::vector<uint32_t> &outer, const std::vector<uint32_t> &inner,
+            std::vector<uint32_t> &out)
+{
+    const long long r = static_cast<long long>(outer.size()) - 1;
+    const long long n = static_cast<long long>(inner.size()) + 1;
+    long long p = 0, q = 1;
+    while (p < r || q < n - 1) {
+        bool advance_outer;
+        if (p == r) advance_outer = false;
+        else if (q == n - 1) advance_outer = true;
+        else advance_outer = (2 * p + 1) * n <= (2 * q + 1) * r;  // next midpoints
+        if (advance_outer) {
+            tri(out, outer[static_cast<size_t>(p)], outer[static_cast<size_t>(p + 1)],
+                inner[static_cast<size_t>(q - 1)]);
+            ++p;
+        } else {
+            tri(out, outer[static_cast<size_t>(p)], inner[static_cast<size_t>(q)],
+                inner[static_cast<size_t>(q - 1)]);
+            ++q;
+        }
+    }
+}
+
+template <class F>
+std::vector<uint32_t> collect(int count, F f)
+{
+    std::vector<uint32_t> v;
+    v.reserve(static_cast<size_t>(count));
+    for (int k = 0; k < count; ++k) v.push_back(f(k));
+    return v;
+}
+
+}  // namespace
+
+void triangulate_face(const FaceVertices &f, std::vector<uint32_t> &out)
+{
+    const int r0 = static_cast<int>(f.side[0].size()) - 1;
+    const int r1 = static_cast<int>(f.side[1].size()) - 1;
+    const int r2 = static_cast<int>(f.side[2].size()) - 1;
+    const int r3 = static_cast<int>(f.side[3].size()) - 1;
+    const int nu = f.nu, nv = f.nv;
+
+    if (face_is_grid(r0, r1, r2, r3, nu, nv)) {
+        auto id = [&](int i, int j) -> uint32_t {
+            if (j == 0) return f.side[0][static_cast<size_t>(i)];
+            if (j == nv) return f.side[2][static_cast<size_t>(i)];
+            if (i == 0) return f.side[3][static_cast<size_t>(j)];
+            if (i == nu) return f.side[1][static_cast<size_t>(j)];
+            return f.grid(i, j);
+        };
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i) {
+                uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+                // Alternate the diagonal so the pattern is symmetric under
+                // the face's rotations.
+                if (((i < nu / 2) ^ (j < nv / 2)) == 0) {
+                    tri(out, a, b, c);
+                    tri(out, a, c, d);
+                } else {
+                    tri(out, a, b, d);
+                    tri(out, b, c, d);
+                }
+            }
+        return;
+    }
+
+    // Inner grid cells.
+    for (int j = 1; j < nv - 1; ++j)
+        for (int i = 1; i < nu - 1; ++i) {
+            uint32_t a = f.grid(i, j), b = f.grid(i + 1, j), c = f.grid(i + 1, j + 1),
+                     d = f.grid(i, j + 1);
+            tri(out, a, b, c);
+            tri(out, a, c, d);
+        }
+
+    // Ring, side by side, each traversed counter-clockwise around the face.
+    std::vector<uint32_t> outer, inner;
+    // bottom: (0,0) -> (1,0)
+    outer = f.side[0];
+    inner = collect(nu - 1, [&](int k) { return f.grid(k + 1, 1); });
+    zipper(outer, inner, out);
+    // right: (1,0) -> (1,1)
+    outer = f.side[1];
+    inner = collect(nv - 1, [&](int k) { return f.grid(nu - 1, k + 1); });
+    zipper(outer, inner, out);
+    // top: (1,1) -> (0,1)
+    outer.assign(f.side[2].rbegin(), f.side[2].rend());
+    inner = collect(nu - 1, [&](int k) { return f.grid(nu - 1 - k, nv - 1); });
+    zipper(outer, inner, out);
+    // left: (0,1) -> (0,0)
+    outer.assign(f.side[3].rbegin(), f.side[3].rend());
+    inner = collect(nv - 1, [&](int k) { return f.grid(1, nv - 1 - k); });
+    zipper(outer, inner, out);
+}
+
+}  // namespace ccs_cli

@@ -1,0 +1,146 @@
+#include "surface_loader.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace ccs_cli {
+
+std::string SchemeChoice::describe() const
+{
+    if (use_default) return "paper (default delta per valence)";
+    if (scheme.rule == ccs_rule_catmull_clark) return "cc";
+    if (scheme.delta == CCS_DELTA_DEFAULT) return "paper (default delta per valence)";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "paper (delta %.17g)", scheme.delta);
+    return buf;
+}
+
+LoadedMesh::LoadedMesh() { std::memset(&obj_, 0, sizeof obj_); }
+
+LoadedMesh::~LoadedMesh()
+{
+    ccs_obj_free(&obj_);
+    std::free(memory_);
+}
+
+bool LoadedMesh::load(const std::string &path, std::string &err)
+{
+    char msg[512];
+    path_ = path;
+    if (ccs_obj_load(path.c_str(), &obj_, msg, sizeof msg) != 0) {
+        err = msg;
+        return false;
+    }
+    return true;
+}
+
+std::string LoadedMesh::face_location(int face) const
+{
+    if (face >= 0 && face < obj_.face_count && obj_.face_lines)
+        return path_ + ":" + std::to_string(obj_.face_lines[face]);
+    return path_;
+}
+
+std::string LoadedMesh::vertex_location(int vertex) const
+{
+    if (vertex >= 0 && vertex < obj_.vertex_count && obj_.vertex_lines)
+        return path_ + ":" + std::to_string(obj_.vertex_lines[vertex]);
+    return path_;
+}
+
+// First face that has the directed or undirected edge (a, b), or -1.
+static int face_with_edge(const ccs_obj &obj, int a, int b)
+{
+    const int *fv = obj.face_vertices;
+    for (int f = 0, at = 0; f < obj.face_count; at += obj.face_sizes[f], ++f) {
+        int n = obj.face_sizes[f];
+        for (int k = 0; k < n; ++k) {
+            int x = fv[at + k], y = fv[at + (k + 1) % n];
+            if ((x == a && y == b) || (x == b && y == a)) return f;
+        }
+    }
+    return -1;
+}
+
+bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
+                       ccs_status *status_out)
+{
+    ccs_mesh mesh;
+    std::memset(&mesh, 0, sizeof mesh);
+    mesh.vertex_count = obj_.vertex_count;
+    mesh.positions = obj_.positions;
+    mesh.position_stride = 0;
+    mesh.face_count = obj_.face_count;
+    mesh.face_sizes = obj_.face_sizes;
+    mesh.face_vertices = obj_.face_vertices;
+
+    ccs_error e;
+    std::memset(&e, 0, sizeof e);
+    size_t bound = 0;
+    ccs_status st = ccs_surface_memory_bound(&mesh, scheme.get(), &bound);
+    if (!CCS_SUCCEEDED(st)) {
+        if (status_out) *status_out = st;
+        err = path_ + ": " + ccs_status_string(st) + ": cannot size the surface";
+        return false;
+    }
+    bound_bytes_ = bound;
+    std::free(memory_);
+    memory_ = std::malloc(bound ? bound : 1);
+    if (!memory_) {
+        if (status_out) *status_out = ccs_status_mesh_too_large;
+        err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)";
+        return false;
+    }
+    ccs_surface *surface = nullptr;
+    st = ccs_surface_build(&mesh, scheme.get(), memory_, bound, &surface, &e);
+    if (status_out) *status_out = st;
+    if (!CCS_SUCCEEDED(st) || !surface) {
+        std::string where = path_;
+        if (e.face >= 0)
+            where = face_location(e.face);
+        else if (e.edge_v0 >= 0 && e.edge_v1 >= 0)
+            where = face_location(face_with_edge(obj_, e.edge_v0, e.edge_v1));
+        else if (e.vertex >= 0)
+            where = vertex_location(e.vertex);
+        e.message[sizeof e.message - 1] = '\0';
+        err = where + ": " + ccs_status_string(st);
+        if (e.message[0]) err += std::string(": ") + e.message;
+        std::free(memory_);
+        memory_ = nullptr;
+        return false;
+    }
+    surface_bytes_ = ccs_surface_bytes(surface);
+    // The surface holds no pointers into the tail of the block: shrink it.
+    if (surface_bytes_ > 0 && surface_bytes_ < bound &&
+        static_cast<void *>(surface) == memory_) {
+        void *smaller = std::realloc(memory_, surface_bytes_);
+        if (smaller) {
+            memory_ = smaller;
+            surface = ccs_surface_at(memory_);
+        }
+    }
+    surface_ = surface;
+    if (!surface_) {
+        err = path_ + ": surface lost after shrinking its memory block";
+        return false;
+    }
+    return true;
+}
+
+std::string LoadedMesh::tag_warnings() const
+{
+    std::string w;
+    if (obj_.ignored_tags[0])
+        w += path_ + ": warning: tags ignored (not supported): " +
+             obj_.ignored_tags + "\n";
+    if (obj_.corner_count > 0)
+        w += path_ + ": warning: " + std::to_string(obj_.corner_count) +
+             " corner tag vertices ignored (sharp corners are not supported)\n";
+    if (obj_.hole_count > 0)
+        w += path_ + ": warning: " + std::to_string(obj_.hole_count) +
+             " hole tag faces ignored (holes are not supported)\n";
+    return w;
+}
+
+}  // namespace ccs_cli

@@ -1,0 +1,63 @@
+// Loading an OBJ control mesh and building its ccsmooth surface, with
+// errors phrased as "file:line: reason".
+#ifndef CCS_CLI_SURFACE_LOADER_H
+#define CCS_CLI_SURFACE_LOADER_H
+
+#include <string>
+
+#include "ccsmooth.h"
+#include "obj_reader.h"
+
+namespace ccs_cli {
+
+// Which scheme the user asked for. use_default: NULL scheme (the paper's rule
+// at the per-valence default delta).
+struct SchemeChoice {
+    bool use_default = true;
+    ccs_scheme scheme = {ccs_rule_paper, CCS_DELTA_DEFAULT};
+
+    const ccs_scheme *get() const { return use_default ? nullptr : &scheme; }
+    std::string describe() const;
+};
+
+// An OBJ file and, once built, its surface. Owns both.
+class LoadedMesh {
+public:
+    LoadedMesh();
+    ~LoadedMesh();
+    LoadedMesh(const LoadedMesh &) = delete;
+    LoadedMesh &operator=(const LoadedMesh &) = delete;
+
+    // Reads the OBJ file. On failure `err` is "file:line: reason".
+    bool load(const std::string &path, std::string &err);
+    // Builds the surface (memory bound, malloc, build, realloc down).
+    // On failure `err` names the element ("file:line: status: message") and
+    // `status` is the library's answer.
+    bool build(const SchemeChoice &scheme, std::string &err,
+               ccs_status *status = nullptr);
+
+    const ccs_obj &obj() const { return obj_; }
+    const ccs_surface *surface() const { return surface_; }
+    const std::string &path() const { return path_; }
+    size_t surface_bytes() const { return surface_bytes_; }
+    size_t bound_bytes() const { return bound_bytes_; }
+
+    // "file:line" of an input face / vertex (just "file" when unknown).
+    std::string face_location(int face) const;
+    std::string vertex_location(int vertex) const;
+
+    // Warnings about OBJ content the tool does not honour (tags), one per
+    // line, empty when none.
+    std::string tag_warnings() const;
+
+private:
+    std::string path_;
+    ccs_obj obj_;
+    void *memory_ = nullptr;
+    ccs_surface *surface_ = nullptr;
+    size_t surface_bytes_ = 0, bound_bytes_ = 0;
+};
+
+}  // namespace ccs_cli
+
+#endif

@@ -1,0 +1,40 @@
+// Batched evaluation through ccs_surface_evaluate (samples in, arrays out).
+#ifndef CCS_CLI_SURFACE_SAMPLER_H
+#define CCS_CLI_SURFACE_SAMPLER_H
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ccsmooth.h"
+#include "tessellator.h"
+
+namespace ccs_cli {
+
+struct SampleRequest {
+    bool curvature = false;
+};
+
+// Positions only, in double (xyz per sample).
+bool evaluate_positions(const ccs_surface *surface, const ccs_sample *samples, size_t count,
+                        double *P, std::string &err);
+
+// Fills out.position, out.normal (and the curvature arrays) for
+// out.samples... samples. Where a sample sits at an extraordinary vertex
+// (derivatives 0, curvature undefined) its curvature is taken a little
+// inside its face, at distance kCornerOffset in u and v.
+bool evaluate_points(const ccs_surface *surface, const std::vector<ccs_sample> &samples,
+                     const SampleRequest &req, TessMesh &out,
+                     const std::function<void(const char *, long long, long long)> &progress,
+                     std::string &err);
+
+constexpr double kCornerOffset = 1.0 / 1024;
+
+// "ptex face 12 (input face 3): uv_out_of_range: ..." from an evaluation
+// error.
+std::string evaluation_error(const ccs_surface *surface, const ccs_sample *samples,
+                             ccs_status st, const ccs_error &e);
+
+}  // namespace ccs_cli
+
+#endif

@@ -1,0 +1,37 @@
+// Segment counts of the curves (edges) and inner grids of a tessellation:
+// uniform (2^level per ptex side) or adaptive (from the limit surface, so
+// that the chord error stays below a tolerance). A curve has one rate, used
+// by both faces along it, which is what keeps the tessellation crack-free.
+#ifndef CCS_CLI_TESS_RATES_H
+#define CCS_CLI_TESS_RATES_H
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ccsmooth.h"
+#include "ptex_topology.h"
+
+namespace ccs_cli {
+
+struct InnerRate {
+    int nu = 1, nv = 1;  // inner grid of a ptex face
+};
+
+constexpr int kMaxLevel = 12;
+
+bool assign_uniform_rates(PtexTopology &topo, int level, std::vector<InnerRate> &inner,
+                          std::string &err);
+
+// Samples each ptex face on a 9x9 grid and sizes every side and inner grid
+// from second differences: a segment of parameter length h on a curve with
+// second derivative K deviates from its chord by about K h^2 / 8.
+// capped_sides counts the sides held at max_rate.
+bool assign_adaptive_rates(PtexTopology &topo, const ccs_surface *surface, double tolerance,
+                           int max_rate, std::vector<InnerRate> &inner, int *capped_sides,
+                           const std::function<void(const char *, long long, long long)> &progress,
+                           std::string &err);
+
+}  // namespace ccs_cli
+
+#endif

@@ -1,0 +1,319 @@
+#include "tessellator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "curvature.h"
+#include "face_triangulation.h"
+#include "ptex_topology.h"
+#include "surface_sampler.h"
+#include "tess_rates.h"
+
+namespace ccs_cli {
+
+namespace {
+
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+
+struct UV {
+    double u, v;
+};
+
+// Linear interpolation that returns its ends exactly, so a point reached
+// from two faces gets bit-identical texture coordinates.
+UV lerp(UV a, UV b, int i, int n)
+{
+    if (i == 0) return a;
+    if (i == n) return b;
+    double t = static_cast<double>(i) / n;
+    return {a.u + (b.u - a.u) * t, a.v + (b.v - a.v) * t};
+}
+
+// c: the values at (0,0), (1,0), (1,1), (0,1).
+UV bilinear(const UV c[4], double u, double v)
+{
+    double w00 = (1 - u) * (1 - v), w10 = u * (1 - v), w11 = u * v, w01 = (1 - u) * v;
+    return {w00 * c[0].u + w10 * c[1].u + w11 * c[2].u + w01 * c[3].u,
+            w00 * c[0].v + w10 * c[1].v + w11 * c[2].v + w01 * c[3].v};
+}
+
+// Walks the ptex faces, allocating each surface point the first time a face
+// reaches it (that face's (u,v) is where it will be evaluated), splitting
+// points into vertices where texture coordinates differ, and triangulating.
+class Builder {
+public:
+    Builder(const ccs_obj &obj, const PtexTopology &topo, const TessOptions &opt, TessMesh &out)
+        : obj_(obj), topo_(topo), opt_(opt), out_(out) {}
+
+    void run(const std::vector<InnerRate> &inner);
+
+private:
+    const ccs_obj &obj_;
+    const PtexTopology &topo_;
+    const TessOptions &opt_;
+    TessMesh &out_;
+
+    std::vector<uint32_t> vertex_point_;   // original vertex -> point
+    std::vector<uint32_t> centre_point_;   // input face -> point (n-gons)
+    std::vector<size_t> curve_offset_;     // curve -> its first interior slot
+    std::vector<uint32_t> curve_points_;   // interior samples of all curves
+    std::vector<uint32_t> point_vertex_;   // point -> first output vertex
+    std::vector<uint32_t> vertex_next_;    // vertex -> next vertex of its point
+
+    std::vector<uint32_t> local_vertex_;   // per face: local id -> vertex
+    std::vector<UV> local_uv_;             // per face: local id -> (u,v)
+    std::vector<uint32_t> local_tris_;
+
+    int face_ = 0;  // ptex face being processed
+    int base_ = 0;  // its input face
+
+    uint32_t new_point(double u, double v);
+    uint32_t curve_point(int c, int i, double u, double v);
+    UV corner_tex_at(int corner) const;
+    UV corner_tex(int vertex) const;
+    UV centre_tex() const;
+    UV curve_tex(int c, int i) const;
+    uint32_t vertex(uint32_t point, UV uv);
+    void process_face(const PtexFace &pf, const int r[4], int nu, int nv, FaceVertices &fv);
+};
+
+uint32_t Builder::new_point(double u, double v)
+{
+    ccs_sample s;
+    s.face = face_;
+    s.u = u;
+    s.v = v;
+    out_.samples.push_back(s);
+    point_vertex_.push_back(kNone);
+    return static_cast<uint32_t>(out_.samples.size() - 1);
+}
+
+// Point of sample i of curve c, created at (u, v) of the current face.
+uint32_t Builder::curve_point(int c, int i, double u, double v)
+{
+    const Curve &cv = topo_.curves[static_cast<size_t>(c)];
+    uint32_t *slot;
+    if (i == 0) {
+        if (cv.start_vertex < 0) {
+            const Curve &sc = topo_.curves[static_cast<size_t>(cv.start_curve)];
+            return curve_point(cv.start_curve, sc.rate / 2, u, v);
+        }
+        slot = &vertex_point_[static_cast<size_t>(cv.start_vertex)];
+    } else if (i == cv.rate) {
+        slot = cv.end_vertex >= 0 ? &vertex_point_[static_cast<size_t>(cv.end_vertex)]
+                                  : &centre_point_[static_cast<size_t>(cv.face)];
+    } else {
+        slot = &curve_points_[curve_offset_[static_cast<size_t>(c)] + static_cast<size_t>(i - 1)];
+    }
+    if (*slot == kNone) *slot = new_point(u, v);
+    return *slot;
+}
+
+UV Builder::corner_tex_at(int corner) const
+{
+    int t = obj_.face_texcoords ? obj_.face_texcoords[corner] : -1;
+    if (t < 0) return {0.0, 0.0};
+    return {obj_.texcoords[2 * t], obj_.texcoords[2 * t + 1]};
+}
+
+UV Builder::corner_tex(int vertex) const
+{
+    int at = topo_.face_corner_offset[static_cast<size_t>(base_)];
+    int n = obj_.face_sizes[base_];
+    for (int k = 0; k < n; ++k)
+        if (obj_.face_vertices[at + k] == vertex) return corner_tex_at(at + k);
+    return {0.0, 0.0};
+}
+
+UV Builder::centre_tex() const
+{
+    int at = topo_.face_corner_offset[static_cast<size_t>(base_)];
+    int n = obj_.face_sizes[base_];
+    UV s = {0.0, 0.0};
+    for (int k = 0; k < n; ++k) {
+        UV t = corner_tex_at(at + k);
+        s.u += t.u;
+        s.v += t.v;
+    }
+    return {s.u / n, s.v / n};
+}
+
+// Texture coordinates of sample i of curve c in the current base face,
+// computed the same way from every face that reaches it.
+UV Builder::curve_tex(int c, int i) const
+{
+    const Curve &cv = topo_.curves[static_cast<size_t>(c)];
+    if (cv.start_vertex >= 0)
+        return lerp(corner_tex(cv.start_vertex), corner_tex(cv.end_vertex), i, cv.rate);
+    const Curve &sc = topo_.curves[static_cast<size_t>(cv.start_curve)];
+    return lerp(curve_tex(cv.start_curve, sc.rate / 2), centre_tex(), i, cv.rate);
+}
+
+// Output vertex of a point with texture coordinates uv: an existing vertex
+// of the point with bit-identical coordinates, else a new one (a seam).
+uint32_t Builder::vertex(uint32_t point, UV uv)
+{
+    if (opt_.tex == TexMode::none) return point;
+    // glTF puts the texture origin top-left, OBJ bottom-left.
+    float tu = static_cast<float>(uv.u);
+    float tv = static_cast<float>(opt_.tex == TexMode::obj ? 1.0 - uv.v : uv.v);
+    for (uint32_t x = point_vertex_[point]; x != kNone; x = vertex_next_[x]) {
+        const float *t = &out_.texcoord[2 * static_cast<size_t>(x)];
+        if (std::memcmp(&t[0], &tu, sizeof tu) == 0 && std::memcmp(&t[1], &tv, sizeof tv) == 0)
+            return x;
+    }
+    uint32_t x = static_cast<uint32_t>(out_.vertex_point.size());
+    out_.vertex_point.push_back(point);
+    out_.texcoord.push_back(tu);
+    out_.texcoord.push_back(tv);
+    vertex_next_.push_back(point_vertex_[point]);
+    point_vertex_[point] = x;
+    return x;
+}
+
+void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, FaceVertices &fv)
+{
+    UV ctex[4] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+    if (opt_.tex == TexMode::obj) {
+        // (0,0) and (1,0) end side 0, (0,1) and (1,1) end side 2.
+        int first, last;
+        topo_.side_range(pf.side[0], &first, &last);
+        ctex[0] = curve_tex(pf.side[0].curve, first);
+        ctex[1] = curve_tex(pf.side[0].curve, last);
+        topo_.side_range(pf.side[2], &first, &last);
+        ctex[3] = curve_tex(pf.side[2].curve, first);
+        ctex[2] = curve_tex(pf.side[2].curve, last);
+    }
+    // The face's vertices get local ids (0, 1, ...); local_vertex_ maps
+    // them to output vertices, local_uv_ holds their (u,v) in this face.
+    local_vertex_.clear();
+    local_uv_.clear();
+    auto add_local = [&](uint32_t vtx, double u, double v) {
+        local_vertex_.push_back(vtx);
+        local_uv_.push_back({u, v});
+        return static_cast<uint32_t>(local_vertex_.size() - 1);
+    };
+    for (int k = 0; k < 4; ++k) {
+        const PtexSide &s = pf.side[k];
+        int first, last;
+        topo_.side_range(s, &first, &last);
+        const int step = last >= first ? 1 : -1;
+        fv.side[k].resize(static_cast<size_t>(r[k] + 1));
+        for (int j = 0; j <= r[k]; ++j) {
+            double t = j == r[k] ? 1.0 : static_cast<double>(j) / r[k];
+            double u = (k == 0 || k == 2) ? t : (k == 1 ? 1.0 : 0.0);
+            double v = (k == 1 || k == 3) ? t : (k == 2 ? 1.0 : 0.0);
+            int i = first + step * j;
+            uint32_t p = curve_point(s.curve, i, u, v);
+            UV uv = {u, v};
+            if (opt_.tex == TexMode::obj) uv = curve_tex(s.curve, i);
+            fv.side[k][static_cast<size_t>(j)] = add_local(vertex(p, uv), u, v);
+        }
+    }
+    fv.nu = nu;
+    fv.nv = nv;
+    fv.inner.clear();
+    for (int j = 1; j < nv; ++j)
+        for (int i = 1; i < nu; ++i) {
+            double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;
+            uint32_t p = new_point(u, v);
+            UV uv = {u, v};
+            if (opt_.tex == TexMode::obj) uv = bilinear(ctex, u, v);
+            fv.inner.push_back(add_local(vertex(p, uv), u, v));
+        }
+    local_tris_.clear();
+    triangulate_face(fv, local_tris_);
+    for (uint32_t l : local_tris_) out_.indices.push_back(local_vertex_[l]);
+    if (opt_.record_triangle_uv) {
+        for (size_t t = 0; t < local_tris_.size(); t += 3) {
+            out_.triangle_face.push_back(face_);
+            for (int c = 0; c < 3; ++c) {
+                const UV &uv = local_uv_[local_tris_[t + static_cast<size_t>(c)]];
+                out_.triangle_uv.push_back(uv.u);
+                out_.triangle_uv.push_back(uv.v);
+            }
+        }
+    }
+}
+
+void Builder::run(const std::vector<InnerRate> &inner)
+{
+    vertex_point_.assign(static_cast<size_t>(obj_.vertex_count), kNone);
+    centre_point_.assign(static_cast<size_t>(obj_.face_count), kNone);
+    curve_offset_.resize(topo_.curves.size());
+    size_t slots = 0;
+    for (size_t c = 0; c < topo_.curves.size(); ++c) {
+        curve_offset_[c] = slots;
+        slots += static_cast<size_t>(topo_.curves[c].rate - 1);
+    }
+    curve_points_.assign(slots, kNone);
+
+    FaceVertices fv;
+    for (size_t p = 0; p < topo_.faces.size(); ++p) {
+        const PtexFace &pf = topo_.faces[p];
+        face_ = static_cast<int>(p);
+        base_ = pf.base_face;
+        int r[4];
+        for (int k = 0; k < 4; ++k) r[k] = topo_.side_rate(pf.side[k]);
+        int nu = inner[p].nu, nv = inner[p].nv;
+        if (!face_is_grid(r[0], r[1], r[2], r[3], nu, nv)) {
+            nu = std::max(nu, 2);
+            nv = std::max(nv, 2);
+        }
+        process_face(pf, r, nu, nv, fv);
+    }
+    if (opt_.tex == TexMode::none) {
+        out_.vertex_point.resize(out_.samples.size());
+        for (size_t i = 0; i < out_.vertex_point.size(); ++i)
+            out_.vertex_point[i] = static_cast<uint32_t>(i);
+    }
+}
+
+}  // namespace
+
+bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOptions &opt,
+                TessMesh &out, std::string &err)
+{
+    out = TessMesh();
+    PtexTopology topo;
+    if (!topo.build(obj, err)) return false;
+    out.ptex_faces = static_cast<int>(topo.faces.size());
+    if (ccs_surface_ptex_face_count(surface) != out.ptex_faces) {
+        err = "the surface has " + std::to_string(ccs_surface_ptex_face_count(surface)) +
+              " ptex faces, the mesh " + std::to_string(out.ptex_faces);
+        return false;
+    }
+
+    std::vector<InnerRate> inner;
+    if (opt.tolerance > 0) {
+        if (!assign_adaptive_rates(topo, surface, opt.tolerance, opt.max_rate, inner,
+                                   &out.rate_capped_sides, opt.progress, err))
+            return false;
+    } else {
+        if (!assign_uniform_rates(topo, opt.level, inner, err)) return false;
+    }
+    // Size check before allocating: points and indices must fit uint32.
+    double points = 0, tris = 0;
+    for (size_t p = 0; p < topo.faces.size(); ++p) {
+        double nu = std::max(inner[p].nu, 2), nv = std::max(inner[p].nv, 2);
+        points += (nu + 1) * (nv + 1);
+        tris += 2 * nu * nv + 4 * (nu + nv);
+    }
+    if (points > 4.0e9 || tris * 3 > 4.0e9) {
+        err = "the tessellation would have about " + std::to_string(static_cast<long long>(points)) +
+              " vertices, too many for 32-bit indices (lower --level or raise --tolerance)";
+        return false;
+    }
+
+    Builder b(obj, topo, opt, out);
+    b.run(inner);
+
+    SampleRequest req;
+    req.curvature = opt.curvature;
+    if (!evaluate_points(surface, out.samples, req, out, opt.progress, err)) return false;
+    return true;
+}
+
+}  // namespace ccs_cli

@@ -1,0 +1,62 @@
+// Tessellation of a ccsmooth surface into a closed, consistently oriented
+// triangle mesh: every point on a shared edge or corner is evaluated once
+// and shared through the index buffer, so shared edges are sampled
+// identically from both sides (no cracks, no T-junctions).
+#ifndef CCS_CLI_TESSELLATOR_H
+#define CCS_CLI_TESSELLATOR_H
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ccsmooth.h"
+#include "obj_reader.h"
+
+namespace ccs_cli {
+
+enum class TexMode {
+    none,      // no TEXCOORD_0
+    obj,       // bilinear in each control face's vt, per ptex sub-face
+    ptex       // the ptex face's own (u, v)
+};
+
+struct TessOptions {
+    int level = 3;             // uniform: each ptex face 2^level x 2^level
+    double tolerance = 0.0;    // > 0: adaptive, chord error below this
+    int max_rate = 512;        // adaptive: most segments per ptex side
+    bool curvature = false;    // also mean and Gaussian curvature
+    TexMode tex = TexMode::none;
+    // Tests: also record each triangle's ptex face and its corners' (u,v)
+    // in that face (TessMesh::triangle_face, triangle_uv).
+    bool record_triangle_uv = false;
+    // Called now and then with (ptex faces done, total); may be empty.
+    std::function<void(const char *, long long, long long)> progress;
+};
+
+struct TessMesh {
+    // One entry per distinct surface point.
+    std::vector<ccs_sample> samples;   // where the point was evaluated
+    std::vector<float> position;       // xyz
+    std::vector<float> normal;         // xyz, unit (the library's N)
+    std::vector<float> mean_curvature, gaussian_curvature;  // with curvature
+    // One entry per output vertex (a point, split at attribute seams).
+    std::vector<uint32_t> vertex_point;
+    std::vector<float> texcoord;       // uv per vertex, when tex != none
+    std::vector<uint32_t> indices;     // triangles, counter-clockwise
+    std::vector<int> triangle_face;    // with record_triangle_uv
+    std::vector<double> triangle_uv;   // 6 per triangle, with record_triangle_uv
+    int ptex_faces = 0;
+    int rate_capped_sides = 0;         // adaptive: sides held at max_rate
+    bool has_texcoord() const { return !texcoord.empty(); }
+    size_t vertex_count() const { return vertex_point.size(); }
+};
+
+// Tessellates. The mesh must be the one `surface` was built from. On
+// failure `err` says why (evaluation errors name the ptex face).
+bool tessellate(const ccs_obj &obj, const ccs_surface *surface,
+                const TessOptions &opt, TessMesh &out, std::string &err);
+
+}  // namespace ccs_cli
+
+#endif
