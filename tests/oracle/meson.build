@@ -1,1 +1,25 @@
-# owned by the oracle tests
+# Oracle tests: the library against an independent brute-force refiner
+# (bruteforce.c, written from SPEC.md only). test_oracle_selfcheck checks
+# the oracle itself and does not need the library.
+oracle_lib = static_library('ccs_oracle', 'bruteforce.c',
+  c_args: test_c_args,
+  include_directories: test_inc,
+  dependencies: libm)
+
+test('oracle_selfcheck',
+  executable('test_oracle_selfcheck', 'test_oracle_selfcheck.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: oracle_lib,
+    dependencies: libm),
+  suite: 'oracle', timeout: 120)
+
+foreach t : ['test_patch_oracle', 'test_mesh_oracle']
+  test(t.substring(5),
+    executable(t, t + '.c',
+      c_args: test_c_args,
+      include_directories: test_inc,
+      link_with: oracle_lib,
+      dependencies: test_dep),
+    suite: 'oracle', timeout: 120)
+endforeach
