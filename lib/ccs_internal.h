@@ -111,7 +111,12 @@ static inline const double *ccs__table_data(const ccs_table *t) {
  * size/data/data_offset. Returns ccs_status_ok or ccs_status_table_failed;
  * residuals (if non-NULL) receive |Abar X - X L|max and |Xinv X - I|max. */
 ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
-                           double *scratch, double residuals[2]);
+                           double *scratch, double tol, double residuals[2]);
+/* Residual limits: the build-time generator's, and run-time tables' (which
+ * may sit closer to an eigenvalue coincidence, where X is worse
+ * conditioned; exact coincidences are defective and always fail). */
+#define CCS_TABLE_TOL_STATIC 1e-12
+#define CCS_TABLE_TOL_RUNTIME 1e-10
 size_t ccs__table_scratch(int n);
 
 /* Static table directory (generated): index [rule][n], NULL where absent. */

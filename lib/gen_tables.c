@@ -32,7 +32,7 @@ int main(int argc, char **argv)
             double *data = malloc(sizeof(double) * (nd + ccs__table_scratch(n)));
             double res[2] = {0, 0};
             if (!data) return 1;
-            ccs_status st = ccs__table_fill(&p, &tabs[r][n], data, data + nd, res);
+            ccs_status st = ccs__table_fill(&p, &tabs[r][n], data, data + nd, CCS_TABLE_TOL_STATIC, res);
             if (st != ccs_status_ok) {
                 fprintf(stderr, "ccs_gen_tables: %s n=%d: table check failed (|AX-XL| = %.3g, |XinvX-I| = %.3g)\n",
                         rule_names[r], n, res[0], res[1]);

@@ -71,9 +71,12 @@ static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
     size_t nmax = c->maxface > c->H ? c->maxface : c->H;
     if (nmax > CCS_VALENCE_HARD_CAP) nmax = CCS_VALENCE_HARD_CAP;
     if (nmax < 3) nmax = 3;
-    size_t scratch_tab = 8 * ccs__table_scratch((int)nmax);
-    size_t gather = 8 * 6 * CCS_NET_SIZE(nmax);
-    sum += (scratch_tab > gather ? scratch_tab : gather) + 4 * V /* ring ids */ + 64;
+    /* Table scratch only for the largest valence without a static table. */
+    size_t scratch_tab = 0;
+    for (int n = (int)nmax; n >= 3; --n)
+        if (n != 4 && !has_static(scheme, n)) { scratch_tab = 8 * ccs__table_scratch(n); break; }
+    size_t gather = (8 * 6 + 4) * CCS_NET_SIZE(nmax) + 16;
+    sum += (scratch_tab > gather ? scratch_tab : gather) + 8 * V /* ring offsets */ + 64;
     /* Persistent part. EV patches: at most the sum of valences of vertices
      * and face centres, 2 * H0. */
     size_t F_L = F, evp = 2 * c->H < F_L ? 2 * c->H : F_L;
@@ -189,6 +192,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
 
     /* Sizes of the data array; valences and their tables. */
     size_t ndata = 0;
+    int maxn = 4;
     const size_t unseen = (size_t)-1, counted = (size_t)-2;
     for (int v = 0; v < m->V; ++v) ring_of[v] = unseen;
     for (int g = 0; g < m->F; ++g) {
@@ -197,12 +201,18 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
             if (m->valence[m->vert[4 * g + q]] != 4) ev = m->vert[4 * g + q];
         if (ev < 0) { ndata += 48; continue; }
         int n = m->valence[ev];
+        if (n < 3) {
+            ccs__set_error(err, ccs_status_invalid_valence, -1, ev < mesh->vertex_count ? ev : -1, -1, -1,
+                           "vertex %d has valence %d: valences below 3 are not supported", ev, n);
+            return ccs_status_invalid_valence;
+        }
         if (n > CCS_VALENCE_HARD_CAP) {
             ccs__set_error(err, ccs_status_valence_too_high, -1, ev < mesh->vertex_count ? ev : -1, -1, -1,
                            "a vertex or face of valence %d exceeds the limit %d", n, CCS_VALENCE_HARD_CAP);
             return ccs_status_valence_too_high;
         }
         ndata += CCS_EV_DOUBLES;
+        if (n > maxn) maxn = n;
         if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCS_RING_DOUBLES(n); }
         if (!tabs[n].ptr && !tabs[n].off) {
             const ccs_table *t = ccs_static_table(scheme, n);
@@ -214,7 +224,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
             double *scr = ccs__back(a, 8 * ccs__table_scratch(n));
             if (a->failed) return ccs_status_workspace_too_small;
             double *data = (double *)((char *)rt + ALIGN8(sizeof(ccs_table)));
-            if ((st = ccs__table_fill(&rp, rt, data, scr, NULL)) != ccs_status_ok) {
+            if ((st = ccs__table_fill(&rp, rt, data, scr, CCS_TABLE_TOL_RUNTIME, NULL)) != ccs_status_ok) {
                 ccs__set_error(err, st, -1, -1, -1, -1, "table for valence %d failed its residual check", n);
                 return st;
             }
@@ -226,10 +236,10 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         }
     }
     double *data = ccs__front(a, sizeof(double) * ndata);
-    int *ids = ccs__back(a, sizeof(int) * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP));
-    double *G = ccs__back(a, sizeof(double) * 6 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP));
+    int *ids = ccs__back(a, sizeof(int) * CCS_NET_SIZE(maxn));
+    double *G = ccs__back(a, sizeof(double) * 6 * CCS_NET_SIZE(maxn));
     if (a->failed) return ccs_status_workspace_too_small;
-    double *C = G + 3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP);
+    double *C = G + 3 * CCS_NET_SIZE(maxn);
 
     size_t at = 0;
     for (int g = 0; g < m->F; ++g) {

@@ -17,7 +17,7 @@ size_t ccs__table_scratch(int n)
 }
 
 ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
-                           double *scratch, double residuals[2])
+                           double *scratch, double tol, double residuals[2])
 {
     int n = p->n, K = CCS_NET_SIZE(n);
     size_t KK = (size_t)K * K;
@@ -61,7 +61,7 @@ ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
             r2 = fmax(r2, fabs(xx - (i == j ? 1.0 : 0.0)));
         }
     if (residuals) { residuals[0] = r1; residuals[1] = r2; }
-    if (!(r1 <= 1e-12 && r2 <= 1e-12)) return ccs_status_table_failed;
+    if (!(r1 <= tol && r2 <= tol)) return ccs_status_table_failed;
 
     ccs__matmul(K, K, K, Xinv, A, proj);
     ccs__matmul(45, K, K, Psi, X, phi45);
@@ -103,7 +103,7 @@ ccs_status ccs_table_compute(const ccs_scheme *scheme, int valence, void *memory
     size_t off = ALIGN8(sizeof(ccs_table));
     double *data = (double *)((char *)memory + off);
     size_t K = CCS_NET_SIZE(valence);
-    st = ccs__table_fill(&p, t, data, data + CCS_TABLE_DOUBLES(K), NULL);
+    st = ccs__table_fill(&p, t, data, data + CCS_TABLE_DOUBLES(K), CCS_TABLE_TOL_RUNTIME, NULL);
     if (st != ccs_status_ok) return st;
     t->data = NULL;
     t->data_offset = off;
