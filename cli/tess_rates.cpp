@@ -31,6 +31,7 @@ constexpr int kGrid = 8;  // segments of the sampling grid per ptex side
 // Aim below the tolerance: second differences on the sampling grid
 // underestimate the peak curvature between samples.
 constexpr double kSafety = 0.7;
+constexpr int kVerifyRounds = 4;
 
 double second_difference(const double *a, const double *b, const double *c)
 {
@@ -102,13 +103,34 @@ bool assign_adaptive_rates(PtexTopology &topo, const ccs_surface *surface, doubl
             }
             double ku = *std::max_element(row_max, row_max + g);
             double kv = *std::max_element(col_max, col_max + g);
+            double kuv = 0;  // twist: a triangle's diagonal also bends with S_uv
+            for (int j = 0; j < kGrid; ++j)
+                for (int i = 0; i < kGrid; ++i) {
+                    const double *a = at(i, j), *b = at(i + 1, j), *c = at(i, j + 1), *d = at(i + 1, j + 1);
+                    double x = d[0] - b[0] - c[0] + a[0], y = d[1] - b[1] - c[1] + a[1],
+                           z = d[2] - b[2] - c[2] + a[2];
+                    kuv = std::max(kuv, std::sqrt(x * x + y * y + z * z) * k2);
+                }
             bool cap = false;
             side_want[4 * f + 0] = segments_for(row_max[0], tolerance, max_rate, &cap);
             side_want[4 * f + 2] = segments_for(row_max[kGrid], tolerance, max_rate, &cap);
             side_want[4 * f + 3] = segments_for(col_max[0], tolerance, max_rate, &cap);
             side_want[4 * f + 1] = segments_for(col_max[kGrid], tolerance, max_rate, &cap);
-            inner[f].nu = segments_for(ku, tolerance, max_rate, &cap);
-            inner[f].nv = segments_for(kv, tolerance, max_rate, &cap);
+            int nu = segments_for(ku, tolerance, max_rate, &cap);
+            int nv = segments_for(kv, tolerance, max_rate, &cap);
+            // Chord error of a grid cell's diagonal, about
+            // (Ku/nu^2 + 2 Kuv/(nu nv) + Kv/nv^2) / 8: refine both
+            // directions alike until it is below the target.
+            double e = (ku / (double(nu) * nu) + 2 * kuv / (double(nu) * nv) + kv / (double(nv) * nv)) / 8;
+            double target = tolerance * kSafety;
+            if (e > target) {
+                double grow = std::sqrt(e / target);
+                nu = static_cast<int>(std::min<double>(max_rate, std::ceil(nu * grow)));
+                nv = static_cast<int>(std::min<double>(max_rate, std::ceil(nv * grow)));
+                if (nu == max_rate || nv == max_rate) cap = true;
+            }
+            inner[f].nu = nu;
+            inner[f].nv = nv;
             if (cap) ++capped;
         }
         if (progress) progress("sizing", static_cast<long long>(f1), static_cast<long long>(nfaces));
@@ -127,10 +149,100 @@ bool assign_adaptive_rates(PtexTopology &topo, const ccs_surface *surface, doubl
     for (Curve &c : topo.curves)
         if (c.has_mid && (c.rate & 1)) ++c.rate;
     // Inner grids at least as fine as the sides they face.
-    for (size_t f = 0; f < nfaces; ++f) {
-        const PtexFace &pf = topo.faces[f];
-        inner[f].nu = std::max({inner[f].nu, topo.side_rate(pf.side[0]), topo.side_rate(pf.side[2])});
-        inner[f].nv = std::max({inner[f].nv, topo.side_rate(pf.side[1]), topo.side_rate(pf.side[3])});
+    auto fit_inner = [&]() {
+        for (size_t f = 0; f < nfaces; ++f) {
+            const PtexFace &pf = topo.faces[f];
+            inner[f].nu = std::max({inner[f].nu, topo.side_rate(pf.side[0]), topo.side_rate(pf.side[2])});
+            inner[f].nv = std::max({inner[f].nv, topo.side_rate(pf.side[1]), topo.side_rate(pf.side[3])});
+        }
+    };
+    fit_inner();
+
+    // The estimate misses curvature concentrated between grid samples (near
+    // extraordinary vertices above all): measure the chord error of every
+    // side segment and of every inner cell's diagonal, and refine what
+    // fails, a few rounds.
+    const double target = tolerance * kSafety;
+    for (int round = 0; round < kVerifyRounds; ++round) {
+        bool changed = false;
+        for (size_t f0 = 0; f0 < nfaces; f0 += batch_faces) {
+            size_t f1 = std::min(nfaces, f0 + batch_faces);
+            samples.clear();
+            // Per face: each side's points and midpoints, then the inner
+            // grid's cell corners and centres.
+            // (Rates as sampled: a curve may be refined by one face of the
+            // batch before the next face along it is looked at.)
+            std::vector<size_t> first(f1 - f0 + 1);
+            std::vector<int> sampled(6 * (f1 - f0));
+            for (size_t f = f0; f < f1; ++f) {
+                first[f - f0] = samples.size();
+                const PtexFace &pf = topo.faces[f];
+                for (int k = 0; k < 4; ++k) {
+                    int r = topo.side_rate(pf.side[k]);
+                    sampled[6 * (f - f0) + static_cast<size_t>(k)] = r;
+                    for (int h = 0; h <= 2 * r; ++h) {
+                        double t = static_cast<double>(h) / (2 * r);
+                        double u = (k == 0 || k == 2) ? t : (k == 1 ? 1.0 : 0.0);
+                        double v = (k == 1 || k == 3) ? t : (k == 2 ? 1.0 : 0.0);
+                        samples.push_back({static_cast<int>(f), u, v});
+                    }
+                }
+                int nu = inner[f].nu, nv = inner[f].nv;
+                sampled[6 * (f - f0) + 4] = nu;
+                sampled[6 * (f - f0) + 5] = nv;
+                for (int j = 0; j <= 2 * nv; ++j)
+                    for (int i = 0; i <= 2 * nu; ++i)
+                        samples.push_back({static_cast<int>(f), static_cast<double>(i) / (2 * nu),
+                                           static_cast<double>(j) / (2 * nv)});
+            }
+            first[f1 - f0] = samples.size();
+            P.resize(3 * samples.size());
+            if (!evaluate_positions(surface, samples.data(), samples.size(), P.data(), err)) return false;
+            for (size_t f = f0; f < f1; ++f) {
+                const PtexFace &pf = topo.faces[f];
+                const double *q = &P[3 * first[f - f0]];
+                auto chord = [](const double *a, const double *m, const double *b) {
+                    double x = m[0] - (a[0] + b[0]) / 2, y = m[1] - (a[1] + b[1]) / 2, z = m[2] - (a[2] + b[2]) / 2;
+                    return std::sqrt(x * x + y * y + z * z);
+                };
+                for (int k = 0; k < 4; ++k) {
+                    int r = sampled[6 * (f - f0) + static_cast<size_t>(k)];
+                    double worst = 0;
+                    for (int h = 0; h < r; ++h)
+                        worst = std::max(worst, chord(q + 3 * (2 * h), q + 3 * (2 * h + 1), q + 3 * (2 * h + 2)));
+                    q += 3 * (2 * r + 1);
+                    if (worst > target && r < max_rate) {
+                        int want = std::min(max_rate, static_cast<int>(std::ceil(r * std::sqrt(worst / target) * 1.05)));
+                        want = std::max(want, r + 1) * (pf.side[k].half ? 2 : 1);
+                        Curve &c = topo.curves[static_cast<size_t>(pf.side[k].curve)];
+                        if (pf.side[k].half) want = std::max(want, c.rate);
+                        if (c.has_mid && (want & 1)) ++want;
+                        if (want > c.rate) {
+                            c.rate = want;
+                            changed = true;
+                        }
+                    }
+                }
+                int nu = sampled[6 * (f - f0) + 4], nv = sampled[6 * (f - f0) + 5], w = 2 * nu + 1;
+                double worst = 0;
+                for (int j = 0; j < nv; ++j)
+                    for (int i = 0; i < nu; ++i) {
+                        const double *a = q + 3 * ((2 * j) * w + 2 * i), *m = q + 3 * ((2 * j + 1) * w + 2 * i + 1);
+                        const double *b = q + 3 * ((2 * j + 2) * w + 2 * i + 2);
+                        const double *c = q + 3 * ((2 * j) * w + 2 * i + 2), *d = q + 3 * ((2 * j + 2) * w + 2 * i);
+                        worst = std::max({worst, chord(a, m, b), chord(c, m, d)});
+                    }
+                if (worst > target && (nu < max_rate || nv < max_rate)) {
+                    double grow = std::sqrt(worst / target) * 1.05;
+                    inner[f].nu = std::max(inner[f].nu, std::min(max_rate, std::max(nu + 1, static_cast<int>(std::ceil(nu * grow)))));
+                    inner[f].nv = std::max(inner[f].nv, std::min(max_rate, std::max(nv + 1, static_cast<int>(std::ceil(nv * grow)))));
+                    changed = true;
+                }
+            }
+        }
+        fit_inner();
+        if (progress) progress("refining", round + 1, kVerifyRounds);
+        if (!changed) break;
     }
     *capped_sides = capped;
     return true;

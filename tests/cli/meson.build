@@ -1,1 +1,76 @@
-# owned by the cli tests
+# Suite 'cli': the ccsmooth tool end to end, and the OBJ reader.
+# The glTF validator test needs node and `npm ci --prefix tests/cli`
+# (package.json/package-lock.json here pin gltf-validator); without them it
+# exits 77 (skipped) and says why.
+
+test_obj_reader = executable('test_obj_reader', 'test_obj_reader.c',
+  c_args: test_c_args,
+  include_directories: test_inc,
+  link_with: obj_reader_lib)
+test('obj_reader', test_obj_reader, suite: 'cli', timeout: 60)
+
+if build_cli
+  cli_test_inc = test_inc + [include_directories('.')]
+
+  # tinygltf reads the output back (an independent reader). Debian ships it
+  # with pkg-config; only its header is used, the implementation is compiled
+  # into gltf_load.cpp without image support.
+  tinygltf_dep = dependency('tinygltf', required: false)
+  have_tinygltf = tinygltf_dep.found() and cxx.has_header('tiny_gltf.h') \
+    and cxx.has_header('nlohmann/json.hpp')
+  if have_tinygltf
+    gltf_load_lib = static_library('ccs_gltf_load', 'gltf_load.cpp',
+      dependencies: tinygltf_dep.partial_dependency(compile_args: true, includes: true),
+      override_options: ['cpp_std=c++17', 'warning_level=0'])
+
+    test_cli_tessellate = executable('test_cli_tessellate', 'test_cli_tessellate.cpp',
+      cpp_args: test_c_args,
+      include_directories: cli_test_inc,
+      link_with: gltf_load_lib,
+      dependencies: [cli_core_dep] + test_dep,
+      override_options: ['cpp_std=c++17'])
+    test('cli_tessellate', test_cli_tessellate, args: [ccsmooth_exe],
+      suite: 'cli', timeout: 600, is_parallel: false)
+
+    test_cli_curvature = executable('test_cli_curvature', 'test_cli_curvature.cpp',
+      cpp_args: test_c_args,
+      include_directories: cli_test_inc,
+      link_with: gltf_load_lib,
+      dependencies: [cli_core_dep] + test_dep,
+      override_options: ['cpp_std=c++17'])
+    test('cli_curvature', test_cli_curvature, args: [ccsmooth_exe],
+      suite: 'cli', timeout: 300)
+  else
+    warning('tinygltf (libtinygltf-dev, nlohmann-json3-dev) not found: cli_tessellate and cli_curvature tests not built')
+  endif
+
+  test_cli_errors = executable('test_cli_errors', 'test_cli_errors.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: [cli_core_dep] + test_dep,
+    override_options: ['cpp_std=c++17'])
+  test('cli_errors', test_cli_errors, args: [ccsmooth_exe], suite: 'cli', timeout: 120)
+
+  test_cli_eval = executable('test_cli_eval', 'test_cli_eval.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: [cli_core_dep] + test_dep,
+    override_options: ['cpp_std=c++17'])
+  test('cli_eval', test_cli_eval, args: [ccsmooth_exe], suite: 'cli', timeout: 120)
+
+  test_cli_validator = executable('test_cli_validator', 'test_cli_validator.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: test_dep,
+    override_options: ['cpp_std=c++17'])
+  test('cli_gltf_validator', test_cli_validator,
+    args: [ccsmooth_exe, files('validate_gltf.js')],
+    suite: 'cli', timeout: 600, is_parallel: false)
+
+  # Benchmark (built, not a test): build/tests/cli/bench_tessellate
+  bench_tessellate = executable('bench_tessellate', 'bench_tessellate.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: [cli_core_dep] + test_dep,
+    override_options: ['cpp_std=c++17'])
+endif

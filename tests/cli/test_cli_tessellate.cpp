@@ -1,0 +1,399 @@
+// Suite 'cli': `ccsmooth tessellate` on the example cage and closed
+// OpenSubdiv shapes, read back through tinygltf and checked against the
+// library and against the tool's own tessellator run in-process:
+//   - the file holds exactly the tessellator's vertices and triangles;
+//   - every position and normal equals ccs_surface_evaluate at the sample
+//     the point was evaluated at (float of the double, bit for bit);
+//   - every triangle corner also lies on the surface at its own face's
+//     (u,v) (shared edges are parametrised alike from both sides);
+//   - after welding bit-identical positions, every edge is used by exactly
+//     two triangles in opposite directions, no triangle is degenerate, the
+//     Euler characteristic equals the input's and the orientation (signed
+//     volume) matches the input's;
+//   - vertices are split only where TEXCOORD_0 differs (normals bit-equal);
+//   - normals are unit and agree with area-weighted normals of the output;
+//   - adaptive mode keeps the chord error below the tolerance;
+//   - indices are uint16 exactly when the vertex count allows.
+// Usage: test_cli_tessellate PATH/TO/ccsmooth
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include "ccsmooth.h"
+#include "cli_test_util.h"
+#include "gltf_load.h"
+#include "surface_loader.h"
+#include "tessellator.h"
+
+using namespace clitest;
+
+namespace {
+
+std::string g_tool;
+
+struct Mode {
+    std::string label;
+    std::vector<std::string> args;  // tool options
+    std::string ext;                // ".glb" or ".gltf"
+    int level = 3;
+    double tolerance_fraction = 0;  // of the bounding box diagonal
+    bool ptex_uv = false;
+    bool cc = false;
+};
+
+double bbox_diagonal(const ccs_obj &o)
+{
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < o.vertex_count; ++i)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], o.positions[3 * i + c]);
+            hi[c] = std::max(hi[c], o.positions[3 * i + c]);
+        }
+    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+// Euler characteristic and signed volume of the control mesh.
+void control_mesh_stats(const ccs_obj &o, long long *euler, double *volume)
+{
+    std::unordered_map<uint64_t, int> edges;
+    std::vector<char> used(static_cast<size_t>(o.vertex_count), 0);
+    double vol = 0;
+    for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f) {
+        int n = o.face_sizes[f];
+        const double *p0 = &o.positions[3 * o.face_vertices[at]];
+        for (int k = 0; k < n; ++k) {
+            int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % n];
+            used[static_cast<size_t>(a)] = 1;
+            uint64_t key = (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
+            edges[key]++;
+            if (k >= 1 && k + 1 < n) {
+                const double *p1 = &o.positions[3 * a], *p2 = &o.positions[3 * b];
+                vol += (p0[0] * (p1[1] * p2[2] - p1[2] * p2[1]) - p0[1] * (p1[0] * p2[2] - p1[2] * p2[0]) +
+                        p0[2] * (p1[0] * p2[1] - p1[1] * p2[0])) / 6;
+            }
+        }
+    }
+    long long v = std::count(used.begin(), used.end(), 1);
+    *euler = v - static_cast<long long>(edges.size()) + o.face_count;
+    *volume = vol;
+}
+
+uint64_t bits3(const float *p)
+{
+    uint32_t x[3];
+    std::memcpy(x, p, sizeof x);
+    uint64_t h = x[0];
+    h = h * 0x9E3779B97F4A7C15ull ^ x[1];
+    h = h * 0x9E3779B97F4A7C15ull ^ x[2];
+    return h;
+}
+
+struct PosKey {
+    float p[3];
+    bool operator==(const PosKey &o) const { return std::memcmp(p, o.p, sizeof p) == 0; }
+};
+struct PosHash {
+    size_t operator()(const PosKey &k) const { return static_cast<size_t>(bits3(k.p)); }
+};
+
+void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &dir)
+{
+    const std::string tag = mesh_path.substr(mesh_path.find_last_of('/') + 1) + " [" + mode.label + "]";
+    ccs_cli::LoadedMesh mesh;
+    std::string err;
+    CHECK_MSG(mesh.load(mesh_path, err), "%s: %s", tag.c_str(), err.c_str());
+    ccs_cli::SchemeChoice scheme;
+    if (mode.cc) {
+        scheme.use_default = false;
+        scheme.scheme.rule = ccs_rule_catmull_clark;
+        scheme.scheme.delta = 1;
+    }
+    const std::string out = dir / ("out" + mode.ext);
+    std::vector<std::string> argv = {g_tool, "tessellate", mesh_path, "-o", out, "--quiet"};
+    ccs_cli::TessOptions opt;
+    opt.level = mode.level;
+    opt.record_triangle_uv = true;
+    const double diag = bbox_diagonal(mesh.obj());
+    if (mode.tolerance_fraction > 0) {
+        opt.tolerance = mode.tolerance_fraction * diag;
+        char t[64];
+        std::snprintf(t, sizeof t, "%.17g", opt.tolerance);
+        argv.push_back("--tolerance");
+        argv.push_back(t);
+    } else {
+        argv.push_back("--level");
+        argv.push_back(std::to_string(mode.level));
+    }
+    for (const std::string &a : mode.args) argv.push_back(a);
+    opt.tex = mode.ptex_uv ? ccs_cli::TexMode::ptex
+                           : (mesh.obj().face_texcoords ? ccs_cli::TexMode::obj : ccs_cli::TexMode::none);
+
+    bool built = mesh.build(scheme, err);
+    std::system(("rm -f " + quote(dir.path()) + "/*").c_str());
+    RunResult r = run(argv);
+    if (!built) {
+        // The library rejects the mesh: the tool must say so and write nothing.
+        std::printf("  %s: not supported by the library (%s); checking the tool refuses it\n",
+                    tag.c_str(), err.c_str());
+        CHECK_MSG(r.status == 1, "%s: exit %d", tag.c_str(), r.status);
+        CHECK_MSG(contains(r.err, "ccsmooth: "), "%s: %s", tag.c_str(), r.err.c_str());
+        CHECK_MSG(list_dir(dir.path()).empty(), "%s: files left behind", tag.c_str());
+        return;
+    }
+    CHECK_MSG(r.status == 0, "%s: exit %d: %s", tag.c_str(), r.status, r.err.c_str());
+    CHECK_MSG(r.err.empty(), "%s: --quiet printed: %s", tag.c_str(), r.err.c_str());
+    if (r.status != 0) return;
+    {
+        std::vector<std::string> names = list_dir(dir.path());
+        std::sort(names.begin(), names.end());
+        std::vector<std::string> want = {"out" + mode.ext};
+        if (mode.ext == ".gltf") want = {"out.bin", "out.gltf"};
+        CHECK_MSG(names == want, "%s: unexpected files in the output folder", tag.c_str());
+    }
+
+    GltfData g;
+    CHECK_MSG(load_gltf(out, g, err), "%s: %s", tag.c_str(), err.c_str());
+    if (!g.has("POSITION")) return;
+
+    ccs_cli::TessMesh tm;
+    CHECK_MSG(ccs_cli::tessellate(mesh.obj(), mesh.surface(), opt, tm, err), "%s: %s", tag.c_str(), err.c_str());
+    const size_t V = tm.vertex_count();
+
+    // 1. The file is the tessellator's output.
+    CHECK_MSG(g.vertex_count == V, "%s: %zu vertices in the file, %zu in-process", tag.c_str(), g.vertex_count, V);
+    CHECK_MSG(g.indices == tm.indices, "%s: index buffers differ", tag.c_str());
+    CHECK_MSG(g.index_component_type == (V <= 65535 ? 5123 : 5125), "%s: index type %d for %zu vertices",
+              tag.c_str(), g.index_component_type, V);
+    CHECK(g.has("NORMAL"));
+    CHECK_MSG(g.has("TEXCOORD_0") == (opt.tex != ccs_cli::TexMode::none), "%s: TEXCOORD_0 presence", tag.c_str());
+    if (g.vertex_count != V || !g.has("NORMAL")) return;
+    long long pos_mismatch = 0;
+    for (size_t v = 0; v < V; ++v) {
+        size_t p = tm.vertex_point[v];
+        if (std::memcmp(&g["POSITION"][3 * v], &tm.position[3 * p], 12) != 0 ||
+            std::memcmp(&g["NORMAL"][3 * v], &tm.normal[3 * p], 12) != 0)
+            ++pos_mismatch;
+        if (opt.tex != ccs_cli::TexMode::none && g.has("TEXCOORD_0") &&
+            std::memcmp(&g["TEXCOORD_0"][2 * v], &tm.texcoord[2 * v], 8) != 0)
+            ++pos_mismatch;
+    }
+    CHECK_MSG(pos_mismatch == 0, "%s: %lld vertices differ between file and tessellator", tag.c_str(), pos_mismatch);
+
+    // 2. Positions and normals are the library's values at the samples.
+    const size_t P = tm.samples.size();
+    std::vector<double> EP(3 * P), EN(3 * P);
+    {
+        ccs_outputs o;
+        std::memset(&o, 0, sizeof o);
+        o.P = EP.data();
+        o.N = EN.data();
+        ccs_error e;
+        std::memset(&e, 0, sizeof e);
+        ccs_status st = ccs_surface_evaluate(mesh.surface(), tm.samples.data(), P, &o, &e);
+        CHECK_MSG(CCS_SUCCEEDED(st), "%s: evaluate: %s", tag.c_str(), ccs_status_string(st));
+        long long bad = 0;
+        for (size_t i = 0; i < 3 * P; ++i)
+            if (static_cast<float>(EP[i]) != tm.position[i] || static_cast<float>(EN[i]) != tm.normal[i]) ++bad;
+        CHECK_MSG(bad == 0, "%s: %lld coordinates differ from ccs_surface_evaluate", tag.c_str(), bad);
+    }
+
+    // 3. Triangle corners on the surface at their own face's (u,v); chord error.
+    const size_t T = tm.indices.size() / 3;
+    CHECK(tm.triangle_face.size() == T && tm.triangle_uv.size() == 6 * T);
+    {
+        std::vector<ccs_sample> s;
+        s.reserve(6 * T);
+        for (size_t t = 0; t < T; ++t) {
+            const double *uv = &tm.triangle_uv[6 * t];
+            for (int c = 0; c < 3; ++c) s.push_back({tm.triangle_face[t], uv[2 * c], uv[2 * c + 1]});
+            // edge midpoints and centroid, for the chord error
+            for (int c = 0; c < 2; ++c) {
+                int d = c + 1;
+                s.push_back({tm.triangle_face[t], (uv[2 * c] + uv[2 * d]) / 2, (uv[2 * c + 1] + uv[2 * d + 1]) / 2});
+            }
+            s.push_back({tm.triangle_face[t], (uv[0] + uv[2] + uv[4]) / 3, (uv[1] + uv[3] + uv[5]) / 3});
+        }
+        std::vector<double> SP(3 * s.size());
+        ccs_outputs o;
+        std::memset(&o, 0, sizeof o);
+        o.P = SP.data();
+        ccs_error e;
+        std::memset(&e, 0, sizeof e);
+        ccs_status st = ccs_surface_evaluate(mesh.surface(), s.data(), s.size(), &o, &e);
+        CHECK_MSG(CCS_SUCCEEDED(st), "%s: evaluate corners: %s", tag.c_str(), ccs_status_string(st));
+        double worst_corner = 0, worst_chord = 0;
+        for (size_t t = 0; t < T; ++t) {
+            double C[3][3];
+            for (int c = 0; c < 3; ++c) {
+                size_t p = tm.vertex_point[tm.indices[3 * t + static_cast<size_t>(c)]];
+                for (int x = 0; x < 3; ++x) C[c][x] = EP[3 * p + static_cast<size_t>(x)];
+                double d = 0;
+                for (int x = 0; x < 3; ++x) d = std::max(d, std::fabs(SP[3 * (6 * t + static_cast<size_t>(c)) + static_cast<size_t>(x)] - C[c][x]));
+                worst_corner = std::max(worst_corner, d);
+            }
+            const double w[3][3] = {{0.5, 0.5, 0}, {0, 0.5, 0.5}, {1.0 / 3, 1.0 / 3, 1.0 / 3}};
+            for (int m = 0; m < 3; ++m) {
+                double d2 = 0;
+                for (int x = 0; x < 3; ++x) {
+                    double lin = w[m][0] * C[0][x] + w[m][1] * C[1][x] + w[m][2] * C[2][x];
+                    double dx = SP[3 * (6 * t + 3 + static_cast<size_t>(m)) + static_cast<size_t>(x)] - lin;
+                    d2 += dx * dx;
+                }
+                if (std::sqrt(d2) > worst_chord && std::getenv("CCS_DEBUG_CHORD"))
+                    std::printf("    worst so far %.3g: face %d uv (%.4f,%.4f) (%.4f,%.4f) (%.4f,%.4f) m %d\n",
+                                std::sqrt(d2), tm.triangle_face[t], tm.triangle_uv[6 * t], tm.triangle_uv[6 * t + 1],
+                                tm.triangle_uv[6 * t + 2], tm.triangle_uv[6 * t + 3], tm.triangle_uv[6 * t + 4],
+                                tm.triangle_uv[6 * t + 5], m);
+                worst_chord = std::max(worst_chord, std::sqrt(d2));
+            }
+        }
+        CHECK_MSG(worst_corner <= 1e-9 * diag, "%s: a corner is %.3g off the surface at its own face's (u,v)",
+                  tag.c_str(), worst_corner);
+        if (opt.tolerance > 0) {
+            std::printf("  %s: chord error %.3g (tolerance %.3g, ratio %.2f)\n", tag.c_str(), worst_chord,
+                        opt.tolerance, worst_chord / opt.tolerance);
+            CHECK_MSG(worst_chord < opt.tolerance, "%s: chord error %.3g >= tolerance %.3g", tag.c_str(),
+                      worst_chord, opt.tolerance);
+        }
+    }
+
+    // 4. Watertight, consistently oriented 2-manifold after welding.
+    std::unordered_map<PosKey, uint32_t, PosHash> weld;
+    std::vector<uint32_t> wid(V);
+    for (size_t v = 0; v < V; ++v) {
+        PosKey k;
+        std::memcpy(k.p, &g["POSITION"][3 * v], 12);
+        auto it = weld.emplace(k, static_cast<uint32_t>(weld.size())).first;
+        wid[v] = it->second;
+    }
+    std::unordered_map<uint64_t, int> directed;
+    long long degenerate = 0;
+    double volume = 0;
+    const std::vector<float> &pos = g["POSITION"];
+    std::vector<double> fd(3 * weld.size(), 0.0);
+    for (size_t t = 0; t < T; ++t) {
+        uint32_t a = wid[g.indices[3 * t]], b = wid[g.indices[3 * t + 1]], c = wid[g.indices[3 * t + 2]];
+        if (a == b || b == c || a == c) ++degenerate;
+        const uint32_t tri[3] = {a, b, c};
+        for (int k = 0; k < 3; ++k)
+            directed[(static_cast<uint64_t>(tri[k]) << 32) | tri[(k + 1) % 3]]++;
+        const float *p0 = &pos[3 * g.indices[3 * t]], *p1 = &pos[3 * g.indices[3 * t + 1]],
+                    *p2 = &pos[3 * g.indices[3 * t + 2]];
+        double e1[3], e2[3], n[3];
+        for (int x = 0; x < 3; ++x) {
+            e1[x] = static_cast<double>(p1[x]) - p0[x];
+            e2[x] = static_cast<double>(p2[x]) - p0[x];
+        }
+        n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+        n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+        n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+        volume += (p0[0] * n[0] + p0[1] * n[1] + p0[2] * n[2]) / 6;
+        for (int k = 0; k < 3; ++k)
+            for (int x = 0; x < 3; ++x) fd[3 * tri[k] + static_cast<size_t>(x)] += n[x];
+    }
+    long long bad_edges = 0;
+    for (const auto &kv : directed) {
+        uint64_t rev = (kv.first << 32) | (kv.first >> 32);
+        auto it = directed.find(rev);
+        if (kv.second != 1 || it == directed.end() || it->second != 1) ++bad_edges;
+    }
+    CHECK_MSG(degenerate == 0, "%s: %lld degenerate triangles", tag.c_str(), degenerate);
+    CHECK_MSG(bad_edges == 0, "%s: %lld directed edges not paired exactly once with their reverse", tag.c_str(),
+              bad_edges);
+    long long euler_in;
+    double volume_in;
+    control_mesh_stats(mesh.obj(), &euler_in, &volume_in);
+    long long euler_out = static_cast<long long>(weld.size()) - static_cast<long long>(directed.size() / 2) +
+                          static_cast<long long>(T);
+    CHECK_MSG(euler_out == euler_in, "%s: Euler characteristic %lld, input %lld", tag.c_str(), euler_out, euler_in);
+    CHECK_MSG((volume > 0) == (volume_in > 0), "%s: signed volume %.6g, input %.6g", tag.c_str(), volume, volume_in);
+
+    // 5. Splits only at attribute seams.
+    {
+        std::vector<std::vector<uint32_t>> group(weld.size());
+        for (size_t v = 0; v < V; ++v) group[wid[v]].push_back(static_cast<uint32_t>(v));
+        long long bad_split = 0, splits = 0;
+        for (const auto &gr : group) {
+            splits += static_cast<long long>(gr.size()) - 1;
+            for (size_t i = 0; i < gr.size(); ++i)
+                for (size_t j = i + 1; j < gr.size(); ++j) {
+                    bool same_normal = std::memcmp(&g["NORMAL"][3 * gr[i]], &g["NORMAL"][3 * gr[j]], 12) == 0;
+                    bool same_uv = !g.has("TEXCOORD_0") ||
+                                   std::memcmp(&g["TEXCOORD_0"][2 * gr[i]], &g["TEXCOORD_0"][2 * gr[j]], 8) == 0;
+                    if (!same_normal || same_uv) ++bad_split;
+                }
+        }
+        CHECK_MSG(bad_split == 0, "%s: %lld vertex pairs split without a seam (or with different normals)",
+                  tag.c_str(), bad_split);
+        std::printf("  %s: %zu vertices (%lld seam copies), %zu triangles, euler %lld\n", tag.c_str(), V, splits,
+                    T, euler_out);
+    }
+
+    // 6. Unit normals that agree with the output's own geometry.
+    {
+        double worst_len = 0, worst_angle = 0, sum_angle = 0;
+        for (size_t v = 0; v < V; ++v) {
+            const float *n = &g["NORMAL"][3 * v];
+            double len = std::sqrt(static_cast<double>(n[0]) * n[0] + static_cast<double>(n[1]) * n[1] +
+                                   static_cast<double>(n[2]) * n[2]);
+            worst_len = std::max(worst_len, std::fabs(len - 1));
+            const double *f = &fd[3 * wid[v]];
+            double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+            double c = (f[0] * n[0] + f[1] * n[1] + f[2] * n[2]) / (fl * len);
+            double ang = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / 3.14159265358979323846;
+            worst_angle = std::max(worst_angle, ang);
+            sum_angle += ang;
+        }
+        double mean_angle = sum_angle / static_cast<double>(V);
+        std::printf("  %s: normals: |len-1| <= %.2g, angle to mesh normal mean %.2f, max %.2f deg\n",
+                    tag.c_str(), worst_len, mean_angle, worst_angle);
+        CHECK_MSG(worst_len < 1e-6, "%s: normal length off by %.3g", tag.c_str(), worst_len);
+        // Coarse tessellations (level 1, adaptive) facet more.
+        double mean_limit = mode.level >= 2 && mode.tolerance_fraction == 0 ? 5.0 : 12.0;
+        // At level 0 (two triangles per ptex face) the mesh is too coarse
+        // for its own normals to mean anything.
+        if (mode.level >= 1 || mode.tolerance_fraction > 0) {
+            CHECK_MSG(mean_angle < mean_limit, "%s: mean normal angle %.2f deg", tag.c_str(), mean_angle);
+            CHECK_MSG(worst_angle < 45.0, "%s: worst normal angle %.2f deg", tag.c_str(), worst_angle);
+        }
+    }
+
+    // 7. --ptex-uv: each vertex's TEXCOORD_0 is its (u,v) in a ptex face.
+    if (mode.ptex_uv && g.has("TEXCOORD_0")) {
+        long long bad = 0;
+        for (size_t i = 0; i < 2 * V; ++i)
+            if (!(g["TEXCOORD_0"][i] >= 0 && g["TEXCOORD_0"][i] <= 1)) ++bad;
+        CHECK_MSG(bad == 0, "%s: %lld ptex uv components outside [0,1]", tag.c_str(), bad);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: %s PATH/TO/ccsmooth\n", argv[0]);
+        return 2;
+    }
+    g_tool = argv[1];
+    const std::vector<std::string> meshes = {
+        source_path("examples/cage.obj"),     shared_mesh("catmark_cube"),
+        shared_mesh("catmark_toroidal_tet"),  shared_mesh("catmark_torus"),
+        shared_mesh("catmark_pyramid"),       shared_mesh("catmark_gregory_test8"),
+        shared_mesh("catmark_righthanded")};
+    std::vector<Mode> modes;
+    modes.push_back({"level 2 glb", {}, ".glb", 2});
+    modes.push_back({"level 3 gltf", {}, ".gltf", 3});
+    modes.push_back({"level 0 glb", {}, ".glb", 0});
+    modes.push_back({"tolerance 0.002 diag", {}, ".glb", 0, 0.002});
+    modes.push_back({"level 2 ptex-uv", {"--ptex-uv"}, ".glb", 2, 0, true});
+    modes.push_back({"level 1 cc", {"--scheme", "cc"}, ".glb", 1, 0, false, true});
+    TempDir dir;
+    for (const std::string &m : meshes)
+        for (const Mode &mode : modes) check_run(m, mode, dir);
+    // A large uniform level: uint32 indices.
+    check_run(source_path("examples/cage.obj"), {"level 5 glb", {}, ".glb", 5}, dir);
+    return TEST_RESULT();
+}
