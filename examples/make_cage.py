@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
 """Writes cage.obj: a rounded-cube "pebble" control cage for ccsmooth.
 
-A cube with 4x4 quads per face, its vertices pulled half way to a sphere,
+A cube with 5x5 quads per face, its vertices pulled half way to a sphere,
 then two diagonal collapses that create extraordinary vertices:
   * an interior quad of the +z face collapsed along a diagonal: one
     valence-6 vertex and two valence-3 vertices;
   * the quad at the cube corner (+x,+y,-z) collapsed along its diagonal from
     the corner: one valence-5 vertex and two more valence-3 vertices.
 With the eight valence-3 cube corners (one absorbed by the collapse) that
-gives valences 3, 5 and 6 on a 94-quad closed, outward-oriented cage.
+gives valences 3, 5 and 6 on a 148-quad closed, outward-oriented cage.
 Usage: python3 make_cage.py > cage.obj
 """
 import math
 
-N = 4  # quads per cube face side
+N = 5  # quads per cube face side
 
 
 def cube_grid():
