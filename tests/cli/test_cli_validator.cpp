@@ -1,0 +1,73 @@
+// Suite 'cli': every kind of output the tool writes, checked by the Khronos
+// glTF validator (0 errors and 0 warnings), driven through node by
+// validate_gltf.js. Exits 77 (skipped) when node or the gltf-validator
+// package is missing; install it with `npm ci --prefix tests/cli`.
+// Usage: test_cli_validator PATH/TO/ccsmooth PATH/TO/validate_gltf.js
+#include "cli_test_util.h"
+
+using namespace clitest;
+
+int main(int argc, char **argv)
+{
+    if (argc < 3) return 2;
+    const std::string tool = argv[1], script = argv[2];
+    RunResult node = run({"node", "--version"});
+    if (node.status != 0) {
+        std::printf("SKIP: node not found (install nodejs, then: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    TempDir dir;
+    struct Case {
+        std::string mesh, out;
+        std::vector<std::string> args;
+    };
+    std::vector<Case> cases;
+    const std::vector<std::pair<std::string, std::string>> meshes = {
+        {"cage", source_path("examples/cage.obj")},
+        {"cube", shared_mesh("catmark_cube")},
+        {"toroidal_tet", shared_mesh("catmark_toroidal_tet")},
+        {"torus", shared_mesh("catmark_torus")},
+        {"pyramid", shared_mesh("catmark_pyramid")},
+        {"gregory_test8", shared_mesh("catmark_gregory_test8")},
+        {"righthanded", shared_mesh("catmark_righthanded")}};
+    for (const auto &m : meshes) {
+        cases.push_back({m.second, dir / (m.first + "_l3.glb"), {"--level", "3"}});
+        cases.push_back({m.second, dir / (m.first + "_l2_curv.gltf"), {"--level", "2", "--curvature"}});
+        cases.push_back({m.second, dir / (m.first + "_tol.glb"), {"--tolerance", "0.01", "--curvature"}});
+        cases.push_back({m.second, dir / (m.first + "_ptex.glb"), {"--level", "1", "--ptex-uv", "--scheme", "cc"}});
+        cases.push_back({m.second, dir / (m.first + "_l0.gltf"), {"--level", "0", "--delta", "0.5"}});
+    }
+    cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_uint32.glb", {"--level", "5", "--curvature"}});
+
+    std::vector<std::string> files;
+    for (const Case &c : cases) {
+        std::vector<std::string> argv2 = {tool, "tessellate", c.mesh, "-o", c.out, "--quiet"};
+        argv2.insert(argv2.end(), c.args.begin(), c.args.end());
+        RunResult r = run(argv2);
+        if (r.status == 0) {
+            files.push_back(c.out);
+        } else {
+            // Meshes the library rejects (e.g. valence-2 vertices) must fail
+            // cleanly; everything else must succeed.
+            bool rejected = contains(r.err, "invalid_valence") || contains(r.err, "not_supported");
+            CHECK_MSG(r.status == 1 && rejected, "%s: exit %d: %s", c.out.c_str(), r.status, r.err.c_str());
+            std::printf("  %s: refused by the library: %s", c.out.c_str(), r.err.c_str());
+        }
+    }
+    std::vector<std::string> argv3 = {"node", script};
+    argv3.insert(argv3.end(), files.begin(), files.end());
+    RunResult v = run(argv3);
+    std::fputs(v.out.c_str(), stdout);
+    std::fputs(v.err.c_str(), stderr);
+    if (v.status == 77) {
+        std::printf("SKIP: gltf-validator not installed (run: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    CHECK_MSG(v.status == 0, "validator exit %d", v.status);
+    size_t clean = 0;
+    for (const std::string &f : files)
+        if (contains(v.out, f + ": errors 0, warnings 0,")) ++clean;
+    CHECK_MSG(clean == files.size(), "%zu of %zu files clean", clean, files.size());
+    std::printf("validated %zu files: %zu with 0 errors and 0 warnings\n", files.size(), clean);
+    return TEST_RESULT();
+}
