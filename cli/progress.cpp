@@ -24,6 +24,9 @@ void Progress::update(const std::string &what, long long done, long long total)
     double since_last = std::chrono::duration<double>(now - last_).count();
     double interval = tty_ ? 0.25 : 2.0;
     if (since_start < 1.0 || (since_last < interval && done != total)) return;
+    if (what == last_what_ && done == last_done_) return;
+    last_what_ = what;
+    last_done_ = done;
     last_ = now;
     std::fprintf(stderr, "%sccsmooth: %s %lld/%lld faces%s", tty_ ? "\r" : "", what.c_str(), done,
                  total, tty_ ? "\033[K" : "\n");

@@ -21,6 +21,8 @@ private:
     using clock = std::chrono::steady_clock;
     bool enabled_, tty_, dirty_ = false;
     clock::time_point start_, last_;
+    std::string last_what_;
+    long long last_done_ = -1;
 };
 
 }  // namespace ccs_cli
