@@ -107,7 +107,9 @@ CCS_API const char *ccs_status_string(ccs_status status);
 /* Subdivision rules. Values are stable. */
 typedef enum ccs_rule {
     ccs_rule_catmull_clark = 0,  /* plain Catmull–Clark; delta ignored */
-    ccs_rule_paper = 1           /* the paper's face-point blend, delta in [0,1] */
+    ccs_rule_paper = 1,          /* the paper's face-point blend, delta in [0,1] */
+    ccs_rule_tuned = 2           /* bounded curvature at every valence (TUNED.md);
+                                    delta ignored */
 } ccs_rule;
 
 /* delta value that selects the per-valence default delta*(n) of SPEC §8. */
@@ -124,6 +126,18 @@ typedef struct ccs_scheme {
  * the delta in [0,1] bringing mu/lambda1^2 closest to 1 while lambda1 stays
  * strictly subdominant. Returns -1 for an invalid valence; 1 for n = 4. */
 CCS_API double ccs_default_delta(int valence);
+
+/* Parameters of the tuned rule at valence n (TUNED.md): vertex rule
+ * V' = alpha V + beta avg(E) + gamma avg(F); face filter with Fourier
+ * response 1, kappa (omega = +-1), sigma (omega = +-2), 0 otherwise;
+ * lambda1 the subdominant eigenvalue (cup and saddle are lambda1^2). */
+typedef struct ccs_tuned_params {
+    double lambda1, kappa, sigma, alpha, beta, gamma;
+} ccs_tuned_params;
+
+/* Fills the tuned rule's parameters for valence n (3 <= n <= hard cap,
+ * n != 4). */
+CCS_API ccs_status ccs_tuned_parameters(int valence, ccs_tuned_params *out);
 
 /* Static table range: 3..ccs_max_static_valence() (Meson option). */
 CCS_API int ccs_max_static_valence(void);
@@ -193,6 +207,22 @@ CCS_API ccs_status ccs_patch_evaluate_table(const ccs_table *table,
 CCS_API ccs_status ccs_patch_normal(const ccs_scheme *scheme, int valence,
                                     const double *ctrl, double u, double v,
                                     double *out_normal);
+
+/* Gaussian (K) and mean (H) curvature of the patch at (u,v) != (0,0),
+ * computed robustly near the extraordinary vertex: the eigen coefficients
+ * are expressed in the frame of the subdominant pair, whose normal
+ * components are set to exactly 0 (a perturbation of the order of the
+ * rounding of the net), so curvature keeps its relative precision down to
+ * the deepest levels (TUNED.md "Numerics"). H > 0 where the surface bends
+ * towards the normal Su x Sv. Static tables as ccs_patch_evaluate; see
+ * ccs_patch_curvature_table for others. */
+CCS_API ccs_status ccs_patch_curvature(const ccs_scheme *scheme, int valence,
+                                       const double *ctrl, double u, double v,
+                                       double *out_K, double *out_H);
+CCS_API ccs_status ccs_patch_curvature_table(const ccs_table *table,
+                                             const double *ctrl, double u,
+                                             double v, double *out_K,
+                                             double *out_H);
 
 /* ------------------------------------------------------------------------ */
 /* Mesh level.                                                              */

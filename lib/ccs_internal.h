@@ -24,13 +24,17 @@ typedef struct ccs_rule_params {
     int rule;      /* ccs_rule */
     int n;
     double delta;  /* paper: resolved blend weight */
+    ccs_tuned_params tuned;  /* tuned: closed-form parameters */
 } ccs_rule_params;
+
+#define CCS_RULE_COUNT 3
 
 /* Resolves a public scheme at valence n (NULL = default); checks it. */
 ccs_status ccs__rule_params(const ccs_scheme *scheme, int n, ccs_rule_params *out);
 
-/* The rule's new extraordinary-vertex point from level k-1 sums. */
-double ccs__rule_vertex(const ccs_rule_params *p, double V, double sum_e, double sum_f);
+/* The rule's new extraordinary-vertex point from level k-1 sums; modify is
+ * set on steps producing level >= 2 (plain steps use the standard rule). */
+double ccs__rule_vertex(const ccs_rule_params *p, int modify, double V, double sum_e, double sum_f);
 
 /* The rule's modification of the new 1-ring, applied on steps producing
  * level >= 2: f[n] holds the standard new face points and is replaced by the
@@ -119,7 +123,7 @@ ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
 #define CCS_TABLE_TOL_RUNTIME 1e-10
 size_t ccs__table_scratch(int n);
 
-/* Static table directory (generated): index [rule][n], NULL where absent. */
+/* Static table directory (generated): [rule][n]; NULL where absent. */
 const ccs_table *ccs__static_lookup(int rule, int n);
 
 /* ---- evaluation kernels (patch_eval.c) ---------------------------------- */

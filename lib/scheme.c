@@ -119,6 +119,11 @@ ccs_status ccs__rule_params(const ccs_scheme *scheme, int n, ccs_rule_params *ou
         out->rule = scheme->delta == 1.0 ? ccs_rule_catmull_clark : ccs_rule_paper;
         out->delta = scheme->delta;
         return ccs_status_ok;
+    case ccs_rule_tuned:
+        out->rule = ccs_rule_tuned;
+        out->delta = 0.0;
+        if (n != 4) return ccs_tuned_parameters(n, &out->tuned);
+        return ccs_status_ok;
     default:
         return ccs_status_invalid_scheme;
     }

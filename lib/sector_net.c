@@ -75,7 +75,7 @@ static void snet_step(const ccs_rule_params *rp, int modify, const snet *in,
         se += snet_get(in, s, 1, 0);
         sf += snet_get(in, s, 1, 1);
     }
-    out->p[0] = ccs__rule_vertex(rp, in->p[0], se, sf);
+    out->p[0] = ccs__rule_vertex(rp, modify, in->p[0], se, sf);
     if (!modify)
         return;
     double *f = ring_tmp, *e_old = f + n, *e = e_old + n, *tmp = e + n;

@@ -1,11 +1,11 @@
 /* Lookup of the static tables generated at build time (gen_tables.c). */
 #include "ccs_internal.h"
 
-extern const ccs_table ccs__static_tables[2][CCS_MAX_STATIC_VALENCE + 1];
+extern const ccs_table ccs__static_tables[CCS_RULE_COUNT][CCS_MAX_STATIC_VALENCE + 1];
 
 const ccs_table *ccs__static_lookup(int rule, int n)
 {
-    if (rule < 0 || rule > 1 || n < 3 || n > CCS_MAX_STATIC_VALENCE) return NULL;
+    if (rule < 0 || rule >= CCS_RULE_COUNT || n < 3 || n > CCS_MAX_STATIC_VALENCE) return NULL;
     const ccs_table *t = &ccs__static_tables[rule][n];
     return t->magic == CCS_TABLE_MAGIC ? t : NULL;
 }

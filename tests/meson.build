@@ -8,6 +8,7 @@ test_inc = [inc, include_directories('common'), include_directories('../lib'),
 test_dep = [ccsmooth_dep, libm]
 
 subdir('unit')
+subdir('tuned')
 subdir('oracle')
 subdir('osd')
 subdir('cli')
