@@ -45,7 +45,7 @@ static int ptex_level(const bf_mesh *m, int f)
 {
     const int *c = m->fuv + 8 * f;
     int size = abs(c[2] - c[0]) + abs(c[3] - c[1]), L = 0;
-    while ((BF_UV_ONE >> L) > size) ++L;
+    while (L < BF_UV_BITS && (BF_UV_ONE >> L) > size) ++L;
     return L;
 }
 
