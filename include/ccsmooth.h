@@ -31,6 +31,9 @@
  *     edge (k-1, k); (1,1) is the face centre.
  *   - Faces are counter-clockwise seen from the side the normal Su x Sv
  *     points to.
+ *   - Neighbouring ptex faces agree along their shared edge: the same
+ *     limit curve, parametrised linearly from each side (a quad's full edge
+ *     against an n-gon sub-face's half edge: u' = 2u).
  *
  * Thread safety: every function is reentrant. A built surface and the
  * static tables are read-only during evaluation, so any number of threads may
@@ -243,7 +246,7 @@ typedef struct ccs_error {
     int face;          /* input face (or ptex face for evaluation errors) */
     int vertex;        /* input vertex */
     int edge_v0, edge_v1;  /* an edge by its end vertices */
-    long long sample;  /* index of the offending sample in a batch */
+    long long sample;  /* index of the offending sample in a batch, or -1 */
     size_t bytes_needed;   /* for ccs_status_workspace_too_small */
     char message[160];     /* human-readable, names the element */
 } ccs_error;
@@ -257,7 +260,8 @@ CCS_API ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh,
                                             const ccs_scheme *scheme,
                                             size_t *out_bytes);
 
-/* Validates the mesh and builds the surface into `memory` (8-byte aligned).
+/* Validates the mesh and builds the surface into `memory` (8-byte aligned);
+ * the surface starts at `memory` itself (offset 0).
  * The mesh must be a closed, consistently oriented 2-manifold (vertices in
  * no face are allowed and ignored). Non-quads and neighbouring
  * extraordinary vertices are handled by up to two plain Catmull–Clark steps
@@ -314,6 +318,17 @@ CCS_API ccs_status ccs_surface_evaluate(const ccs_surface *surface,
                                         const ccs_sample *samples,
                                         size_t count, const ccs_outputs *out,
                                         ccs_error *err);
+
+/* Gaussian (K) and mean (H) curvature at `count` samples (either output
+ * may be NULL), computed robustly near extraordinary vertices as
+ * ccs_patch_curvature() does. At an extraordinary vertex itself (the
+ * corner) curvature is generally discontinuous and is reported as NaN.
+ * H > 0 where the surface bends towards the normal Su x Sv. Samples are
+ * checked first as in ccs_surface_evaluate(). No allocation. */
+CCS_API ccs_status ccs_surface_curvature(const ccs_surface *surface,
+                                         const ccs_sample *samples,
+                                         size_t count, double *out_K,
+                                         double *out_H, ccs_error *err);
 
 #ifdef __cplusplus
 }

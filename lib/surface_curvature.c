@@ -1,0 +1,92 @@
+/* Mesh-level curvature: each sample's patch is found as in surface_eval.c;
+ * extraordinary patches go through the robust frame of curvature.c
+ * (K and H do not depend on the parametrisation, so the patch rotation and
+ * the ptex scaling drop out). */
+#include "surface.h"
+
+#include <math.h>
+#include <string.h>
+
+static void fundamental_b(const double *o, double *K, double *H)
+{
+    double n[3];
+    ccs__cross3(o + 3, o + 6, n);
+    ccs__normalize3(n);
+    double E = o[3] * o[3] + o[4] * o[4] + o[5] * o[5];
+    double F = o[3] * o[6] + o[4] * o[7] + o[5] * o[8];
+    double G = o[6] * o[6] + o[7] * o[7] + o[8] * o[8];
+    double e = o[9] * n[0] + o[10] * n[1] + o[11] * n[2];
+    double f = o[12] * n[0] + o[13] * n[1] + o[14] * n[2];
+    double g = o[15] * n[0] + o[16] * n[1] + o[17] * n[2];
+    double d = E * G - F * F;
+    *K = (e * g - f * f) / d;
+    *H = (e * G - 2.0 * f * F + g * E) / (2.0 * d);
+}
+
+static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *K, double *H)
+{
+    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face];
+    int side = 1 << d;
+    double U = ldexp(q->u, d), V = ldexp(q->v, d);
+    int ci = (int)U, cj = (int)V;
+    if (ci >= side) ci = side - 1;
+    if (cj >= side) cj = side - 1;
+    double a = U - ci, b = V - cj;
+    const ccs_patch *pt = CCS_CAT(s, s->off_patches, ccs_patch)
+                        + CCS_CAT(s, s->off_ptex_patch, int)[q->face] + (cj << d) + ci;
+    const double *data = CCS_CAT(s, s->off_data, double);
+    if (pt->valence == 4) {
+        double o[18];
+        ccs__bspline16(data + pt->data, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
+        fundamental_b(o, K, H);
+        return;
+    }
+    /* Patch frame (EV at (0,0)): rotation k as in surface_eval.c. */
+    double ps, pt_t;
+    switch (pt->rot) {
+    case 0: ps = a; pt_t = b; break;
+    case 1: ps = b; pt_t = 1.0 - a; break;
+    case 2: ps = 1.0 - a; pt_t = 1.0 - b; break;
+    default: ps = 1.0 - b; pt_t = a; break;
+    }
+    if (ps == 0.0 && pt_t == 0.0) { *K = *H = NAN; return; }
+    int n = pt->valence;
+    double G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
+    const double *r = data + pt->ring + 6, *I = data + pt->data + CCS_EV_I;
+    memcpy(G, r, sizeof(double) * 3);
+    for (int j = 0; j < n; ++j) {
+        int k = (j + pt->sector) % n;
+        memcpy(G + 3 * (1 + j), r + 3 * (1 + k), sizeof(double) * 3);
+        memcpy(G + 3 * (1 + n + j), r + 3 * (1 + n + k), sizeof(double) * 3);
+    }
+    memcpy(G + 3 * (2 * n + 1), I, sizeof(double) * 21);
+    if (ccs_patch_curvature_table(ccs__surface_table(s, n), G, ps, pt_t, K, H) != ccs_status_ok)
+        *K = *H = NAN;
+}
+
+ccs_status ccs_surface_curvature(const ccs_surface *s, const ccs_sample *samples, size_t count,
+                                 double *out_K, double *out_H, ccs_error *err)
+{
+    if (!s || s->magic != CCS_SURFACE_MAGIC || (count && !samples)) {
+        ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "NULL surface or samples");
+        return ccs_status_invalid_argument;
+    }
+    for (size_t i = 0; i < count; ++i) {
+        const ccs_sample *q = samples + i;
+        ccs_status st = ccs_status_ok;
+        if (q->face < 0 || q->face >= s->ptex_count) st = ccs_status_face_out_of_range;
+        else if (!(q->u >= 0.0 && q->u <= 1.0 && q->v >= 0.0 && q->v <= 1.0)) st = ccs_status_uv_out_of_range;
+        if (st != ccs_status_ok) {
+            ccs__set_error(err, st, q->face, -1, -1, -1, "sample %zu: (face %d, u %g, v %g) invalid", i, q->face, q->u, q->v);
+            if (err) err->sample = (long long)i;
+            return st;
+        }
+    }
+    for (size_t i = 0; i < count; ++i) {
+        double K, H;
+        sample_curvature(s, samples + i, &K, &H);
+        if (out_K) out_K[i] = K;
+        if (out_H) out_H[i] = H;
+    }
+    return ccs_status_ok;
+}
