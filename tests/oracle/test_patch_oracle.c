@@ -314,11 +314,17 @@ static void run_valence(int n, int k)
             }
         }
 
-        printf("n=%-2d k=%d %-15s samples=%d static=%s  max rel err: static P %.2e "
-               "Su/Sv %.2e 2nd %.2e | table P %.2e Su/Sv %.2e 2nd %.2e | corner %.2e%s\n",
-               n, k, sc->name, ns, have_static ? "yes" : "no ", e_static.p, e_static.d,
-               e_static.d2, e_table.p, e_table.d, e_table.d2, corner_err,
-               fails ? "  FAIL" : "");
+        {
+            char sbuf[64] = "static: none           ", tbuf[64] = "table: none            ";
+            if (have_static)
+                snprintf(sbuf, sizeof sbuf, "static P %.2e D %.2e D2 %.2e", e_static.p,
+                         e_static.d, e_static.d2);
+            if (ct)
+                snprintf(tbuf, sizeof tbuf, "table P %.2e D %.2e D2 %.2e", e_table.p,
+                         e_table.d, e_table.d2);
+            printf("n=%-2d k=%d %-15s samples=%d  max rel err: %s | %s | corner %.2e%s\n", n,
+                   k, sc->name, ns, sbuf, tbuf, corner_err, fails ? "  FAIL" : "");
+        }
         if (paper && delta == 1.0)
             printf("       oracle self-check: paper d=1 vs plain CC %.2e\n", selfcheck);
         free(mem);
@@ -357,7 +363,8 @@ static void check_default_delta(void)
 
 int main(void)
 {
-    static const int valences[] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 16, 24, 32};
+    /* 40: above the default static range (max_valence = 32), run-time tables */
+    static const int valences[] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 16, 24, 32, 40};
     int i;
     check_default_delta();
     for (i = 0; i < (int)(sizeof valences / sizeof valences[0]); ++i) {
