@@ -13,9 +13,11 @@
  *     limit point, CCS_FLAG_CORNER must be set exactly at extraordinary
  *     vertices (and there every derivative is 0).
  * P, Su, Sv (with respect to the ptex face's (u,v)) must agree to 1e-11
- * of the bounding-box diagonal; second derivatives are reported and checked
+ * of the bounding-box diagonal; second derivatives are checked
  * at the same relative tolerance on the scale size * 4^L of the level L of
- * the oracle's face (the chain-rule factor of any evaluator). */
+ * the oracle's face (the chain-rule factor of any evaluator). Curvature
+ * (ccs_surface_curvature) is compared with K, H from the oracle's
+ * derivatives. */
 #include "ccsmooth.h"
 #include "testutil.h"
 #include "bruteforce.h"
@@ -132,6 +134,36 @@ static int input_corner_samples(const int *sizes, const int *verts, int nf,
         ofs += sizes[f];
     }
     return count;
+}
+
+static double dot3(const double *a, const double *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* K and H from the oracle's derivatives (H > 0 bending towards Su x Sv). */
+static int oracle_curvature(const double *r, double *K, double *H)
+{
+    const double *a = r + 3, *b = r + 6;
+    double n[3], nn, E, F, G, L, M, N, den;
+    n[0] = a[1] * b[2] - a[2] * b[1];
+    n[1] = a[2] * b[0] - a[0] * b[2];
+    n[2] = a[0] * b[1] - a[1] * b[0];
+    nn = vnorm(n);
+    if (!(nn > 0)) return 0;
+    n[0] /= nn;
+    n[1] /= nn;
+    n[2] /= nn;
+    E = dot3(a, a);
+    F = dot3(a, b);
+    G = dot3(b, b);
+    L = dot3(r + 9, n);
+    M = dot3(r + 12, n);
+    N = dot3(r + 15, n);
+    den = E * G - F * F;
+    *K = (L * N - M * M) / den;
+    *H = (E * N - 2 * F * M + G * L) / (2 * den);
+    return 1;
 }
 
 typedef struct lib_case {
@@ -284,6 +316,43 @@ static void run_library(const char *mesh_name, const lib_case *lc, const ccs_mes
                 }
             }
         }
+    }
+    /* Curvature (ccs_surface_curvature) against the oracle's derivatives at
+     * the non-corner samples. Its conditioning is worse than that of the
+     * derivatives (division by EG - F^2), so the tolerance is 1e-8 relative
+     * to the value plus the mesh's own scale (1/size, 1/size^2): loose
+     * enough for rounding, far too tight for any formula or sign error. */
+    {
+        double *K = (double *)malloc(sizeof(double) * (size_t)ns);
+        double *H = (double *)malloc(sizeof(double) * (size_t)ns);
+        double e_k = 0, e_h = 0;
+        int cf = 0;
+        st = ccs_surface_curvature(surf, req, (size_t)ns, K, H, &err);
+        CHECK_MSG(CCS_SUCCEEDED(st), "%s %s: curvature: %s", mesh_name, lc->name,
+                  ccs_status_string(st));
+        for (i = 0; CCS_SUCCEEDED(st) && i < ns; ++i) {
+            double ko, ho, dk, dh;
+            if (smp[i].corner == 2) {
+                CHECK_MSG(K[i] != K[i] && H[i] != H[i],
+                          "%s %s: curvature at EV corner not NaN", mesh_name, lc->name);
+                continue;
+            }
+            if (smp[i].corner || !oracle_curvature(smp[i].ref, &ko, &ho)) continue;
+            dk = fabs(K[i] - ko) / (fabs(ko) + 1.0 / (size * size));
+            dh = fabs(H[i] - ho) / (fabs(ho) + 1.0 / size);
+            if (dk > e_k) e_k = dk;
+            if (dh > e_h) e_h = dh;
+            if ((dk > 1e-8 || dh > 1e-8) && cf++ < 5)
+                fprintf(stderr, "  %s %s: ptex %d (%.17g,%.17g): K %.15g oracle %.15g, H %.15g "
+                        "oracle %.15g\n", mesh_name, lc->name, smp[i].s.face, smp[i].s.u,
+                        smp[i].s.v, K[i], ko, H[i], ho);
+        }
+        CHECK_MSG(cf == 0, "%s %s: %d curvature sample(s) beyond tolerance", mesh_name,
+                  lc->name, cf);
+        printf("%-22s %-16s curvature: max rel err K %.2e  H %.2e%s\n", mesh_name, lc->name,
+               e_k, e_h, cf ? "  FAIL" : "");
+        free(K);
+        free(H);
     }
     CHECK_MSG(fails == 0, "%s %s: %d sample(s) beyond tolerance", mesh_name, lc->name, fails);
     CHECK_MSG(flag_fails == 0, "%s %s: %d wrong corner flag(s)", mesh_name, lc->name,
