@@ -1,1 +1,10 @@
-# owned by the bench tests
+# Benchmarks: built, not registered as tests. Run e.g.
+#   build/tests/bench/bench_eval            (4M samples, OpenSubdiv level 3)
+if have_cpp
+  bench_args = have_osd ? ['-DCCS_HAVE_OSD=1'] : []
+  bench_eval = executable('bench_eval', 'bench_eval.cpp',
+    cpp_args: bench_args,
+    include_directories: test_inc,
+    dependencies: test_dep + (have_osd ? [osd_dep] : []),
+    build_by_default: true)
+endif

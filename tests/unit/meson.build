@@ -1,1 +1,32 @@
-# owned by the unit tests
+# Unit tests (C99, suite 'unit'). Each is a small executable; most read the
+# shared OpenSubdiv meshes through the OBJ reader.
+threads_dep = dependency('threads')
+
+unit_tests = {
+  'test_bspline': {'timeout': 60},
+  'test_derivatives': {'timeout': 120},
+  'test_limit_point': {'timeout': 120},
+  'test_continuity': {'timeout': 120},
+  'test_affine': {'timeout': 60},
+  'test_bad_input': {'timeout': 60},
+  'test_size_query': {'timeout': 300},
+  'test_threads': {'timeout': 120, 'deps': [threads_dep]},
+}
+
+foreach name, opts : unit_tests
+  exe = executable(name, name + '.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: obj_reader_lib,
+    dependencies: test_dep + opts.get('deps', []))
+  test(name, exe, suite: 'unit', timeout: opts.get('timeout'))
+endforeach
+
+if have_cpp
+  test_header_cpp = executable('test_header_cpp', 'test_header_cpp.cpp',
+    cpp_args: ['-Wall', '-Wextra', '-pedantic'],
+    include_directories: test_inc,
+    dependencies: test_dep,
+    override_options: ['cpp_std=c++11'])
+  test('test_header_cpp', test_header_cpp, suite: 'unit', timeout: 30)
+endif

@@ -1,0 +1,352 @@
+// Evaluation benchmark: ccsmooth (plain CC and the default paper scheme)
+// against OpenSubdiv's adaptive patch evaluation.
+//
+// Meshes (generated here, closed, all quads, extraordinary vertices isolated
+// by two plain Catmull-Clark steps of the cage, done by the small refiner
+// below):
+//   ev-dense: a triangulated torus, 28 x 15 x 2 = 840 triangles (valence 6
+//             vertices), two CC steps -> 10080 quads with 1260 extraordinary
+//             vertices (420 of valence 6, 840 of valence 3); half of all
+//             patches touch one.
+//   regular:  a 25 x 25 quad torus with 4 edges rotated (8 extraordinary
+//             vertices of valence 3 and 5) -> two CC steps -> 10000 quads.
+// Samples: 4M uniform random (ptex face, u, v); P + Su + Sv; single thread.
+//   ccsmooth: ccs_surface_evaluate in batches of 4096.
+//   OpenSubdiv (when built with it): Far::TopologyRefiner::RefineAdaptive,
+//     Far::PatchTableFactory (default end caps: Gregory basis), stencils for
+//     the refined and local points, Far::PatchMap::FindPatch per sample and
+//     Osd::CpuEvaluator::EvalPatches per batch (float32, as Osd's CPU
+//     evaluator works). The timed OpenSubdiv loop includes FindPatch, since
+//     ccsmooth's input is (face,u,v) too; EvalPatches alone is printed too.
+// Memory: ccs_surface_bytes / bound against the heap held by the OpenSubdiv
+// objects (glibc mallinfo2 deltas), and getrusage maxrss before/after each
+// build.
+// Usage: bench_eval [samples] [osd_isolation_level]
+// The last line is: ratio_vs_opensubdiv=<ccs rate / osd rate> samples_per_s=<ccs rate>
+// for the ev-dense mesh with the library's default scheme.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+#include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+#include "ccsmooth.h"
+
+#ifdef CCS_HAVE_OSD
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+#include <opensubdiv/osd/cpuPatchTable.h>
+#include <opensubdiv/osd/cpuVertexBuffer.h>
+#include "../osd/osd_common.h"
+#endif
+
+struct Mesh {
+    std::vector<double> pos;
+    std::vector<int> sizes, verts;
+    int nv() const { return (int)pos.size() / 3; }
+};
+
+// One plain Catmull-Clark step of a closed manifold polygon mesh.
+static Mesh cc_step(const Mesh &m) {
+    int nv = m.nv(), nf = (int)m.sizes.size();
+    std::vector<int> off(nf + 1, 0);
+    for (int f = 0; f < nf; ++f) off[f + 1] = off[f] + m.sizes[f];
+    std::map<std::pair<int, int>, int> edge_id;
+    std::vector<std::pair<int, int> > edges;
+    std::vector<std::vector<int> > edge_faces;
+    std::vector<int> fe(off[nf]);
+    for (int f = 0; f < nf; ++f)
+        for (int k = 0; k < m.sizes[f]; ++k) {
+            int a = m.verts[off[f] + k], b = m.verts[off[f] + (k + 1) % m.sizes[f]];
+            std::pair<int, int> key(std::min(a, b), std::max(a, b));
+            std::map<std::pair<int, int>, int>::iterator it = edge_id.find(key);
+            int e;
+            if (it == edge_id.end()) { e = (int)edges.size(); edge_id[key] = e; edges.push_back(key); edge_faces.push_back(std::vector<int>()); }
+            else e = it->second;
+            edge_faces[e].push_back(f);
+            fe[off[f] + k] = e;
+        }
+    int ne = (int)edges.size();
+    Mesh r;
+    r.pos.assign(3 * (nv + ne + nf), 0.0);
+    // face points at nv + ne + f
+    std::vector<double> fp(3 * nf, 0.0);
+    for (int f = 0; f < nf; ++f) {
+        for (int k = 0; k < m.sizes[f]; ++k)
+            for (int c = 0; c < 3; ++c) fp[3 * f + c] += m.pos[3 * m.verts[off[f] + k] + c] / m.sizes[f];
+        for (int c = 0; c < 3; ++c) r.pos[3 * (nv + ne + f) + c] = fp[3 * f + c];
+    }
+    // edge points at nv + e
+    for (int e = 0; e < ne; ++e)
+        for (int c = 0; c < 3; ++c)
+            r.pos[3 * (nv + e) + c] = (m.pos[3 * edges[e].first + c] + m.pos[3 * edges[e].second + c] +
+                                       fp[3 * edge_faces[e][0] + c] + fp[3 * edge_faces[e][1] + c]) / 4;
+    // vertex points: V' = (Favg + 2 Ravg + (n-3) V) / n
+    std::vector<double> fsum(3 * nv, 0.0), rsum(3 * nv, 0.0);
+    std::vector<int> val(nv, 0), fcount(nv, 0);
+    for (int f = 0; f < nf; ++f)
+        for (int k = 0; k < m.sizes[f]; ++k) {
+            int v = m.verts[off[f] + k];
+            ++fcount[v];
+            for (int c = 0; c < 3; ++c) fsum[3 * v + c] += fp[3 * f + c];
+        }
+    for (int e = 0; e < ne; ++e) {
+        int a = edges[e].first, b = edges[e].second;
+        ++val[a]; ++val[b];
+        for (int c = 0; c < 3; ++c) {
+            double mid = 0.5 * (m.pos[3 * a + c] + m.pos[3 * b + c]);
+            rsum[3 * a + c] += mid; rsum[3 * b + c] += mid;
+        }
+    }
+    for (int v = 0; v < nv; ++v) {
+        int n = val[v];
+        for (int c = 0; c < 3; ++c)
+            r.pos[3 * v + c] = n ? (fsum[3 * v + c] / fcount[v] + 2 * rsum[3 * v + c] / n + (n - 3) * m.pos[3 * v + c]) / n
+                                 : m.pos[3 * v + c];
+    }
+    for (int f = 0; f < nf; ++f) {
+        int n = m.sizes[f];
+        for (int k = 0; k < n; ++k) {
+            r.sizes.push_back(4);
+            r.verts.push_back(m.verts[off[f] + k]);
+            r.verts.push_back(nv + fe[off[f] + k]);
+            r.verts.push_back(nv + ne + f);
+            r.verts.push_back(nv + fe[off[f] + (k + n - 1) % n]);
+        }
+    }
+    return r;
+}
+
+static Mesh torus_grid(int a, int b, double R, double rr, bool triangles) {
+    Mesh m;
+    for (int i = 0; i < a; ++i)
+        for (int j = 0; j < b; ++j) {
+            double t = 2 * M_PI * i / a, s = 2 * M_PI * j / b;
+            m.pos.push_back((R + rr * std::cos(s)) * std::cos(t));
+            m.pos.push_back((R + rr * std::cos(s)) * std::sin(t));
+            m.pos.push_back(rr * std::sin(s));
+        }
+    for (int i = 0; i < a; ++i)
+        for (int j = 0; j < b; ++j) {
+            int v00 = i * b + j, v10 = ((i + 1) % a) * b + j, v11 = ((i + 1) % a) * b + (j + 1) % b, v01 = i * b + (j + 1) % b;
+            if (triangles) {
+                int t1[3] = {v00, v10, v11}, t2[3] = {v00, v11, v01};
+                m.sizes.push_back(3); m.verts.insert(m.verts.end(), t1, t1 + 3);
+                m.sizes.push_back(3); m.verts.insert(m.verts.end(), t2, t2 + 3);
+            } else {
+                int q[4] = {v00, v10, v11, v01};
+                m.sizes.push_back(4); m.verts.insert(m.verts.end(), q, q + 4);
+            }
+        }
+    return m;
+}
+
+// Rotates the edge shared by quads q0 and q1: the hexagon they form is split
+// along the other diagonal, so the shared edge's ends drop to valence 3 and the
+// new diagonal's ends rise to valence 5.
+static void rotate_edge(Mesh &m, int q0, int q1) {
+    int *A = &m.verts[4 * q0], *B = &m.verts[4 * q1];
+    // find the shared edge: A has (x,y) with B having (y,x)
+    for (int k = 0; k < 4; ++k)
+        for (int l = 0; l < 4; ++l)
+            if (A[k] == B[(l + 1) % 4] && A[(k + 1) % 4] == B[l]) {
+                // A = (p, s0, s1, q) rotated so the shared edge is A[1]->A[2]
+                int a[4], b[4];
+                for (int i = 0; i < 4; ++i) { a[i] = A[(k + 3 + i) % 4]; b[i] = B[(l + 3 + i) % 4]; }
+                // a = (a0, s0, s1, a3), b = (b0, s1, s0, b3); hexagon a0 s0 b3 b0 s1 a3
+                int na[4] = {a[0], a[1], b[3], a[3]}; // a0, s0, b3, a3
+                int nb[4] = {a[3], b[3], b[0], b[1]}; // a3, b3, b0, s1
+                for (int i = 0; i < 4; ++i) { A[i] = na[i]; B[i] = nb[i]; }
+                return;
+            }
+}
+
+static long heap_bytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+    struct mallinfo2 mi = mallinfo2();
+    return (long)mi.uordblks + (long)mi.hblkhd;
+#else
+    return -1;
+#endif
+}
+
+static long maxrss_kb() {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss;
+}
+
+static double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Result { double ccs_rate, osd_rate, osd_eval_only_rate, gap, diag; bool have_osd; };
+
+static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_level, const ccs_scheme *scheme, const char *sname) {
+    Result res = {0, 0, 0, 0, 0, false};
+    int nf = (int)m.sizes.size();
+    ccs_mesh cm;
+    cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
+    cm.face_count = nf; cm.face_sizes = &m.sizes[0]; cm.face_vertices = &m.verts[0];
+    size_t bound = 0;
+    ccs_error err;
+    if (ccs_surface_memory_bound(&cm, scheme, &bound) != ccs_status_ok) { std::printf("%s: memory_bound failed\n", label); std::exit(1); }
+    long rss0 = maxrss_kb(), heap0 = heap_bytes();
+    double t0 = now();
+    void *mem = std::malloc(bound);
+    ccs_surface *s = 0;
+    ccs_status st = ccs_surface_build(&cm, scheme, mem, bound, &s, &err);
+    double tb = now() - t0;
+    if (st != ccs_status_ok) { std::printf("%s: build: %s\n", label, err.message); std::exit(1); }
+    long rss1 = maxrss_kb(), heap1 = heap_bytes();
+    int np = ccs_surface_ptex_face_count(s);
+    std::printf("[%s, %s] %d quads, %d vertices, %d ptex faces, isolation steps %d\n", label, sname, nf, m.nv(), np, ccs_surface_isolation_level(s));
+    std::printf("  ccsmooth build %.3f s: surface %zu bytes (bound %zu), heap +%ld bytes, maxrss %ld -> %ld KiB\n",
+                tb, ccs_surface_bytes(s), bound, heap1 - heap0, rss0, rss1);
+
+    // samples (same sequence for both)
+    std::vector<ccs_sample> smp(nsamples);
+    unsigned long long x = 0x9E3779B97F4A7C15ull;
+    for (size_t i = 0; i < nsamples; ++i) {
+        x ^= x >> 12; x ^= x << 25; x ^= x >> 27; unsigned long long r1 = x * 2685821657736338717ull;
+        x ^= x >> 12; x ^= x << 25; x ^= x >> 27; unsigned long long r2 = x * 2685821657736338717ull;
+        x ^= x >> 12; x ^= x << 25; x ^= x >> 27; unsigned long long r3 = x * 2685821657736338717ull;
+        smp[i].face = (int)((r1 >> 11) % (unsigned long long)np);
+        smp[i].u = (double)(r2 >> 11) * (1.0 / 9007199254740992.0);
+        smp[i].v = (double)(r3 >> 11) * (1.0 / 9007199254740992.0);
+    }
+    const size_t B = 4096;
+    std::vector<double> P(3 * nsamples), Su(3 * B), Sv(3 * B);
+    double best = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+        double t = now();
+        for (size_t i = 0; i < nsamples; i += B) {
+            size_t n = std::min(B, nsamples - i);
+            ccs_outputs out;
+            std::memset(&out, 0, sizeof out);
+            out.P = &P[3 * i]; out.Su = &Su[0]; out.Sv = &Sv[0];
+            if (!CCS_SUCCEEDED(ccs_surface_evaluate(s, &smp[i], n, &out, &err))) { std::printf("evaluate failed: %s\n", err.message); std::exit(1); }
+        }
+        best = std::min(best, now() - t);
+    }
+    res.ccs_rate = nsamples / best;
+    std::printf("  ccsmooth: %zu samples (P+Su+Sv) in %.3f s (best of 3): %.4g samples/s\n", nsamples, best, res.ccs_rate);
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < m.nv(); ++i) for (int c = 0; c < 3; ++c) { lo[c] = std::min(lo[c], m.pos[3*i+c]); hi[c] = std::max(hi[c], m.pos[3*i+c]); }
+    res.diag = std::sqrt((hi[0]-lo[0])*(hi[0]-lo[0]) + (hi[1]-lo[1])*(hi[1]-lo[1]) + (hi[2]-lo[2])*(hi[2]-lo[2]));
+
+#ifdef CCS_HAVE_OSD
+    {
+        using namespace OpenSubdiv;
+        long rss2 = maxrss_kb(), heap2 = heap_bytes();
+        double t1 = now();
+        Far::TopologyRefiner *ref = ccs_osd::make_refiner(m.nv(), nf, &m.sizes[0], &m.verts[0]);
+        Far::TopologyRefiner::AdaptiveOptions ao(osd_level);
+        ref->RefineAdaptive(ao);
+        Far::PatchTableFactory::Options po(osd_level);  // default end caps
+        const Far::PatchTable *pt = Far::PatchTableFactory::Create(*ref, po);
+        Far::StencilTableFactory::Options so;
+        so.generateOffsets = true;
+        so.generateIntermediateLevels = true;
+        const Far::StencilTable *vst = Far::StencilTableFactory::Create(*ref, so);
+        if (const Far::StencilTable *lst = pt->GetLocalPointStencilTable()) {
+            const Far::StencilTable *comb = Far::StencilTableFactory::AppendLocalPointStencilTable(*ref, vst, lst);
+            delete vst;
+            vst = comb;
+        }
+        int ncoarse = ref->GetLevel(0).GetNumVertices();
+        int ntotal = ncoarse + vst->GetNumStencils();
+        Osd::CpuVertexBuffer *vb = Osd::CpuVertexBuffer::Create(3, ntotal);
+        std::vector<float> fpos(m.pos.begin(), m.pos.end());
+        vb->UpdateData(&fpos[0], 0, ncoarse);
+        Osd::BufferDescriptor srcDesc(0, 3, 3), dstDesc(ncoarse * 3, 3, 3);
+        Osd::CpuEvaluator::EvalStencils(vb, srcDesc, vb, dstDesc, vst);
+        Osd::CpuPatchTable *cpt = Osd::CpuPatchTable::Create(pt);
+        Far::PatchMap *pm = new Far::PatchMap(*pt);
+        double tb2 = now() - t1;
+        long rss3 = maxrss_kb(), heap3 = heap_bytes();
+        std::printf("  OpenSubdiv adaptive level %d build %.3f s: %d patches, %d stencils; heap +%ld bytes "
+                    "(refiner + patch table + stencils + vertex buffer + patch map), maxrss %ld -> %ld KiB\n",
+                    osd_level, tb2, pt->GetNumPatchesTotal(), vst->GetNumStencils(), heap3 - heap2, rss2, rss3);
+        std::vector<Osd::PatchCoord> pc(B);
+        std::vector<float> oP(3 * nsamples), oDu(3 * B), oDv(3 * B);
+        Osd::BufferDescriptor d3(0, 3, 3);
+        double bestosd = 1e300, besteval = 1e300;
+        const float *src = vb->BindCpuBuffer();
+        for (int rep = 0; rep < 3; ++rep) {
+            double t = now(), te = 0;
+            for (size_t i = 0; i < nsamples; i += B) {
+                size_t n = std::min(B, nsamples - i);
+                for (size_t k = 0; k < n; ++k) {
+                    const ccs_sample &q = smp[i + k];
+                    const Far::PatchTable::PatchHandle *h = pm->FindPatch(q.face, q.u, q.v);
+                    pc[k] = Osd::PatchCoord(*h, (float)q.u, (float)q.v);
+                }
+                double te0 = now();
+                Osd::CpuEvaluator::EvalPatches(src, d3, &oP[3 * i], d3, &oDu[0], d3, &oDv[0], d3, (int)n, &pc[0],
+                                               cpt->GetPatchArrayBuffer(), cpt->GetPatchIndexBuffer(), cpt->GetPatchParamBuffer());
+                te += now() - te0;
+            }
+            bestosd = std::min(bestosd, now() - t);
+            besteval = std::min(besteval, te);
+        }
+        res.osd_rate = nsamples / bestosd;
+        res.osd_eval_only_rate = nsamples / besteval;
+        res.have_osd = true;
+        double gap = 0, gapreg = 0;
+        for (size_t i = 0; i < nsamples; ++i) {
+            double d[3] = {P[3*i] - oP[3*i], P[3*i+1] - oP[3*i+1], P[3*i+2] - oP[3*i+2]};
+            double e = std::sqrt(d[0]*d[0] + d[1]*d[1] + d[2]*d[2]);
+            gap = std::max(gap, e);
+            (void)gapreg;
+        }
+        res.gap = gap;
+        std::printf("  OpenSubdiv: FindPatch + EvalPatches %.4g samples/s, EvalPatches alone %.4g samples/s (float32)\n",
+                    res.osd_rate, res.osd_eval_only_rate);
+        std::printf("  ratio ccsmooth/OpenSubdiv %.3f (vs EvalPatches alone %.3f)\n", res.ccs_rate / res.osd_rate,
+                    res.ccs_rate / res.osd_eval_only_rate);
+        std::printf("  accuracy gap: max |P_osd - P_ccs| = %.3g (%.3g of the bbox diagonal %.4g)\n", gap, gap / res.diag, res.diag);
+        delete pm; delete cpt; delete vb; delete vst; delete pt; delete ref;
+    }
+#else
+    (void)osd_level;
+    std::printf("  OpenSubdiv: not built\n");
+#endif
+    std::free(mem);
+    return res;
+}
+
+int main(int argc, char **argv) {
+    size_t ns = argc > 1 ? (size_t)std::atof(argv[1]) : 4000000;
+    int osd_level = argc > 2 ? std::atoi(argv[2]) : 3;
+    Mesh dense = cc_step(cc_step(torus_grid(28, 15, 3.0, 1.2, true)));
+    Mesh reg0 = torus_grid(25, 25, 3.0, 1.0, false);
+    rotate_edge(reg0, 3 * 25 + 5, 4 * 25 + 5);
+    rotate_edge(reg0, 12 * 25 + 17, 12 * 25 + 18);
+    rotate_edge(reg0, 20 * 25 + 3, 21 * 25 + 3);
+    rotate_edge(reg0, 7 * 25 + 20, 7 * 25 + 21);
+    Mesh regular = cc_step(cc_step(reg0));
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0};
+    std::printf("bench_eval: %zu samples, OpenSubdiv isolation level %d\n", ns, osd_level);
+    Result r1 = bench("regular", regular, ns, osd_level, &cc, "CC");
+    bench("regular", regular, ns, osd_level, NULL, "paper default");
+    bench("ev-dense", dense, ns, osd_level, &cc, "CC");
+    Result r2 = bench("ev-dense", dense, ns, osd_level, NULL, "paper default");
+    (void)r1;
+    if (r2.have_osd)
+        std::printf("ratio_vs_opensubdiv=%.4g samples_per_s=%.4g\n", r2.ccs_rate / r2.osd_rate, r2.ccs_rate);
+    else
+        std::printf("ratio_vs_opensubdiv=nan samples_per_s=%.4g\n", r2.ccs_rate);
+    return 0;
+}
