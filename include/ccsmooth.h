@@ -157,7 +157,7 @@ typedef struct ccs_table ccs_table;
 CCS_API const ccs_table *ccs_static_table(const ccs_scheme *scheme, int valence);
 
 /* Bytes ccs_table_compute() needs for valence n (table plus its scratch),
- * 0 for an invalid valence. The table itself fills the first
+ * 0 for an invalid valence and for 4 (regular patches need no table). The table itself fills the first
  * ccs_table_size(t) bytes; the rest is scratch, free after the call. */
 CCS_API size_t ccs_table_bytes(int valence);
 
@@ -173,7 +173,8 @@ CCS_API ccs_status ccs_table_compute(const ccs_scheme *scheme, int valence,
 /* Bytes a table occupies (its prefix of the memory it was computed into). */
 CCS_API size_t ccs_table_size(const ccs_table *table);
 
-/* Valence and the scheme a table was made for (delta resolved). */
+/* Valence and the scheme a table was made for (delta resolved; the paper's
+ * rule at delta = 1 is plain Catmull–Clark and reports that rule). */
 CCS_API int ccs_table_valence(const ccs_table *table);
 CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
 
@@ -263,7 +264,12 @@ CCS_API ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh,
 /* Validates the mesh and builds the surface into `memory` (8-byte aligned);
  * the surface starts at `memory` itself (offset 0).
  * The mesh must be a closed, consistently oriented 2-manifold (vertices in
- * no face are allowed and ignored). Non-quads and neighbouring
+ * no face are allowed and ignored) with every used vertex of valence >= 3
+ * (ccs_status_invalid_valence names a valence-2 vertex).
+ * Too little memory gives ccs_status_workspace_too_small with
+ * err->bytes_needed: the exact figure when `bytes` is at least
+ * ccs_surface_analysis_bytes() (the topology could be read), else the
+ * bound. Non-quads and neighbouring
  * extraordinary vertices are handled by up to two plain Catmull–Clark steps
  * (SPEC §1). Run-time tables needed by the scheme are computed into the same
  * memory. On success *out_surface points into `memory`; the surface uses
@@ -275,6 +281,10 @@ CCS_API ccs_status ccs_surface_build(const ccs_mesh *mesh,
                                      const ccs_scheme *scheme, void *memory,
                                      size_t bytes, ccs_surface **out_surface,
                                      ccs_error *err);
+
+/* Bytes with which ccs_surface_build() can read the topology and report
+ * the exact size it needs (O(V + sum of face sizes), from the counts). */
+CCS_API size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh);
 
 /* Bytes the built surface occupies. */
 CCS_API size_t ccs_surface_bytes(const ccs_surface *surface);

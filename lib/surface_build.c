@@ -107,6 +107,59 @@ ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *sche
     return ccs_status_ok;
 }
 
+/* Exact bytes of the whole build (front and back of the arena) once the
+ * level-0 mesh is known, mirroring the allocations below: level sizes
+ * follow from the counts (every edge has two half-edges), and the
+ * extraordinary vertices at the patch level are the level-0 ones plus, after
+ * a step, the centres of non-quads, with valences unchanged. */
+static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, const ccs_scheme *scheme)
+{
+#define A8(x) ALIGN8((size_t)(x))
+    size_t V = (size_t)m0->V, F = (size_t)m0->F, H = (size_t)m0->H;
+    size_t P = 0, front = 0, back = 0;
+    for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (size_t)mesh->face_sizes[f];
+    front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
+    back += A8(24 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(sizeof(ccs_ptexinfo) * F);
+    size_t T = 16;
+    while (T < 2 * H) T <<= 1;
+    back += A8(4 * T);
+    for (int l = 0; l < L; ++l) {
+        size_t V1 = V + H / 2 + F, F1 = H, H1 = 4 * H;
+        back += A8(4 * H) + A8(24 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1)
+              + A8(sizeof(ccs_ptexinfo) * F1);
+        V = V1; F = F1; H = H1;
+    }
+    front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
+    back += A8(sizeof(size_t) * V);
+    /* Extraordinary vertices at the patch level. */
+    size_t evp = 0, ndata = 0, table_scratch = 0;
+    int maxn = 4;
+    char used[CCS_VALENCE_HARD_CAP + 1] = {0};
+    for (int pass = 0; pass < 2; ++pass) {
+        int count = pass == 0 ? m0->V : (L ? mesh->face_count : 0);
+        for (int i = 0; i < count; ++i) {
+            int n = pass == 0 ? m0->valence[i] : mesh->face_sizes[i];
+            if (n == 4 || n == 0 || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
+            evp += (size_t)n;
+            ndata += CCS_RING_DOUBLES(n);
+            if (n > maxn) maxn = n;
+            if (!used[n]) {
+                used[n] = 1;
+                if (!ccs_static_table(scheme, n)) {
+                    front += table_total(n);
+                    size_t ts = A8(8 * ccs__table_scratch(n));
+                    if (ts > table_scratch) table_scratch = ts;
+                }
+            }
+        }
+    }
+    ndata += 48 * (F - evp) + (size_t)CCS_EV_DOUBLES * evp;
+    front += A8(8 * ndata);
+    size_t gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn));
+    return front + back + (table_scratch > gather ? table_scratch : gather);
+#undef A8
+}
+
 /* Isolation level: 0 when all quads with at most one EV each; 1 when one
  * step suffices (a level-1 face holds corner v_k and the centre of a face
  * of size N; both extraordinary only if N != 4 and valence(v_k) != 4). */
@@ -168,6 +221,13 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     ccs_hemesh lv[3];
     if ((st = ccs__mesh_level0(mesh, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
     int L = isolation_level(&lv[0]);
+    size_t need = exact_bytes(mesh, &lv[0], L, scheme);
+    if (need > a->cap) {
+        ccs__set_error(err, ccs_status_workspace_too_small, -1, -1, -1, -1,
+                       "workspace of %zu bytes is too small: this mesh needs %zu", a->cap, need);
+        if (err) err->bytes_needed = need;
+        return ccs_status_workspace_too_small;
+    }
     for (int l = 0; l < L; ++l)
         if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
     const ccs_hemesh *m = &lv[L];
@@ -328,7 +388,7 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
     counts c;
     ccs_status st;
     ccs_rule_params rp;
-    if (err) ccs__set_error(err, ccs_status_ok, -1, -1, -1, -1, "ok");
+    if (err) { ccs__set_error(err, ccs_status_ok, -1, -1, -1, -1, "ok"); err->bytes_needed = 0; }
     if (!out_surface || (bytes && !memory) || ((size_t)memory & 7u)) {
         ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "NULL or misaligned argument");
         return ccs_status_invalid_argument;
@@ -341,12 +401,20 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
     }
     ccs_arena a = {(char *)memory, memory ? bytes : 0, 0, 0, 0};
     st = build(mesh, scheme, &a, out_surface, err);
-    if (st == ccs_status_workspace_too_small) {
+    if (st == ccs_status_workspace_too_small && !(err && err->bytes_needed)) {
         ccs__set_error(err, st, -1, -1, -1, -1, "workspace of %zu bytes is too small (ccs_surface_memory_bound gives %zu)",
                        bytes, bound_bytes(&c, scheme));
         if (err) err->bytes_needed = bound_bytes(&c, scheme);
     }
     return st;
+}
+
+size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh)
+{
+    counts c;
+    if (read_counts(mesh, &c) != ccs_status_ok) return 0;
+    return ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
+         + ALIGN8(4 * (c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H);
 }
 
 size_t ccs_surface_bytes(const ccs_surface *s) { return s ? s->bytes : 0; }

@@ -84,7 +84,7 @@ ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
 
 size_t ccs_table_bytes(int valence)
 {
-    if (valence < 3 || valence > CCS_VALENCE_HARD_CAP) return 0;
+    if (valence < 3 || valence == 4 || valence > CCS_VALENCE_HARD_CAP) return 0;
     size_t K = CCS_NET_SIZE(valence);
     return ALIGN8(sizeof(ccs_table)) + sizeof(double) * (CCS_TABLE_DOUBLES(K) + ccs__table_scratch(valence));
 }
