@@ -48,8 +48,12 @@ int parse_scheme_option(int argc, char **argv, int *i, SchemeChoice &scheme, boo
         } else if (v == "paper") {
             scheme.use_default = false;
             scheme.scheme.rule = ccs_rule_paper;
+        } else if (v == "tuned") {
+            scheme.use_default = false;
+            scheme.scheme.rule = ccs_rule_tuned;
+            scheme.scheme.delta = 0.0;
         } else {
-            err = "--scheme must be cc or paper, not '" + v + "'";
+            err = "--scheme must be cc, paper or tuned, not '" + v + "'";
             return -1;
         }
         return 1;
@@ -73,7 +77,7 @@ bool finish_scheme(SchemeChoice &scheme, bool rule_given, bool delta_given, std:
         }
         return true;
     }
-    if (scheme.scheme.rule == ccs_rule_catmull_clark && delta_given) {
+    if (scheme.scheme.rule != ccs_rule_paper && delta_given) {
         err = "--delta applies to --scheme paper only";
         return false;
     }

@@ -6,6 +6,17 @@
 
 #include "surface_loader.h"
 
+// Help text of --scheme/--delta, shared by the subcommands (a literal, so
+// it concatenates with the rest of each help text).
+#define CCS_CLI_SCHEME_HELP                                                     \
+    "  --scheme cc|paper|tuned\n"                                               \
+    "                      subdivision rule at extraordinary vertices: cc\n"     \
+    "                      (plain Catmull-Clark), paper (the paper's face-point\n" \
+    "                      blend; default delta*(n) per valence), tuned\n"        \
+    "                      (bounded curvature at every valence); default: paper\n" \
+    "  --delta D           the paper's blend weight in [0,1] (implies paper;\n"   \
+    "                      not with cc or tuned)\n"
+
 namespace ccs_cli {
 
 // Exit codes.

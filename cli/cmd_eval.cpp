@@ -14,13 +14,16 @@ namespace ccs_cli {
 namespace {
 
 const char kHelp[] =
-    "Usage: ccsmooth eval MESH.obj [--scheme cc|paper] [--delta D] < samples\n"
+    "Usage: ccsmooth eval MESH.obj [--scheme cc|paper|tuned] [--delta D] < samples\n"
     "\n"
     "Reads lines 'face u v' from stdin (face: ptex face index, u and v in [0,1];\n"
     "blank lines and lines starting with # are skipped) and writes one line per\n"
     "sample: 'px py pz sux suy suz svx svy svz' (%.17g). At an extraordinary\n"
     "vertex (u = v = 0 of its ptex face) the derivatives are written as 0.\n"
-    "Errors are reported as '<stdin>:LINE: reason' with a non-zero exit status.\n";
+    "Errors are reported as '<stdin>:LINE: reason' with a non-zero exit status.\n"
+    "\n"
+    "Options:\n"
+    CCS_CLI_SCHEME_HELP;
 
 constexpr size_t kBatch = 1024;
 

@@ -15,12 +15,15 @@ namespace ccs_cli {
 namespace {
 
 const char kHelp[] =
-    "Usage: ccsmooth info IN.obj [--scheme cc|paper] [--delta D]\n"
+    "Usage: ccsmooth info IN.obj [--scheme cc|paper|tuned] [--delta D]\n"
     "\n"
     "Prints vertex and face counts, faces by size, the valence histogram,\n"
     "extraordinary vertices, boundary edges, non-manifold problems and whether\n"
     "ccsmooth supports the mesh (the answer of ccs_surface_build).\n"
-    "Exit status: 0 supported, 1 not supported or unreadable, 2 bad arguments.\n";
+    "Exit status: 0 supported, 1 not supported or unreadable, 2 bad arguments.\n"
+    "\n"
+    "Options:\n"
+    CCS_CLI_SCHEME_HELP;
 
 struct Dsu {
     std::vector<int> parent;

@@ -34,9 +34,7 @@ const char kHelp[] =
     "  --tolerance T       adaptive: segment counts per edge chosen from the limit\n"
     "                      surface so the chord error stays below T (model units);\n"
     "                      both faces along an edge sample it identically\n"
-    "  --scheme cc|paper   subdivision rule (default: paper, default delta per\n"
-    "                      valence)\n"
-    "  --delta D           the paper's blend weight in [0,1] (implies paper)\n"
+    CCS_CLI_SCHEME_HELP
     "  --curvature         COLOR_0 from mean curvature (Moreland cool-warm map,\n"
     "                      symmetric range written to asset.extras.ccsmooth), plus\n"
     "                      float attributes _MEAN_CURVATURE and _GAUSSIAN_CURVATURE\n"

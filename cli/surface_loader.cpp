@@ -10,6 +10,7 @@ std::string SchemeChoice::describe() const
 {
     if (use_default) return "paper (default delta per valence)";
     if (scheme.rule == ccs_rule_catmull_clark) return "cc";
+    if (scheme.rule == ccs_rule_tuned) return "tuned";
     if (scheme.delta == CCS_DELTA_DEFAULT) return "paper (default delta per valence)";
     char buf[64];
     std::snprintf(buf, sizeof buf, "paper (delta %.17g)", scheme.delta);

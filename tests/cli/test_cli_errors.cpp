@@ -91,6 +91,11 @@ int main(int argc, char **argv)
     expect_failure("bad delta", {"tessellate", cage, "-o", glb, "--delta", "1.5"}, 2, {"--delta"}, out);
     expect_failure("delta with cc", {"tessellate", cage, "-o", glb, "--scheme", "cc", "--delta", "0.5"}, 2,
                    {"--delta"}, out);
+    expect_failure("delta with tuned", {"tessellate", cage, "-o", glb, "--scheme", "tuned", "--delta", "0.5"}, 2,
+                   {"--delta"}, out);
+    expect_failure("eval delta with tuned", {"eval", cage, "--delta", "0.5", "--scheme", "tuned"}, 2, {"--delta"},
+                   out);
+    expect_failure("info bad scheme", {"info", cage, "--scheme", "tuned2"}, 2, {"cc, paper or tuned"}, out);
     expect_failure("unknown option", {"tessellate", cage, "-o", glb, "--frob"}, 2, {"unknown option"}, out);
     expect_failure("missing value", {"tessellate", cage, "-o"}, 2, {"needs a value"}, out);
     expect_failure("eval without mesh", {"eval"}, 2, {"no input"}, out);
@@ -103,6 +108,18 @@ int main(int argc, char **argv)
     RunResult i = run({g_tool, "info", cage});
     CHECK_MSG(i.status == 0 && contains(i.out, "supported: yes") && contains(i.out, "valence histogram: 3:11 4:137 5:1 6:1"),
               "info: %s", i.out.c_str());
+    for (const char *sch : {"cc", "paper", "tuned"}) {
+        RunResult it = run({g_tool, "info", cage, "--scheme", sch});
+        std::string want = std::string("scheme: ") + sch;
+        CHECK_MSG(it.status == 0 && contains(it.out, want) && contains(it.out, "supported: yes"), "info --scheme %s: %s",
+                  sch, it.out.c_str());
+    }
+    RunResult ht = run({g_tool, "curvature", "--help"});
+    CHECK(ht.status == 0 && contains(ht.out, "tuned") && contains(ht.out, "--levels"));
+    for (const char *c : {"tessellate", "eval", "info"}) {
+        RunResult hc = run({g_tool, c, "--help"});
+        CHECK_MSG(hc.status == 0 && contains(hc.out, "cc|paper|tuned"), "%s --help: %s", c, hc.out.c_str());
+    }
     RunResult nm = run({g_tool, "info", in / "fin.obj"});
     CHECK_MSG(nm.status == 1 && contains(nm.out, "non-manifold edges (more than two faces): 1") &&
                   contains(nm.out, "supported: no"),

@@ -76,14 +76,18 @@ int main(int argc, char **argv)
 {
     if (argc < 2) return 2;
     const std::string tool = argv[1];
-    ccs_cli::SchemeChoice def, cc, half;
+    ccs_cli::SchemeChoice def, cc, half, tuned;
     cc.use_default = false;
     cc.scheme = {ccs_rule_catmull_clark, 1.0};
     half.use_default = false;
     half.scheme = {ccs_rule_paper, 0.5};
+    tuned.use_default = false;
+    tuned.scheme = {ccs_rule_tuned, 0.0};
     round_trip(tool, source_path("examples/cage.obj"), {}, def);
     round_trip(tool, shared_mesh("catmark_pyramid"), {"--scheme", "cc"}, cc);
     round_trip(tool, shared_mesh("catmark_toroidal_tet"), {"--delta", "0.5"}, half);
+    round_trip(tool, source_path("examples/cage.obj"), {"--scheme", "tuned"}, tuned);
+    round_trip(tool, shared_mesh("catmark_righthanded"), {"--scheme", "tuned"}, tuned);
 
     const std::string cage = source_path("examples/cage.obj");
     struct Bad {

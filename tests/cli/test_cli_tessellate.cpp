@@ -40,6 +40,7 @@ struct Mode {
     double tolerance_fraction = 0;  // of the bounding box diagonal
     bool ptex_uv = false;
     bool cc = false;
+    bool tuned = false;
 };
 
 double bbox_diagonal(const ccs_obj &o)
@@ -109,6 +110,11 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         scheme.use_default = false;
         scheme.scheme.rule = ccs_rule_catmull_clark;
         scheme.scheme.delta = 1;
+    }
+    if (mode.tuned) {
+        scheme.use_default = false;
+        scheme.scheme.rule = ccs_rule_tuned;
+        scheme.scheme.delta = 0;
     }
     const std::string out = dir / ("out" + mode.ext);
     std::vector<std::string> argv = {g_tool, "tessellate", mesh_path, "-o", out, "--quiet"};
@@ -390,6 +396,7 @@ int main(int argc, char **argv)
     modes.push_back({"tolerance 0.002 diag", {}, ".glb", 0, 0.002});
     modes.push_back({"level 2 ptex-uv", {"--ptex-uv"}, ".glb", 2, 0, true});
     modes.push_back({"level 1 cc", {"--scheme", "cc"}, ".glb", 1, 0, false, true});
+    modes.push_back({"level 2 tuned", {"--scheme", "tuned"}, ".glb", 2, 0, false, false, true});
     TempDir dir;
     for (const std::string &m : meshes)
         for (const Mode &mode : modes) check_run(m, mode, dir);

@@ -36,6 +36,7 @@ int main(int argc, char **argv)
         cases.push_back({m.second, dir / (m.first + "_tol.glb"), {"--tolerance", "0.01", "--curvature"}});
         cases.push_back({m.second, dir / (m.first + "_ptex.glb"), {"--level", "1", "--ptex-uv", "--scheme", "cc"}});
         cases.push_back({m.second, dir / (m.first + "_l0.gltf"), {"--level", "0", "--delta", "0.5"}});
+        cases.push_back({m.second, dir / (m.first + "_tuned.glb"), {"--level", "2", "--scheme", "tuned", "--curvature"}});
     }
     cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_uint32.glb", {"--level", "5", "--curvature"}});
 
