@@ -8,6 +8,7 @@ namespace ccs_cli {
 int run_tessellate(int argc, char **argv);
 int run_eval(int argc, char **argv);
 int run_info(int argc, char **argv);
+int run_curvature(int argc, char **argv);
 
 }  // namespace ccs_cli
 
