@@ -58,6 +58,13 @@ if build_cli
     override_options: ['cpp_std=c++17'])
   test('cli_eval', test_cli_eval, args: [ccsmooth_exe], suite: 'cli', timeout: 120)
 
+  test_cli_ray_curvature = executable('test_cli_ray_curvature', 'test_cli_ray_curvature.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: [cli_core_dep] + test_dep,
+    override_options: ['cpp_std=c++17'])
+  test('cli_ray_curvature', test_cli_ray_curvature, args: [ccsmooth_exe], suite: 'cli', timeout: 300)
+
   test_cli_validator = executable('test_cli_validator', 'test_cli_validator.cpp',
     cpp_args: test_c_args,
     include_directories: cli_test_inc,
