@@ -1,0 +1,356 @@
+/* Evaluation kernels written once for the C99 core and the OpenCL C batch
+ * evaluator (SPEC §2, §3, §4, §9; Stam 1998, "Exact Evaluation of
+ * Catmull-Clark Subdivision Surfaces at Arbitrary Parameter Values", for the
+ * eigen-basis method; the layout follows OpenSubdiv's osd/patchBasis.h,
+ * which is shared the same way).
+ *
+ * A regular patch is a bicubic B-spline. An extraordinary patch is located
+ * in its level-m ring of 12 B-spline subpatches; levels 1 and 2 use the
+ * 45-point nets the surface build stores, levels m >= 2 of a bare patch and
+ * m >= 3 of a surface the eigen expansion
+ *     ctrl_b = sum_j lambda_j^(m-2) Phi_bj c_j,   c = Proj G.
+ * Powers are taken relative to the largest |lambda_j| (j >= 1) so that
+ * neither lambda^m nor the 2^m derivative scale under- or overflows before
+ * they meet, and the lambda = 1 term is left out of derivatives (SPEC §4
+ * Numerics).
+ *
+ * The macro layer (the only difference between the two compilations):
+ *   ccsk_real   double in C; float in OpenCL C (double with CCSK_REAL)
+ *   CCSK_G      address space of surface data and tables: empty / __global
+ *   CCSK_C      address space of constant tables: empty / __constant
+ *   CCSK_K(x)   a real literal: x / x##f
+ *   CCSK_FN     static inline
+ * Pointers without a qualifier are private (stack) memory in both.
+ *
+ * In C this file is included after ccs_internal.h and surface.h. For
+ * OpenCL the build (opencl/cl_embed.c) prepends the #defines it needs
+ * (CCS_NET45, CCS_WANT_*, CCS_EV_*, the cell point table) and embeds it,
+ * followed by opencl/ccs_eval.cl, as a string in the OpenCL library. The C
+ * results are bit-identical to the core's before this file existed: every
+ * expression keeps its order of operations. */
+#ifndef CCS_EVAL_KERNELS_H
+#define CCS_EVAL_KERNELS_H
+
+#ifdef __OPENCL_VERSION__
+#  ifndef CCSK_REAL
+#    define CCSK_REAL float
+#    define CCSK_K(x) x##f
+#  else
+#    define CCSK_K(x) x
+#  endif
+#  define CCSK_G __global
+#  define CCSK_C __constant
+#  define CCSK_CELL_POINTS ccsk_cell_points
+#else
+#  include <math.h>
+#  include <string.h>
+#  define CCSK_REAL double
+#  define CCSK_K(x) x
+#  define CCSK_G
+#  define CCSK_C
+#  define CCSK_CELL_POINTS ccs__cell_points
+#endif
+#define CCSK_FN static inline
+
+typedef CCSK_REAL ccsk_real;
+
+/* Normalises v in place; the zero vector becomes (0,0,1); an overflowing
+ * length is rescaled first. */
+CCSK_FN void ccsk_normalize3(ccsk_real *v)
+{
+    ccsk_real l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > CCSK_K(0.0) && isfinite(l)) { v[0] /= l; v[1] /= l; v[2] /= l; }
+    else if (!(l > CCSK_K(0.0))) { v[0] = v[1] = CCSK_K(0.0); v[2] = CCSK_K(1.0); }
+    else {
+        ccsk_real m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+        v[0] /= m; v[1] /= m; v[2] /= m;
+        /* Now 1 <= |v| <= sqrt(3): the first branch (no recursion in CL). */
+        l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        v[0] /= l; v[1] /= l; v[2] /= l;
+    }
+}
+
+CCSK_FN void ccsk_cross3(const ccsk_real *a, const ccsk_real *b, ccsk_real *c)
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Cubic B-spline basis N_0..N_3 of SPEC §2 and its first two derivatives. */
+CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
+{
+    ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
+    N[0] = s * s * s / CCSK_K(6.0);
+    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) / CCSK_K(6.0);
+    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) / CCSK_K(6.0);
+    N[3] = t3 / CCSK_K(6.0);
+    D[0] = CCSK_K(-0.5) * s * s;
+    D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
+    D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
+    D[3] = CCSK_K(0.5) * t2;
+    DD[0] = s;
+    DD[1] = CCSK_K(3.0) * t - CCSK_K(2.0);
+    DD[2] = CCSK_K(1.0) - CCSK_K(3.0) * t;
+    DD[3] = t;
+}
+
+/* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
+ * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */
+CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int want, ccsk_real *out)
+{
+    ccsk_real Ns[4], Ds[4], DDs[4], Nt[4], Dt[4], DDt[4];
+    ccsk_basis(s, Ns, Ds, DDs);
+    ccsk_basis(t, Nt, Dt, DDt);
+    /* Contract along u first: r0 = sum N p, r1 = sum N' p, r2 = sum N'' p. */
+    ccsk_real r0[4][3], r1[4][3], r2[4][3];
+    for (int b = 0; b < 4; ++b)
+        for (int x = 0; x < 3; ++x) {
+            const ccsk_real *p = pts + 12 * b + x;
+            r0[b][x] = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
+            r1[b][x] = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
+            r2[b][x] = (want & CCS_WANT_D2) ? DDs[0] * p[0] + DDs[1] * p[3] + DDs[2] * p[6] + DDs[3] * p[9] : CCSK_K(0.0);
+        }
+    for (int x = 0; x < 3; ++x) {
+        ccsk_real P = 0, Su = 0, Sv = 0, Suu = 0, Suv = 0, Svv = 0;
+        for (int b = 0; b < 4; ++b) {
+            P += Nt[b] * r0[b][x];
+            Su += Nt[b] * r1[b][x];
+            Sv += Dt[b] * r0[b][x];
+            Suu += Nt[b] * r2[b][x];
+            Suv += Dt[b] * r1[b][x];
+            Svv += DDt[b] * r0[b][x];
+        }
+        out[x] = P; out[3 + x] = Su; out[6 + x] = Sv;
+        out[9 + x] = Suu; out[12 + x] = Suv; out[15 + x] = Svv;
+    }
+}
+
+/* Level m >= 1 and cell (cu,cv), local (s,t), of (u,v) != (0,0) in an EV
+ * patch (SPEC §3). */
+CCSK_FN int ccsk_locate(ccsk_real u, ccsk_real v, int *cu, int *cv, ccsk_real *s, ccsk_real *t)
+{
+    int e;
+    (void)frexp(u > v ? u : v, &e);
+    int m = 1 - e;
+    if (m < 1) m = 1;
+    ccsk_real U = ldexp(u, m + 1), V = ldexp(v, m + 1);
+    int a = (int)U, b = (int)V;
+    if (a > 3) a = 3;
+    if (b > 3) b = 3;
+    *cu = a; *cv = b;
+    *s = U - a; *t = V - b;
+    return m;
+}
+
+CCSK_FN ccsk_real ccsk_ipow(ccsk_real b, unsigned e)
+{
+    ccsk_real r = CCSK_K(1.0);
+    while (e) {
+        if (e & 1u) r *= b;
+        e >>= 1;
+        if (e) b *= b;
+    }
+    return r;
+}
+
+CCSK_FN void ccsk_scale_out(ccsk_real *out, ccsk_real d1, ccsk_real d2)
+{
+    for (int k = 3; k < 9; ++k) out[k] *= d1;
+    for (int k = 9; k < 18; ++k) out[k] *= d2;
+}
+
+/* Subpatch cell of a 45-point net (level m = 1 or 2): out[18] in patch
+ * (u,v) scaling, nrm = Su x Sv unnormalised (or NULL). */
+CCSK_FN void ccsk_ev_net45(CCSK_G const ccsk_real *net45, int m, int cu, int cv, ccsk_real s,
+                           ccsk_real t, int want, ccsk_real *out, ccsk_real *nrm)
+{
+    ccsk_real pts[48];
+    CCSK_C const signed char *idx = CCSK_CELL_POINTS[cv][cu];
+    for (int k = 0; k < 16; ++k)
+        for (int x = 0; x < 3; ++x) pts[3 * k + x] = net45[3 * idx[k] + x];
+    ccsk_bspline16(pts, s, t, want, out);
+    if (nrm) ccsk_cross3(out + 3, out + 6, nrm);
+    ccsk_real d1 = ldexp(CCSK_K(1.0), m + 1);
+    ccsk_scale_out(out, d1, d1 * d1);
+}
+
+/* Level m >= 2 of an EV patch from its coefficient points c[K][3] (not
+ * modified) and the table's lambda[K] and Phi (45 x K, row-major); L is the
+ * largest |lambda_j|, j >= 1. The sum over j runs outermost so that c can
+ * sit in any memory, and each control point still adds its terms in the
+ * order j = 1..K-1. */
+CCSK_FN void ccsk_ev_deep(int K, ccsk_real L, CCSK_G const ccsk_real *lambda, CCSK_G const ccsk_real *phi,
+                          CCSK_G const ccsk_real *c, int m, int cu, int cv, ccsk_real s, ccsk_real tt,
+                          int want, ccsk_real *out, ccsk_real *nrm)
+{
+    unsigned e = (unsigned)(m - 2);
+    ccsk_real pts[48];
+    CCSK_C const signed char *idx = CCSK_CELL_POINTS[cv][cu];
+    for (int k = 0; k < 48; ++k) pts[k] = CCSK_K(0.0);
+    for (int j = 1; j < K; ++j) {
+        ccsk_real r = ccsk_ipow(lambda[j] / L, e);
+        ccsk_real x = c[3 * j] * r, y = c[3 * j + 1] * r, z = c[3 * j + 2] * r;
+        for (int k = 0; k < 16; ++k) {
+            ccsk_real w = phi[idx[k] * K + j];
+            pts[3 * k] += w * x;
+            pts[3 * k + 1] += w * y;
+            pts[3 * k + 2] += w * z;
+        }
+    }
+    ccsk_bspline16(pts, s, tt, want, out);
+    if (nrm) ccsk_cross3(out + 3, out + 6, nrm);
+    ccsk_real lp = ccsk_ipow(L, e);
+    for (int x = 0; x < 3; ++x) out[x] = c[x] + lp * out[x];
+    ccsk_scale_out(out, CCSK_K(8.0) * ccsk_ipow(CCSK_K(2.0) * L, e), CCSK_K(64.0) * ccsk_ipow(CCSK_K(4.0) * L, e));
+}
+
+/* ---- evaluation of a built surface (SPEC §2 frames, ptex addressing) ---- */
+
+/* Cell (ci,cj) of a ptex face of depth d (a 2^d x 2^d grid of patches) and
+ * the local coordinates (a,b) in it. */
+CCSK_FN void ccsk_ptex_cell(int d, ccsk_real u, ccsk_real v, int *ci, int *cj, ccsk_real *a, ccsk_real *b)
+{
+    int side = 1 << d;
+    ccsk_real U = ldexp(u, d), V = ldexp(v, d);
+    int i = (int)U, j = (int)V;
+    if (i >= side) i = side - 1;
+    if (j >= side) j = side - 1;
+    *ci = i; *cj = j;
+    *a = U - i; *b = V - j;
+}
+
+/* (s,t) of patch rotation k from cell coordinates (a,b). */
+CCSK_FN void ccsk_to_patch(int k, ccsk_real a, ccsk_real b, ccsk_real *s, ccsk_real *t)
+{
+    switch (k) {
+    case 0: *s = a; *t = b; break;
+    case 1: *s = b; *t = CCSK_K(1.0) - a; break;
+    case 2: *s = CCSK_K(1.0) - a; *t = CCSK_K(1.0) - b; break;
+    default: *s = CCSK_K(1.0) - b; *t = a; break;
+    }
+}
+
+/* Patch-frame derivatives -> cell-frame derivatives for rotation k. */
+CCSK_FN void ccsk_from_patch(int k, ccsk_real *o)
+{
+    ccsk_real Ss[3], St[3], Sss[3], Sst[3], Stt[3];
+    for (int x = 0; x < 3; ++x) {
+        Ss[x] = o[3 + x]; St[x] = o[6 + x];
+        Sss[x] = o[9 + x]; Sst[x] = o[12 + x]; Stt[x] = o[15 + x];
+    }
+    for (int x = 0; x < 3; ++x) {
+        switch (k) {
+        case 0: break;
+        case 1: o[3 + x] = -St[x]; o[6 + x] = Ss[x]; o[9 + x] = Stt[x]; o[12 + x] = -Sst[x]; o[15 + x] = Sss[x]; break;
+        case 2: o[3 + x] = -Ss[x]; o[6 + x] = -St[x]; break;
+        default: o[3 + x] = St[x]; o[6 + x] = -Ss[x]; o[9 + x] = Stt[x]; o[12 + x] = -Sst[x]; o[15 + x] = Sss[x]; break;
+        }
+    }
+}
+
+/* One patch of a built surface, decoded from its record (surface.h). */
+typedef struct ccsk_patchv {
+    int valence;   /* 4: regular, data = its 4x4 grid */
+    int rot;       /* EV at cell corner rot */
+    int sector;    /* EV: E_1 is the ring's E_sector */
+    CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES (nets, I) */
+    CCSK_G const ccsk_real *ring;  /* EV: ring record (CCS_RING_DOUBLES) */
+    CCSK_G const ccsk_real *coef;  /* EV, OpenCL only: c = Proj G, K x 3 */
+} ccsk_patchv;
+
+/* The parts of a valence's table the evaluation reads. */
+typedef struct ccsk_tablev {
+    int K;
+    ccsk_real L;                      /* lambda_max */
+    CCSK_G const ccsk_real *lambda;   /* K */
+    CCSK_G const ccsk_real *phi;      /* 45 x K */
+    CCSK_G const ccsk_real *proj;     /* K x K; C only */
+} ccsk_tablev;
+
+#ifndef __OPENCL_VERSION__
+/* c = proj * G, ctrl[K][3] contiguous. */
+CCSK_FN void ccsk_coefficients(int K, const ccsk_real *proj, const ccsk_real *ctrl, ccsk_real *c)
+{
+    for (int j = 0; j < K; ++j) {
+        const ccsk_real *row = proj + (size_t)j * K;
+        ccsk_real x = 0, y = 0, z = 0;
+        for (int q = 0; q < K; ++q) {
+            x += row[q] * ctrl[3 * q];
+            y += row[q] * ctrl[3 * q + 1];
+            z += row[q] * ctrl[3 * q + 2];
+        }
+        c[3 * j] = x; c[3 * j + 1] = y; c[3 * j + 2] = z;
+    }
+}
+
+/* The patch's 2n+8 net (SPEC §2 order) from its ring record and I points. */
+CCSK_FN void ccsk_gather(const ccsk_patchv *pv, ccsk_real *G)
+{
+    int n = pv->valence;
+    const ccsk_real *r = pv->ring + 6, *I = pv->data + CCS_EV_I;
+    memcpy(G, r, sizeof(ccsk_real) * 3);
+    for (int j = 0; j < n; ++j) {
+        int k = (j + pv->sector) % n;
+        memcpy(G + 3 * (1 + j), r + 3 * (1 + k), sizeof(ccsk_real) * 3);
+        memcpy(G + 3 * (1 + n + j), r + 3 * (1 + n + k), sizeof(ccsk_real) * 3);
+    }
+    memcpy(G + 3 * (2 * n + 1), I, sizeof(ccsk_real) * 21);
+}
+#endif
+
+/* One sample at cell coordinates (a,b) of a patch of a depth-d ptex face:
+ * o[18] = P and derivatives in ptex (u,v) scaling, nrm[3] the unit normal;
+ * returns CCS_FLAG_CORNER-style flags (1 at the EV itself). The deep
+ * levels' coefficients c = Proj G are computed here in C; the OpenCL
+ * upload computes them once per patch in double (pv->coef), which is both
+ * cheaper and more accurate than a float32 K x K product per sample. */
+CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, int d, ccsk_real a,
+                                 ccsk_real b, int want, ccsk_real *o, ccsk_real *nrm)
+{
+    int side = 1 << d;
+    if (pv->valence == 4) {
+#ifdef __OPENCL_VERSION__
+        ccsk_real pts[48];
+        for (int k = 0; k < 48; ++k) pts[k] = pv->data[k];
+        ccsk_bspline16(pts, a, b, want, o);
+#else
+        ccsk_bspline16(pv->data, a, b, want, o);
+#endif
+        ccsk_cross3(o + 3, o + 6, nrm);
+    } else {
+        ccsk_real ps, pt_t;
+        ccsk_to_patch(pv->rot, a, b, &ps, &pt_t);
+        if (ps == CCSK_K(0.0) && pt_t == CCSK_K(0.0)) {
+            for (int k = 0; k < 18; ++k) o[k] = CCSK_K(0.0);
+            for (int x = 0; x < 3; ++x) { o[x] = pv->ring[x]; nrm[x] = pv->ring[3 + x]; }
+            return 1u;
+        }
+        int cu, cv;
+        ccsk_real ss, tt;
+        int m = ccsk_locate(ps, pt_t, &cu, &cv, &ss, &tt);
+        if (m <= 2) {
+            ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : CCS_EV_NET2), m, cu, cv, ss, tt, want, o, nrm);
+        } else {
+#ifdef __OPENCL_VERSION__
+            ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, pv->coef, m, cu, cv, ss, tt, want, o, nrm);
+#else
+            ccsk_real G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
+            ccsk_real C[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
+            ccsk_gather(pv, G);
+            ccsk_coefficients(tv->K, tv->proj, G, C);
+            ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, C, m, cu, cv, ss, tt, want, o, nrm);
+#endif
+        }
+        if (pv->rot) ccsk_from_patch(pv->rot, o);
+    }
+    if (d) {
+        ccsk_real d1 = (ccsk_real)side, d2 = d1 * d1;
+        for (int k = 3; k < 9; ++k) o[k] *= d1;
+        for (int k = 9; k < 18; ++k) o[k] *= d2;
+    }
+    ccsk_normalize3(nrm);
+    return 0u;
+}
+
+#endif
