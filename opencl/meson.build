@@ -1,1 +1,33 @@
+# OpenCL batch evaluator: libccsmooth_cl (include/ccsmooth_cl.h) over the
+# ICD loader. The kernel text is lib/eval_kernels.h (the core's own
+# evaluation code) plus ccs_eval.cl, embedded at build time by ccs_cl_embed
+# with the core's configuration #defines prepended.
 build_opencl = false
+opencl_opt = get_option('opencl')
+cl_dep = dependency('OpenCL', required: opencl_opt)
+if not cl_dep.found()
+  cl_dep = cc.find_library('OpenCL', required: opencl_opt)
+endif
+if cl_dep.found() and cc.has_header('CL/cl.h', dependencies: cl_dep, required: opencl_opt)
+  build_opencl = true
+  cl_embed = executable('ccs_cl_embed', 'cl_embed.c', config_h,
+    include_directories: core_inc,
+    link_with: ccs_math,
+    dependencies: libm,
+    native: false)
+  cl_source_c = custom_target('ccs_cl_source',
+    input: ['../lib/eval_kernels.h', 'ccs_eval.cl'],
+    output: 'ccs_cl_source.c',
+    command: [cl_embed, '@OUTPUT@', '@INPUT@'])
+  libccsmooth_cl = static_library('ccsmooth_cl', 'cl_host.c', cl_source_c, config_h,
+    include_directories: core_inc,
+    link_with: libccsmooth.get_static_lib(),
+    dependencies: [cl_dep, libm],
+    install: true)
+  install_headers('../include/ccsmooth_cl.h')
+  ccsmooth_cl_dep = declare_dependency(
+    link_with: [libccsmooth_cl, libccsmooth.get_static_lib()],
+    include_directories: inc,
+    dependencies: [cl_dep, libm])
+  meson.override_dependency('ccsmooth_cl', ccsmooth_cl_dep)
+endif

@@ -1,0 +1,73 @@
+/* OpenCL C batch kernel: one work-item per sample (ptex face, u, v). The
+ * evaluation itself is eval_kernels.h, prepended to this file at build time
+ * (opencl/cl_embed.c) together with the configuration #defines, so the
+ * device computes exactly what the C99 core computes, in float32.
+ *
+ * Device layout (uploaded by cl_host.c from a built surface, surface.h):
+ *   ptex[p]     = (first patch, depth) of ptex face p
+ *   patches[i]  = (valence | rot << 8 | sector << 16, data, ring, coef):
+ *                 offsets in reals into `data`; coef: EV patches' c = Proj G
+ *   data        = the surface's data array in float, then the coefficients
+ *   tables      = per used valence n at taboff[n]: lambda_max, lambda[K],
+ *                 Phi[45 x K]; taboff[n] < 0 where unused
+ *   samples     = (face as int bits, u, v) per sample
+ * Outputs: 3 reals per sample into each non-NULL buffer; flags: 1 byte. */
+
+#ifdef CCS_CL_TEST_BUILD_ERROR
+#error "build failure requested by CCS_CL_TEST_BUILD_ERROR (tests/opencl)"
+#endif
+
+__kernel void ccs_eval(__global const int2 *ptex,
+                       __global const int4 *patches,
+                       __global const float *data,
+                       __global const float *tables,
+                       __global const int *taboff,
+                       __global const float *samples,
+                       unsigned count,
+                       int want,
+                       __global float *P, __global float *Su, __global float *Sv,
+                       __global float *Suu, __global float *Suv, __global float *Svv,
+                       __global float *N, __global uchar *flags)
+{
+    size_t i = get_global_id(0);
+    if (i >= count) return;
+    int face = as_int(samples[3 * i]);
+    float u = samples[3 * i + 1], v = samples[3 * i + 2];
+    int2 pi = ptex[face];
+    int d = pi.y, ci, cj;
+    float a, b;
+    ccsk_ptex_cell(d, u, v, &ci, &cj, &a, &b);
+    int4 rec = patches[pi.x + (cj << d) + ci];
+    ccsk_patchv pv;
+    ccsk_tablev tv;
+    pv.valence = rec.x & 255;
+    pv.rot = (rec.x >> 8) & 255;
+    pv.sector = rec.x >> 16;
+    pv.data = data + rec.y;
+    pv.ring = data + rec.z;
+    pv.coef = data + rec.w;
+    tv.K = CCS_NET_SIZE(pv.valence);
+    tv.L = 1.0f;
+    tv.lambda = tables;
+    tv.phi = tables;
+    tv.proj = tables;
+    if (pv.valence != 4) {
+        __global const float *t = tables + taboff[pv.valence];
+        tv.L = t[0];
+        tv.lambda = t + 1;
+        tv.phi = t + 1 + tv.K;
+    }
+    float o[18], nrm[3];
+    unsigned fl = ccsk_eval_patch(&pv, &tv, d, a, b, want, o, nrm);
+    size_t k = 3 * i;
+    for (int x = 0; x < 3; ++x) {
+        if (P) P[k + x] = o[x];
+        if (Su) Su[k + x] = o[3 + x];
+        if (Sv) Sv[k + x] = o[6 + x];
+        if (Suu) Suu[k + x] = o[9 + x];
+        if (Suv) Suv[k + x] = o[12 + x];
+        if (Svv) Svv[k + x] = o[15 + x];
+        if (N) N[k + x] = nrm[x];
+    }
+    if (flags) flags[i] = (uchar)fl;
+}
