@@ -8,3 +8,4 @@ if have_cpp
     dependencies: test_dep + (have_osd ? [osd_dep] : []),
     build_by_default: true)
 endif
+subdir('cl')

@@ -1,0 +1,10 @@
+# OpenCL batch evaluator against the CPU path (runs on PoCL's CPU device in
+# CI; exits 77 = skipped only where no OpenCL platform/device exists).
+if build_opencl
+  test_cl_eval = executable('test_cl_eval', 'test_cl_eval.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: obj_reader_lib,
+    dependencies: [ccsmooth_cl_dep, libm])
+  test('cl_eval', test_cl_eval, suite: 'opencl', timeout: 900)
+endif

@@ -1,0 +1,446 @@
+/* OpenCL batch evaluator against the double CPU path (ccs_surface_evaluate).
+ *
+ * Meshes: catmark_cube, catmark_toroidal_tet, catmark_righthanded,
+ * catmark_smoothtris0 (../shared/meshes) and a generated mesh whose
+ * extraordinary vertices have every valence 3..max_valence and one above
+ * it (run-time table): disjoint n-gonal prisms, n = 3..max+1, whose cap
+ * centres get valence n after the first Catmull–Clark step and whose
+ * corners have valence 3. Schemes: plain CC and the paper's rule at the
+ * default delta*(n).
+ *
+ * Samples per mesh and scheme: 1M uniform random (face, u, v), plus every
+ * extraordinary corner exactly (flagged by the CPU path) and 64 samples
+ * within 1e-6 of each (radii 1e-9..1e-6, log-uniform).
+ *
+ * Tolerances (the device computes in float32, eps32 = 6e-8):
+ *   P:   |P_cl - P_cpu| <= 1e-5 * bounding-box diagonal (the requirement).
+ *   Su, Sv (and second derivatives, checked on a subset): the data and
+ *        tables are rounded to float, so a derivative carries an absolute
+ *        error ~ eps32 * |control points| * (the 2^(m+1) * 2^d chain-rule
+ *        scale) * (sum of |basis weights|, < 4) on levels 1 and 2 (which
+ *        use absolute positions) and a relative error ~ (m + K) * eps32 on
+ *        deeper levels (which use coefficients relative to the limit
+ *        point). We require
+ *            |dS_cl - dS_cpu| <= 1e-3 * |dS_cpu| + 1e-5 * diag * 4^(d+1),
+ *        i.e. float-rounding-sized errors with a margin of ~20x, and report
+ *        the measured maxima. Second derivatives use 1e-3 and 16^(d+1).
+ * Near an EV the samples' (u,v) are rounded to float before both paths
+ * see them: the device receives float parameters, and at an EV off the
+ * ptex origin (u0 = 0.25, 0.5, ...) a 1e-7 offset is only resolved to 2^-24
+ * there; comparing the function at one parameter separates that from the
+ * evaluation error.
+ *
+ * Also: batches of 0, 1 and odd sizes; a batch split in many device
+ * allocations (max_alloc_bytes forced small) must equal the unsplit one;
+ * f32 host buffers equal the f64 ones rounded; invalid samples, an unknown
+ * device and a failing build return their statuses.
+ *
+ * Exit 77 (skip) only when no OpenCL platform or device exists at all. */
+#include "ccsmooth.h"
+#include "ccsmooth_cl.h"
+#include "obj_reader.h"
+#include "testutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+typedef struct mesh {
+    int nv, nf;
+    double *pos;
+    int *sizes, *verts;
+    char name[64];
+} mesh;
+
+static double diag_of(const mesh *m)
+{
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < m->nv; ++i)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = fmin(lo[c], m->pos[3 * i + c]);
+            hi[c] = fmax(hi[c], m->pos[3 * i + c]);
+        }
+    return sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+/* Disjoint n-gonal prisms, n = 3..nmax, along x. */
+static mesh prisms(int nmax)
+{
+    mesh m;
+    memset(&m, 0, sizeof m);
+    int nv = 0, nf = 0, nidx = 0;
+    for (int n = 3; n <= nmax; ++n) { nv += 2 * n; nf += n + 2; nidx += 4 * n + 2 * n; }
+    m.pos = malloc(sizeof(double) * 3 * (size_t)nv);
+    m.sizes = malloc(sizeof(int) * (size_t)nf);
+    m.verts = malloc(sizeof(int) * (size_t)nidx);
+    int v = 0, f = 0, k = 0;
+    double x0 = 0;
+    for (int n = 3; n <= nmax; ++n) {
+        double r = 1.0 + 0.05 * n;
+        int b = v;
+        for (int l = 0; l < 2; ++l)
+            for (int i = 0; i < n; ++i) {
+                double a = 2 * PI * i / n;
+                m.pos[3 * v] = x0 + r * cos(a);
+                m.pos[3 * v + 1] = r * sin(a);
+                m.pos[3 * v + 2] = l ? 1.0 + 0.02 * n : 0.0;
+                ++v;
+            }
+        /* bottom cap (seen from below: clockwise in xy), top cap, sides */
+        m.sizes[f++] = n;
+        for (int i = 0; i < n; ++i) m.verts[k++] = b + (n - i) % n;
+        m.sizes[f++] = n;
+        for (int i = 0; i < n; ++i) m.verts[k++] = b + n + i;
+        for (int i = 0; i < n; ++i) {
+            m.sizes[f++] = 4;
+            m.verts[k++] = b + i;
+            m.verts[k++] = b + (i + 1) % n;
+            m.verts[k++] = b + n + (i + 1) % n;
+            m.verts[k++] = b + n + i;
+        }
+        x0 += 2 * r + 0.5;
+    }
+    m.nv = nv; m.nf = nf;
+    snprintf(m.name, sizeof m.name, "prisms 3..%d", nmax);
+    return m;
+}
+
+static int load(const char *file, mesh *m)
+{
+    char path[1024], err[256];
+    ccs_obj o;
+    snprintf(path, sizeof path, "%s/meshes/%s", CCS_SHARED_DIR, file);
+    if (ccs_obj_load(path, &o, err, sizeof err)) { fprintf(stderr, "%s\n", err); return -1; }
+    m->nv = o.vertex_count; m->nf = o.face_count;
+    m->pos = o.positions; m->sizes = o.face_sizes; m->verts = o.face_vertices;
+    o.positions = NULL; o.face_sizes = NULL; o.face_vertices = NULL;
+    ccs_obj_free(&o);
+    snprintf(m->name, sizeof m->name, "%s", file);
+    return 0;
+}
+
+static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
+{
+    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts};
+    size_t bytes;
+    ccs_error err;
+    if (ccs_surface_memory_bound(&cm, sch, &bytes) != ccs_status_ok) return NULL;
+    void *mem = malloc(bytes);
+    ccs_surface *s;
+    if (ccs_surface_build(&cm, sch, mem, bytes, &s, &err) != ccs_status_ok) {
+        fprintf(stderr, "%s: build: %s\n", m->name, err.message);
+        free(mem);
+        return NULL;
+    }
+    return s;
+}
+
+static double n3(const double *a) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+static double d3(const double *a, const double *b)
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return n3(d);
+}
+
+/* Ptex depth of each face, read through the evaluator: the finest grid
+ * whose cell corners are EVs is found by probing; here the depth only
+ * scales tolerances, so the isolation level bounds it. */
+static int depth_bound(const ccs_surface *s) { int L = ccs_surface_isolation_level(s); return L < 0 ? 2 : L; }
+
+typedef struct maxerr { double P, d1, d2; double d1_rel, d1_abs; } maxerr;
+
+/* Compares CL (f64 host buffers) against CPU on the samples; d2: also
+ * second derivatives. Returns the number of violations. */
+static long compare(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *q, size_t n, double diag,
+                    int d2, const char *what, maxerr *me)
+{
+    size_t b3 = sizeof(double) * 3 * n;
+    double *cpu = malloc(6 * b3), *gpu = malloc(6 * b3);
+    unsigned char *fc = malloc(n + 1), *fg = malloc(n + 1);
+    ccs_outputs o = {cpu, cpu + 3 * n, cpu + 6 * n, d2 ? cpu + 9 * n : NULL, d2 ? cpu + 12 * n : NULL,
+                     d2 ? cpu + 15 * n : NULL, NULL, fc};
+    ccs_error err;
+    ccs_status st = ccs_surface_evaluate(s, q, n, &o, &err);
+    CHECK_MSG(CCS_SUCCEEDED(st), "%s: cpu: %s", what, err.message);
+    ccs_cl_outputs co;
+    memset(&co, 0, sizeof co);
+    co.precision = ccs_cl_f64;
+    co.P = gpu; co.Su = gpu + 3 * n; co.Sv = gpu + 6 * n;
+    if (d2) { co.Suu = gpu + 9 * n; co.Suv = gpu + 12 * n; co.Svv = gpu + 15 * n; }
+    co.flags = fg;
+    ccs_cl_error ce;
+    ccs_cl_status cst = ccs_cl_evaluate(cs, q, n, &co, NULL, &ce);
+    CHECK_MSG(cst == ccs_cl_status_ok, "%s: cl: %s", what, ce.message);
+    long bad = 0;
+    int dmax = depth_bound(s);
+    double s1 = 1e-5 * diag * pow(4.0, dmax + 1), s2 = 1e-5 * diag * pow(16.0, dmax + 1);
+    for (size_t i = 0; i < n && cst == ccs_cl_status_ok; ++i) {
+        double eP = d3(gpu + 3 * i, cpu + 3 * i) / diag;
+        if (eP > me->P) me->P = eP;
+        if (!(eP <= 1e-5)) {
+            if (bad++ < 5) fprintf(stderr, "%s: sample %zu (face %d, %.17g, %.17g): P error %.3g of diag\n", what, i,
+                                   q[i].face, q[i].u, q[i].v, eP);
+        }
+        if (fc[i] != fg[i] && bad++ < 5) fprintf(stderr, "%s: sample %zu: flags %d vs %d\n", what, i, fc[i], fg[i]);
+        for (int k = 1; k < (d2 ? 6 : 3); ++k) {
+            const double *a = gpu + 3 * (k * n + i), *b = cpu + 3 * (k * n + i);
+            double e = d3(a, b), ref = n3(b), tol = 1e-3 * ref + (k < 3 ? s1 : s2);
+            if (!isfinite(ref)) continue;  /* overflowed on the CPU too: not comparable */
+            double *use = k < 3 ? &me->d1 : &me->d2;
+            if (e / tol > *use) *use = e / tol;
+            if (k < 3 && ref >= 1e-2 * diag && e / ref > me->d1_rel) me->d1_rel = e / ref;
+            if (!(e <= tol)) {
+                if (bad++ < 5)
+                    fprintf(stderr, "%s: sample %zu (face %d, %.9g, %.9g): derivative %d error %.3g, |ref| %.3g\n", what,
+                            i, q[i].face, q[i].u, q[i].v, k, e, ref);
+            }
+        }
+    }
+    free(cpu); free(gpu); free(fc); free(fg);
+    return bad;
+}
+
+/* Exact EV corners: cell corners at multiples of 1/4 flagged by the CPU. */
+static size_t ev_corners(const ccs_surface *s, ccs_sample **out)
+{
+    int np = ccs_surface_ptex_face_count(s);
+    size_t n = (size_t)np * 25, k = 0;
+    ccs_sample *q = malloc(sizeof *q * n);
+    unsigned char *fl = malloc(n);
+    for (int f = 0; f < np; ++f)
+        for (int i = 0; i < 5; ++i)
+            for (int j = 0; j < 5; ++j) { q[k].face = f; q[k].u = i / 4.0; q[k].v = j / 4.0; ++k; }
+    ccs_outputs o;
+    memset(&o, 0, sizeof o);
+    o.flags = fl;
+    double *P = malloc(sizeof(double) * 3 * n);
+    o.P = P;
+    ccs_surface_evaluate(s, q, n, &o, NULL);
+    size_t m = 0;
+    for (size_t i = 0; i < n; ++i) if (fl[i] & CCS_FLAG_CORNER) q[m++] = q[i];
+    free(fl); free(P);
+    *out = q;
+    return m;
+}
+
+static double clampu(double x) { return x < 0 ? -x : x > 1 ? 2 - x : x; }
+
+static void test_mesh(ccs_cl_context *ctx, const mesh *m, const ccs_scheme *sch, const char *sname, size_t nrand)
+{
+    ccs_surface *s = build(m, sch);
+    CHECK_MSG(s != NULL, "%s: build failed", m->name);
+    if (!s) return;
+    double diag = diag_of(m);
+    ccs_cl_surface *cs = NULL;
+    ccs_cl_error ce;
+    ccs_cl_status st = ccs_cl_surface_upload(ctx, s, &cs, &ce);
+    CHECK_MSG(st == ccs_cl_status_ok, "%s: upload: %s", m->name, ce.message);
+    if (st != ccs_cl_status_ok) { free(s); return; }
+    int np = ccs_surface_ptex_face_count(s);
+    tu_rng r = {0x243F6A8885A308D3ull ^ (uint64_t)np};
+    ccs_sample *q = malloc(sizeof *q * nrand);
+    for (size_t i = 0; i < nrand; ++i) {
+        q[i].face = (int)(tu_next(&r) % (uint64_t)np);
+        q[i].u = tu_uniform(&r);
+        q[i].v = tu_uniform(&r);
+    }
+    char what[160];
+    maxerr me = {0, 0, 0, 0, 0};
+    snprintf(what, sizeof what, "%s [%s] random", m->name, sname);
+    long bad = compare(cs, s, q, nrand, diag, 0, what, &me);
+    maxerr me2 = {0, 0, 0, 0, 0};
+    bad += compare(cs, s, q, nrand < 100000 ? nrand : 100000, diag, 1, what, &me2);
+    /* EV corners and their 1e-6 neighbourhoods. */
+    ccs_sample *ev;
+    size_t nev = ev_corners(s, &ev);
+    size_t nn = nev * 65;
+    ccs_sample *near = malloc(sizeof *near * (nn ? nn : 1));
+    size_t k = 0;
+    for (size_t e = 0; e < nev; ++e) {
+        near[k++] = ev[e];
+        for (int j = 0; j < 64; ++j) {
+            double rad = pow(10.0, -9.0 + 3.0 * tu_uniform(&r)), a = 2 * PI * tu_uniform(&r);
+            ccs_sample x = ev[e];
+            x.u = (double)(float)clampu(x.u + rad * cos(a));
+            x.v = (double)(float)clampu(x.v + rad * sin(a));
+            near[k++] = x;
+        }
+    }
+    maxerr me3 = {0, 0, 0, 0, 0};
+    snprintf(what, sizeof what, "%s [%s] near EVs", m->name, sname);
+    if (nn) bad += compare(cs, s, near, nn, diag, 1, what, &me3);
+    CHECK_MSG(bad == 0, "%s [%s]: %ld violations", m->name, sname, bad);
+    printf("%-24s %-14s %7zu random + %5zu EVs x 65: max P error %.2e of diag (near EVs %.2e); share of the "
+           "tolerance used: Su,Sv %.2e, 2nd %.2e, near EVs %.2e, %.2e; max rel. Su,Sv error %.2e\n",
+           m->name, sname, nrand, nev, me.P, me3.P, me.d1, me2.d2, me3.d1, me3.d2, me.d1_rel);
+    free(q); free(ev); free(near);
+    ccs_cl_surface_release(cs);
+    free(s);
+}
+
+/* Batch sizes, splitting, f32 buffers, invalid samples. */
+static void test_batches(const mesh *m)
+{
+    ccs_surface *s = build(m, NULL);
+    CHECK(s != NULL);
+    if (!s) return;
+    ccs_cl_options opt;
+    memset(&opt, 0, sizeof opt);
+    ccs_cl_context *big = NULL, *small = NULL;
+    ccs_cl_error ce;
+    CHECK(ccs_cl_context_create(&opt, &big, &ce) == ccs_cl_status_ok);
+    opt.max_alloc_bytes = 12 * 1000 + 5;  /* 1000 samples per device batch */
+    CHECK_MSG(ccs_cl_context_create(&opt, &small, &ce) == ccs_cl_status_ok, "%s", ce.message);
+    ccs_cl_surface *cb = NULL, *cs = NULL;
+    /* The upload itself must fit the small limit: this mesh's data does. */
+    CHECK(ccs_cl_surface_upload(big, s, &cb, &ce) == ccs_cl_status_ok);
+    ccs_cl_status up = ccs_cl_surface_upload(small, s, &cs, &ce);
+    CHECK_MSG(up == ccs_cl_status_out_of_device_memory, "small upload: %s", ccs_cl_status_string(up));
+    ccs_cl_context_destroy(small);
+    small = NULL;
+    size_t dbytes = 0;
+    {
+        ccs_cl_surface *probe = cb;
+        dbytes = ccs_cl_surface_bytes(probe);
+    }
+    opt.max_alloc_bytes = dbytes;  /* every surface buffer fits; batches of dbytes/12 samples */
+    CHECK(ccs_cl_context_create(&opt, &small, &ce) == ccs_cl_status_ok);
+    CHECK_MSG(ccs_cl_surface_upload(small, s, &cs, &ce) == ccs_cl_status_ok, "%s", ce.message);
+    int np = ccs_surface_ptex_face_count(s);
+    size_t N = dbytes / 12 * 3 + 7;  /* > 3 device batches, odd */
+    tu_rng r = {77};
+    ccs_sample *q = malloc(sizeof *q * N);
+    for (size_t i = 0; i < N; ++i) {
+        q[i].face = (int)(tu_next(&r) % (uint64_t)np);
+        q[i].u = tu_uniform(&r); q[i].v = tu_uniform(&r);
+    }
+    double *a = malloc(sizeof(double) * 9 * N), *b = malloc(sizeof(double) * 9 * N);
+    float *f = malloc(sizeof(float) * 9 * N);
+    ccs_cl_outputs o;
+    memset(&o, 0, sizeof o);
+    o.precision = ccs_cl_f64;
+    ccs_cl_timing tm;
+    size_t sizes[] = {0, 1, 3, 17, 1001, 4097, N};
+    for (size_t t = 0; t < sizeof sizes / sizeof sizes[0]; ++t) {
+        size_t n = sizes[t];
+        for (size_t i = 0; i < 9 * N; ++i) a[i] = b[i] = -7.0;
+        o.P = a; o.Su = a + 3 * N; o.Sv = a + 6 * N;
+        CHECK(ccs_cl_evaluate(cb, q, n, &o, &tm, &ce) == ccs_cl_status_ok);
+        CHECK(n == 0 || tm.batches == 1);
+        o.P = b; o.Su = b + 3 * N; o.Sv = b + 6 * N;
+        CHECK(ccs_cl_evaluate(cs, q, n, &o, &tm, &ce) == ccs_cl_status_ok);
+        if (n == N) { CHECK_MSG(tm.batches >= 4, "batches %zu", tm.batches); printf("split batch: %zu samples in %zu device batches\n", n, tm.batches); }
+        CHECK(memcmp(a, b, sizeof(double) * 9 * N) == 0);
+        /* untouched beyond n */
+        CHECK(n == N || a[3 * n] == -7.0);
+        /* matches the CPU's P */
+        if (n) {
+            double *cp = malloc(sizeof(double) * 3 * n);
+            ccs_outputs co;
+            memset(&co, 0, sizeof co);
+            co.P = cp;
+            ccs_surface_evaluate(s, q, n, &co, NULL);
+            double e = 0;
+            for (size_t i = 0; i < 3 * n; ++i) e = fmax(e, fabs(cp[i] - a[i]));
+            CHECK_MSG(e <= 1e-5 * diag_of(m), "batch %zu: P error %g", n, e);
+            free(cp);
+        }
+    }
+    /* f32 host buffers: the f64 results rounded. */
+    ccs_cl_outputs of;
+    memset(&of, 0, sizeof of);
+    of.precision = ccs_cl_f32;
+    of.P = f; of.Su = f + 3 * N; of.Sv = f + 6 * N;
+    CHECK(ccs_cl_evaluate(cs, q, N, &of, NULL, &ce) == ccs_cl_status_ok);
+    o.P = a; o.Su = a + 3 * N; o.Sv = a + 6 * N;
+    CHECK(ccs_cl_evaluate(cs, q, N, &o, NULL, &ce) == ccs_cl_status_ok);
+    size_t diff = 0;
+    for (size_t i = 0; i < 9 * N; ++i) diff += (double)f[i] != a[i];
+    CHECK_MSG(diff == 0, "%zu f32 values differ from the f64 ones", diff);
+    /* Invalid samples: status, index, nothing written. */
+    ccs_sample bad[4] = {{0, 0.5, 0.5}, {np, 0.5, 0.5}, {0, NAN, 0.1}, {0, 0.1, 1.5}};
+    for (int k = 1; k < 4; ++k) {
+        ccs_sample qq[3] = {bad[0], bad[k], bad[0]};
+        for (int i = 0; i < 9; ++i) a[i] = -7.0;
+        ccs_cl_status st = ccs_cl_evaluate(cs, qq, 3, &o, NULL, &ce);
+        CHECK_MSG(st == ccs_cl_status_invalid_sample && ce.sample == 1, "invalid sample %d: %s", k, ccs_cl_status_string(st));
+        CHECK(a[0] == -7.0);
+        if (k == 1) printf("invalid sample message: %s\n", ce.message);
+    }
+    CHECK(ccs_cl_evaluate(NULL, q, 1, &o, NULL, &ce) == ccs_cl_status_invalid_argument);
+    CHECK(ccs_cl_evaluate(cs, NULL, 1, &o, NULL, &ce) == ccs_cl_status_invalid_argument);
+    free(q); free(a); free(b); free(f);
+    ccs_cl_surface_release(cs);
+    ccs_cl_surface_release(cb);
+    ccs_cl_context_destroy(small);
+    ccs_cl_context_destroy(big);
+    free(s);
+}
+
+static void test_errors(void)
+{
+    ccs_cl_options opt;
+    ccs_cl_context *c = NULL;
+    ccs_cl_error ce;
+    memset(&opt, 0, sizeof opt);
+    opt.device = "no-such-device-zz";
+    CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_no_device && c == NULL);
+    printf("unknown device: %s\n", ce.message);
+    opt.device = "999";
+    CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_no_device);
+    opt.device = "0:0";
+    CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_ok);
+    ccs_cl_context_destroy(c);
+    opt.device = NULL;
+    opt.build_options = "-DCCS_CL_TEST_BUILD_ERROR";
+    CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_build_failed && c == NULL);
+    CHECK_MSG(strstr(ce.build_log, "CCS_CL_TEST_BUILD_ERROR") != NULL, "build log: %s", ce.build_log);
+    printf("build failure: %s; log %zu bytes\n", ce.message, strlen(ce.build_log));
+    CHECK(ccs_cl_context_create(NULL, NULL, &ce) == ccs_cl_status_invalid_argument);
+    CHECK(strcmp(ccs_cl_status_string(ccs_cl_status_build_failed), "build_failed") == 0);
+    CHECK(strcmp(ccs_cl_status_string((ccs_cl_status)99), "unknown") == 0);
+}
+
+int main(int argc, char **argv)
+{
+    size_t nrand = argc > 1 ? (size_t)atof(argv[1]) : 1000000;
+    char list[4096];
+    long ln = ccs_cl_list_devices(list, sizeof list);
+    if (ln <= 0) {
+        printf("SKIP: no OpenCL %s on this machine\n", ln < 0 ? "platform" : "device");
+        return 77;
+    }
+    printf("OpenCL devices:\n%s", list);
+    ccs_cl_context *ctx = NULL;
+    ccs_cl_error ce;
+    ccs_cl_status st = ccs_cl_context_create(NULL, &ctx, &ce);
+    if (st != ccs_cl_status_ok) {
+        fprintf(stderr, "context: %s: %s\n%s\n", ccs_cl_status_string(st), ce.message, ce.build_log);
+        return 1;
+    }
+    printf("device: %s\n", ccs_cl_device_name(ctx));
+    const char *files[] = {"catmark_cube.obj", "catmark_toroidal_tet.obj", "catmark_righthanded.obj",
+                           "catmark_smoothtris0.obj"};
+    mesh ms[5];
+    int nm = 0;
+    for (int i = 0; i < 4; ++i) {
+        if (load(files[i], &ms[nm]) == 0) ++nm;
+        else CHECK_MSG(0, "cannot load %s", files[i]);
+    }
+    int vmax = ccs_max_static_valence() + 1;
+    if (vmax > CCS_VALENCE_HARD_CAP) vmax = CCS_VALENCE_HARD_CAP;
+    ms[nm++] = prisms(vmax);
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0};
+    for (int i = 0; i < nm; ++i) {
+        test_mesh(ctx, &ms[i], &cc, "CC", nrand);
+        test_mesh(ctx, &ms[i], NULL, "paper default", nrand);
+    }
+    test_batches(&ms[0]);
+    test_errors();
+    ccs_cl_context_destroy(ctx);
+    for (int i = 0; i < nm; ++i) { free(ms[i].pos); free(ms[i].sizes); free(ms[i].verts); }
+    return TEST_RESULT();
+}
