@@ -36,6 +36,7 @@
  * device and a failing build return their statuses.
  *
  * Exit 77 (skip) only when no OpenCL platform or device exists at all. */
+#define _POSIX_C_SOURCE 200809L /* mkdtemp */
 #include "ccsmooth.h"
 #include "ccsmooth_cl.h"
 #include "obj_reader.h"
@@ -399,6 +400,19 @@ static void test_errors(void)
     CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_build_failed && c == NULL);
     CHECK_MSG(strstr(ce.build_log, "CCS_CL_TEST_BUILD_ERROR") != NULL, "build log: %s", ce.build_log);
     printf("build failure: %s; log %zu bytes\n", ce.message, strlen(ce.build_log));
+    /* Binary cache: the second context loads what the first stored. */
+    char dir[] = "/tmp/ccs_cl_cache_XXXXXX";
+    if (mkdtemp(dir)) {
+        memset(&opt, 0, sizeof opt);
+        opt.cache_dir = dir;
+        CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_ok);
+        CHECK(ccs_cl_program_from_cache(c) == 0);
+        ccs_cl_context_destroy(c);
+        CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_ok);
+        CHECK_MSG(ccs_cl_program_from_cache(c) == 1, "binary cache in %s not used", dir);
+        ccs_cl_context_destroy(c);
+        printf("binary cache: reused from %s\n", dir);
+    }
     CHECK(ccs_cl_context_create(NULL, NULL, &ce) == ccs_cl_status_invalid_argument);
     CHECK(strcmp(ccs_cl_status_string(ccs_cl_status_build_failed), "build_failed") == 0);
     CHECK(strcmp(ccs_cl_status_string((ccs_cl_status)99), "unknown") == 0);
