@@ -41,6 +41,11 @@ const char kHelp[] =
     "                      (from Su, Sv, Suu, Suv, Svv; at an extraordinary vertex,\n"
     "                      where curvature is undefined, taken 1/1024 inside the\n"
     "                      face)\n"
+    "  --curvature-range LO:HI\n"
+    "                      with --curvature: map mean curvature LO..HI onto the\n"
+    "                      colour map (LO blue, (LO+HI)/2 grey, HI red) instead\n"
+    "                      of the symmetric range from the 98th percentile of\n"
+    "                      |H|; use one range for files that are compared\n"
     "  --ptex-uv           TEXCOORD_0 = the ptex face's own (u,v) (vertices split\n"
     "                      along ptex face borders)\n"
     "  --quiet             no progress and no summary on stderr\n"
@@ -80,7 +85,8 @@ int run_tessellate(int argc, char **argv)
     TessOptions opt;
     SchemeChoice scheme;
     bool rule_given = false, delta_given = false, level_given = false, quiet = false;
-    bool ptex_uv = false;
+    bool ptex_uv = false, range_given = false;
+    double range_lo = 0, range_hi = 0;
     for (int i = 0; i < argc; ++i) {
         std::string a = argv[i], err;
         if (a == "-h" || a == "--help") {
@@ -109,6 +115,14 @@ int run_tessellate(int argc, char **argv)
             }
         } else if (a == "--curvature") {
             opt.curvature = true;
+        } else if (a == "--curvature-range") {
+            if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
+            std::string v = argv[++i];
+            size_t colon = v.find(':');
+            if (colon == std::string::npos || !parse_double_arg(v.substr(0, colon), &range_lo) ||
+                !parse_double_arg(v.substr(colon + 1), &range_hi) || !(range_lo < range_hi))
+                return usage_error(cmd, "--curvature-range must be LO:HI with LO < HI, not '" + v + "'");
+            range_given = true;
         } else if (a == "--ptex-uv") {
             ptex_uv = true;
         } else if (a == "--quiet") {
@@ -123,6 +137,7 @@ int run_tessellate(int argc, char **argv)
     }
     if (input.empty()) return usage_error(cmd, "no input OBJ file");
     if (output.empty()) return usage_error(cmd, "no output file (-o OUT.glb or OUT.gltf)");
+    if (range_given && !opt.curvature) return usage_error(cmd, "--curvature-range needs --curvature");
     if (level_given && opt.tolerance > 0)
         return usage_error(cmd, "--level and --tolerance exclude each other");
     {
@@ -188,16 +203,24 @@ int run_tessellate(int argc, char **argv)
     if (opt.curvature) {
         for (float &h : tm.mean_curvature) if (!std::isfinite(h)) h = 0;
         for (float &k : tm.gaussian_curvature) if (!std::isfinite(k)) k = 0;
-        double m = symmetric_range(tm.mean_curvature);
+        double lo = range_lo, hi = range_hi;
+        if (!range_given) {
+            hi = symmetric_range(tm.mean_curvature);
+            lo = -hi;
+        }
         colour.resize(3 * tm.mean_curvature.size());
         for (size_t i = 0; i < tm.mean_curvature.size(); ++i)
-            cool_warm(0.5 + 0.5 * tm.mean_curvature[i] / m, &colour[3 * i]);
+            cool_warm((tm.mean_curvature[i] - lo) / (hi - lo), &colour[3 * i]);
         gm.attributes.push_back({"COLOR_0", 3, colour.data(), remap});
         gm.attributes.push_back({"_MEAN_CURVATURE", 1, tm.mean_curvature.data(), remap});
         gm.attributes.push_back({"_GAUSSIAN_CURVATURE", 1, tm.gaussian_curvature.data(), remap});
-        extras += ",\"color_map\":\"Moreland cool-warm (blue negative, grey 0, red positive mean "
-                  "curvature)\",\"mean_curvature_range\":[" +
-                  json_number(-m) + "," + json_number(m) + "]";
+        if (range_given)
+            extras += ",\"color_map\":\"Moreland cool-warm over mean_curvature_range (blue low, grey at the "
+                      "middle, red high)\"";
+        else
+            extras += ",\"color_map\":\"Moreland cool-warm (blue negative, grey 0, red positive mean "
+                      "curvature)\"";
+        extras += ",\"mean_curvature_range\":[" + json_number(lo) + "," + json_number(hi) + "]";
     }
     extras += "}}";
     gm.asset_extras_json = extras;

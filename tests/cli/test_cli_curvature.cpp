@@ -7,7 +7,8 @@
 // 1% of 1, every |H*R - 1| < 5%, every |K*R^2 - 1| < 10% (the limit
 // surface of such a cage is close to, not exactly, a sphere; measured
 // 0.9985, 3.7% and 7.5%). COLOR_0 and the range in asset.extras are
-// checked for presence and consistency.
+// checked for presence and consistency; with --curvature-range LO:HI every
+// COLOR_0 is the colour map at (H - LO)/(HI - LO) and extras name the range.
 // Usage: test_cli_curvature PATH/TO/ccsmooth
 #include <cmath>
 #include <array>
@@ -15,6 +16,7 @@
 #include <tuple>
 
 #include "cli_test_util.h"
+#include "curvature.h"
 #include "gltf_load.h"
 
 using namespace clitest;
@@ -117,6 +119,43 @@ int main(int argc, char **argv)
                 "max |H*R-1| %.4f, max |K*R^2-1| %.4f\n",
                 R, worst_r, regular, V, sum_h / static_cast<double>(regular), worst_h, worst_k);
     CHECK(regular > V / 2);
+
+    // A fixed colour range.
+    RunResult fr = run({argv[1], "tessellate", dir / "sphere.obj", "-o", dir / "fixed.glb", "--level", "2",
+                        "--curvature", "--curvature-range", "0.5:1.5", "--scheme", "tuned", "--quiet"});
+    CHECK_MSG(fr.status == 0, "exit %d: %s", fr.status, fr.err.c_str());
+    GltfData gf;
+    CHECK_MSG(load_gltf(dir / "fixed.glb", gf, err), "%s", err.c_str());
+    {
+        const std::string &x = gf.asset_extras_json;
+        size_t at = x.find("\"mean_curvature_range\":[");
+        double lo = 0, hi = 0;
+        if (at != std::string::npos) {
+            char *end;
+            lo = std::strtod(x.c_str() + at + 24, &end);
+            hi = *end == ',' ? std::strtod(end + 1, nullptr) : 0;
+        }
+        CHECK_MSG(lo == 0.5 && hi == 1.5 && contains(x, "\"scheme\":\"tuned\""), "extras: %s", x.c_str());
+    }
+    if (gf.has("COLOR_0") && gf.has("_MEAN_CURVATURE")) {
+        long long bad = 0;
+        for (size_t v = 0; v < gf.vertex_count; ++v) {
+            float rgb[3];
+            ccs_cli::cool_warm((gf["_MEAN_CURVATURE"][v] - 0.5) / 1.0, rgb);
+            for (int c = 0; c < 3; ++c)
+                if (rgb[c] != gf["COLOR_0"][3 * v + static_cast<size_t>(c)]) ++bad;
+        }
+        CHECK_MSG(bad == 0, "%lld COLOR_0 components off the fixed range", bad);
+    }
+    for (const char *r : {"1:1", "x:1", "0.5", "2:1"}) {
+        RunResult b = run({argv[1], "tessellate", dir / "sphere.obj", "-o", dir / "bad.glb", "--curvature",
+                           "--curvature-range", r});
+        CHECK_MSG(b.status == 2 && contains(b.err, "--curvature-range"), "range %s: exit %d: %s", r, b.status,
+                  b.err.c_str());
+    }
+    RunResult nc = run({argv[1], "tessellate", dir / "sphere.obj", "-o", dir / "bad.glb", "--curvature-range", "0:1"});
+    CHECK_MSG(nc.status == 2 && contains(nc.err, "needs --curvature"), "range without --curvature: %s",
+              nc.err.c_str());
     CHECK_MSG(worst_r < 0.005, "radial deviation %.4f", worst_r);
     CHECK_MSG(std::fabs(sum_h / static_cast<double>(regular) - 1) < 0.01, "mean H*R %.4f",
               sum_h / static_cast<double>(regular));
