@@ -1,0 +1,130 @@
+/* Mesh-level invariants shared by fuzz_obj and fuzz_build: size query,
+ * build into an exactly sized block (ASan sees any write past it), a
+ * too-small block first, error reports that name elements in range, and
+ * evaluation of every ptex face at its corners, centre and near-corner
+ * parameters (1e-300, denormals). */
+#ifndef CCS_FUZZ_MESH_H
+#define CCS_FUZZ_MESH_H
+
+#include "ccsmooth.h"
+#include "fuzz_common.h"
+
+/* Bounds that keep one execution fast and inside libFuzzer's memory limit;
+ * larger meshes are skipped, not errors. */
+#define FZ_MAX_BYTES (16u << 20)
+#define FZ_MAX_PTEX_EVAL 48
+
+static inline void fz_check_error(const ccs_mesh *m, ccs_status st, const ccs_error *e, int finite)
+{
+    if (finite) FUZZ_ASSERT(st != ccs_status_non_finite_coordinate, "finite positions: %s", e->message);
+    FUZZ_ASSERT(st > ccs_status_ok_corner && st < ccs_status_count_, "status %d", (int)st);
+    FUZZ_ASSERT(e->status == st, "err.status %s, returned %s", ccs_status_string(e->status), ccs_status_string(st));
+    FUZZ_ASSERT(memchr(e->message, '\0', sizeof e->message) != NULL, "message not terminated");
+    FUZZ_ASSERT(e->message[0] != '\0', "%s without a message", ccs_status_string(st));
+    FUZZ_ASSERT(e->face >= -1 && e->face < (m->face_count > 0 ? m->face_count : 0),
+                "err.face %d of %d faces (%s)", e->face, m->face_count, e->message);
+    /* index_out_of_range reports the offending index itself in err.vertex. */
+    if (st != ccs_status_index_out_of_range)
+        FUZZ_ASSERT(e->vertex >= -1 && e->vertex < (m->vertex_count > 0 ? m->vertex_count : 0),
+                    "err.vertex %d of %d (%s)", e->vertex, m->vertex_count, e->message);
+}
+
+static inline void fz_eval_surface(const ccs_surface *s, int tame)
+{
+    static const double uv[][2] = {
+        {0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5, 0.5}, {0.25, 0.75}, {1e-300, 0}, {0, 1e-300},
+        {4.9406564584124654e-324, 4.9406564584124654e-324}, {2.2250738585072009e-308, 1e-310},
+        {0.5, 0}, {1e-9, 1e-12}};
+    enum { NUV = sizeof uv / sizeof uv[0] };
+    ccs_sample smp[NUV];
+    double buf[7][3 * NUV];
+    unsigned char flags[NUV];
+    ccs_outputs o = {buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], flags};
+    ccs_error e;
+    int np = ccs_surface_ptex_face_count(s), f, i;
+    memset(flags, 0, sizeof flags);
+    FUZZ_ASSERT(np >= 0, "%d ptex faces", np);
+    if (np == 0) {  /* an empty mesh builds an empty surface */
+        smp[0].face = 0; smp[0].u = smp[0].v = 0.5;
+        ccs_status st = ccs_surface_evaluate(s, smp, 1, &o, &e);
+        FUZZ_ASSERT(st == ccs_status_face_out_of_range, "empty surface: %s", ccs_status_string(st));
+    }
+    for (f = 0; f < np && f < FZ_MAX_PTEX_EVAL; ++f) {
+        for (i = 0; i < NUV; ++i) { smp[i].face = f; smp[i].u = uv[i][0]; smp[i].v = uv[i][1]; }
+        ccs_status st = ccs_surface_evaluate(s, smp, NUV, &o, &e);
+        FUZZ_ASSERT(CCS_SUCCEEDED(st), "ptex %d: %s (%s)", f, ccs_status_string(st), e.message);
+        if (!tame) continue;
+        for (i = 0; i < NUV; ++i) {
+            double mx = uv[i][0] > uv[i][1] ? uv[i][0] : uv[i][1];
+            FUZZ_ASSERT(fz_all_finite(buf[0] + 3 * i, 3), "ptex %d (%g,%g): P not finite", f, uv[i][0], uv[i][1]);
+            FUZZ_ASSERT(fz_all_finite(buf[6] + 3 * i, 3), "ptex %d (%g,%g): N not finite", f, uv[i][0], uv[i][1]);
+            for (int k = 1; k < 6; ++k) {
+                if (fz_check_nan_at(mx)) FUZZ_ASSERT(!fz_any_nan(buf[k] + 3 * i, 3), "ptex %d (%g,%g): NaN in output %d", f, uv[i][0], uv[i][1], k);
+                if (mx >= ldexp(1.0, -200))
+                    FUZZ_ASSERT(fz_all_finite(buf[k] + 3 * i, 3), "ptex %d (%g,%g): output %d not finite", f, uv[i][0], uv[i][1], k);
+            }
+            /* The extraordinary vertex may be any corner of a ptex quad. */
+            if (flags[i] & CCS_FLAG_CORNER)
+                FUZZ_ASSERT((uv[i][0] == 0.0 || uv[i][0] == 1.0) && (uv[i][1] == 0.0 || uv[i][1] == 1.0),
+                            "corner flag at (%g,%g)", uv[i][0], uv[i][1]);
+        }
+    }
+}
+
+/* Runs the size query and the build; `small` (0..255) picks the size of a
+ * deliberately short first attempt. tame: every coordinate within 1e6 (then outputs
+ * must be finite); finite: the positions are finite (then a
+ * non_finite_coordinate error is a finding; callers pass tame). */
+static inline void fz_build_and_check(const ccs_mesh *m, const ccs_scheme *sch, int tame, int finite,
+                                      unsigned small)
+{
+    size_t bound = 0;
+    ccs_error e;
+    ccs_surface *s = NULL;
+    ccs_status st = ccs_surface_memory_bound(m, sch, &bound);
+    if (st != ccs_status_ok) {
+        FUZZ_ASSERT(st == ccs_status_mesh_too_large || st == ccs_status_invalid_argument ||
+                    st == ccs_status_invalid_scheme || st == ccs_status_face_too_small ||
+                    st == ccs_status_face_too_large,
+                    "memory_bound: %s", ccs_status_string(st));
+        return;
+    }
+    FUZZ_ASSERT(bound > 0, "bound 0");
+    if (bound > FZ_MAX_BYTES) return;
+
+    /* Short block first: must fail cleanly (or succeed if it is enough). */
+    size_t sb = bound * small / 256u;
+    void *mem = malloc(sb ? sb : 1);
+    if (!mem) return;
+    memset(&e, 0, sizeof e);
+    st = ccs_surface_build(m, sch, mem, sb, &s, &e);
+    ccs_status short_st = st;
+    if (st == ccs_status_ok) {
+        FUZZ_ASSERT(ccs_surface_bytes(s) <= sb, "surface bytes %zu > block %zu", ccs_surface_bytes(s), sb);
+    } else if (st == ccs_status_workspace_too_small) {
+        FUZZ_ASSERT(e.bytes_needed > sb && e.bytes_needed <= bound,
+                    "bytes_needed %zu, block %zu, bound %zu", e.bytes_needed, sb, bound);
+    } else {
+        fz_check_error(m, st, &e, finite);
+    }
+    free(mem);
+
+    mem = malloc(bound);
+    if (!mem) return;
+    memset(&e, 0, sizeof e);
+    s = NULL;
+    st = ccs_surface_build(m, sch, mem, bound, &s, &e);
+    FUZZ_ASSERT(st != ccs_status_workspace_too_small, "the bound (%zu) is too small: needs %zu", bound, e.bytes_needed);
+    if (short_st != ccs_status_workspace_too_small)
+        FUZZ_ASSERT(short_st == st, "short block says %s, full block %s", ccs_status_string(short_st), ccs_status_string(st));
+    if (st == ccs_status_ok) {
+        FUZZ_ASSERT(s != NULL && ccs_surface_bytes(s) <= bound, "surface");
+        FUZZ_ASSERT(ccs_surface_at(mem) == s, "ccs_surface_at");
+        fz_eval_surface(s, tame);
+    } else {
+        fz_check_error(m, st, &e, finite);
+    }
+    free(mem);
+}
+
+#endif

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora under tests/fuzz/seeds/<target>/ (committed; rerun
+after changing an input format). OBJ seeds are the small meshes of
+../shared/meshes plus hand-made cases; fuzz_build seeds are the same meshes
+in fuzz_build's binary format; fuzz_eval and fuzz_patch seeds cover each
+mesh, scheme and valence class.
+
+    python3 tests/fuzz/gen_seeds.py [path/to/shared/meshes]
+"""
+import glob, os, struct, sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+meshes = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', '..', '..', 'shared', 'meshes')
+out = os.path.join(here, 'seeds')
+
+
+def write(target, name, data):
+    d = os.path.join(out, target)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), 'wb') as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def parse_obj(text):
+    vs, fs = [], []
+    for line in text.splitlines():
+        w = line.split()
+        if not w:
+            continue
+        if w[0] == 'v':
+            vs.append([float(x) for x in w[1:4]])
+        elif w[0] == 'f':
+            fs.append([int(x.split('/')[0]) - 1 for x in w[1:]])
+    return vs, fs
+
+
+def enc_build(vs, fs, scheme=0, mode=0, small=128):
+    b = bytearray([scheme, mode, small])
+    b += struct.pack('<HH', len(vs), len(fs))
+    for f in fs:
+        b += bytes([len(f)]) if len(f) < 255 else bytes([255]) + struct.pack('<H', len(f))
+    for f in fs:
+        for i in f:
+            b += struct.pack('<H', i + 2)
+    for v in vs:
+        for c in v:
+            if mode & 1:
+                b += struct.pack('<d', c)
+            else:
+                b += struct.pack('<h', max(-32768, min(32767, int(round(c * 256)))))
+    return bytes(b)
+
+
+CUBE = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1
+f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"""
+
+hand = {
+    'cube.obj': CUBE,
+    'cube_vt_vn.obj': CUBE.replace('f 1 4 3 2', 'f 1/1/1 4/2/1 3/3/1 2/4/1') + 'vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n',
+    'cube_negative.obj': CUBE + 'f -1 -2 -3\n',
+    'cube_tags.obj': CUBE + 't interpolateboundary 1/0/0 1\nt corner 1/1/0 3 5.0\nt hole 1/0/0 2\nt crease 2/1/0 1 2 4.0\n',
+    'tetra.obj': 'v 1 1 1\nv -1 -1 1\nv -1 1 -1\nv 1 -1 -1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n',
+    'index0.obj': 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n',
+    'beyond.obj': 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n',
+    'nan.obj': CUBE.replace('v 1 1 1', 'v nan 1 inf'),
+    'crlf.obj': CUBE.replace('\n', '\r\n'),
+    'continuation.obj': 'v 0 0 \\\n0\n' + CUBE,
+    'empty.obj': '',
+    'comment.obj': '# nothing\n',
+    'big_index.obj': 'v 0 0 0\nf 1 2147483647 -2147483648\n',
+}
+
+
+def main():
+    for name, text in hand.items():
+        write('fuzz_obj', name, text)
+    for path in sorted(glob.glob(os.path.join(meshes, '*.obj'))):
+        if os.path.getsize(path) > 4096:
+            continue
+        text = open(path).read()
+        base = os.path.basename(path)[:-4]
+        write('fuzz_obj', base + '.obj', text)
+        vs, fs = parse_obj(text)
+        if len(vs) < 65536 and all(len(f) < 65536 for f in fs):
+            write('fuzz_build', base + '.bin', enc_build(vs, fs, scheme=(len(vs) % 8) << 1, small=len(fs) * 17 % 256))
+    vs, fs = parse_obj(CUBE)
+    write('fuzz_build', 'cube_cc.bin', enc_build(vs, fs, 0))
+    write('fuzz_build', 'cube_default_stride.bin', enc_build(vs, fs, 0, mode=6))
+    write('fuzz_build', 'cube_raw.bin', enc_build(vs, fs, 2, mode=1))
+    vs, fs = parse_obj(hand['tetra.obj'])
+    write('fuzz_build', 'tetra_paper.bin', enc_build(vs, fs, 1 | (3 << 1)))
+
+    # fuzz_eval: [mesh][scheme][mask][count] then samples [face sel][u][v]
+    # (fz_param: 0 -> 0, 1 -> 1, 2 -> denormal, 4 -> 1e-300, 13 -> u32).
+    def p_u32(x):
+        return bytes([13]) + struct.pack('<I', int(x * 4294967295))
+    for mesh in range(5):
+        for scheme in (0, 1, 2, 7, 0x80):
+            s = bytes([mesh, scheme & 0x7f, scheme & 0x80, 6])
+            s += bytes([0, 0, 0]) + bytes([1, 0, 0]) + bytes([2, 4, 2])
+            s += bytes([3]) + p_u32(0.3) + p_u32(0.7)
+            s += bytes([4]) + p_u32(0.01) + bytes([6, 5])
+            s += bytes([5, 1, 1])
+            write('fuzz_eval', 'mesh%d_scheme%02x.bin' % (mesh, scheme), s)
+
+    # fuzz_patch: [valence+2][scheme][flags][u][v] coordinates (int16/256).
+    import math
+    for n in (3, 4, 5, 6, 8, 16, 32, 33, 40, 128, 129, 2):
+        k = 2 * n + 8 if 3 <= n <= 128 else 16
+        for flags, uv in ((0, (13, 13)), (2, (0, 0)), (4, (4, 2))):
+            b = bytearray([n + 2, 3 << 1, flags])
+            for q in uv:
+                b += bytes([q]) + (struct.pack('<I', 0x40000000) if q == 13 else b'')
+            for i in range(k):
+                a = 2 * math.pi * i / max(n, 3)
+                for c in (math.cos(a) * (1 + i // max(n, 1)), math.sin(a) * (1 + i // max(n, 1)), 0.1 * (i % 3)):
+                    b += struct.pack('<h', int(c * 256))
+            write('fuzz_patch', 'n%d_f%d.bin' % (n, flags), bytes(b))
+
+
+main()
