@@ -2,9 +2,10 @@
  *
  * Based on: SPEC.md §1 (standard Catmull–Clark step; the paper's
  * modification, eq. 1 and the edge-point rule; "In a whole mesh"), §2 (the
- * B-spline basis), §5 and §8 (closed-form spectrum and the default delta).
- * Written without looking at lib/: it is meant to disagree with the library
- * whenever the library is wrong.
+ * B-spline basis), §5 and §8 (closed-form spectrum and the default delta);
+ * ../shared/TUNED.md ("Rules", "Parameters (closed form)", the limit point)
+ * for the tuned rule. Written without looking at lib/: it is meant to
+ * disagree with the library whenever the library is wrong.
  *
  * Refinement keeps a half-edge structure. Child face of parent half-edge h
  * (the quad at corner h of its face) gets index h, its half-edges 4h..4h+3,
@@ -285,7 +286,9 @@ static int check_connectivity(const bf_mesh *m)
     return 0;
 }
 
-int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas)
+/* One step; at most one of deltas (paper) and tuned (TUNED.md) is used. */
+static int refine_impl(const bf_mesh *in, bf_mesh *out, const double *deltas,
+                       const bf_tuned *tuned)
 {
     int h, f, v, ne = 0, nv2, nf2, nh2;
     int *heid;
@@ -364,26 +367,34 @@ int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas)
      * edge points from the blended face points, with V and E_j of the
      * previous level. Computed from the unmodified face points of this
      * step; 1-rings of different vertices must not overlap. */
-    if (deltas) {
+    /* The tuned rule (TUNED.md "Rules") at the same places: the ring of
+     * new face points is replaced by its filtered version
+     * Fbar_j = sum_k h_k F^k_{j+k}, h_k = [1 + 2 kappa cos(2 pi k/n)
+     * + 2 sigma cos(4 pi k/n)]/n (n = 3: kappa only, omega = 2 is
+     * omega = -1 there), the 1-ring edge points are recomputed from Fbar as
+     * in the paper, and the vertex point is alpha V + beta avg E + gamma
+     * avg F in level k-1 points (F the old diagonal vertices). */
+    if (deltas || tuned) {
         modified = (unsigned char *)calloc((size_t)(in->nf > 0 ? in->nf : 1), 1);
         if (!modified) goto fail;
         for (v = 0; v < in->nv; ++v) {
             int n = in->valence[v], j, k;
-            double d;
+            double d = 0.0;
             int h0;
             const double *V = in->pos + 3 * v;
-            double *F, *Fb;
+            double *F, *Fb, *hk;
             if (in->vhe[v] < 0 || n == 4) continue;
             if (n > BF_MAX_VALENCE) goto fail;
-            d = deltas[n];
+            if (deltas) d = deltas[n];
             if (n > ring_cap) {
                 free(ring);
                 ring_cap = n;
-                ring = (double *)malloc(sizeof(double) * 6 * (size_t)n);
+                ring = (double *)malloc(sizeof(double) * 7 * (size_t)n);
                 if (!ring) goto fail;
             }
             F = ring;
             Fb = ring + 3 * n;
+            hk = ring + 6 * n;
             /* Ring j: half-edge V->E_j, its face (V, E_j, F_j, E_{j+1}). */
             h0 = in->vhe[v];
             h = h0;
@@ -397,12 +408,46 @@ int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas)
                 h = rot_he(in, h);
             }
             if (h != h0) goto fail;
-            for (j = 0; j < n; ++j) {
-                const double *Fm = F + 3 * ((j + n - 1) % n);
-                const double *Fp = F + 3 * ((j + 1) % n);
-                for (k = 0; k < 3; ++k)
-                    Fb[3 * j + k] = (1.0 - d) * (Fm[k] + Fp[k]) / 2.0 +
-                                    d * F[3 * j + k];
+            if (tuned) {
+                const bf_tuned *t = &tuned[n];
+                int i;
+                for (i = 0; i < n; ++i) {
+                    double a = 2.0 * PI_D * i / n;
+                    hk[i] = 1.0 + 2.0 * t->kappa * cos(a);
+                    if (n > 3) hk[i] += 2.0 * t->sigma * cos(2.0 * a);
+                    hk[i] /= n;
+                }
+                for (j = 0; j < n; ++j) {
+                    double acc[3] = {0, 0, 0};
+                    for (i = 0; i < n; ++i) {
+                        const double *Fi = F + 3 * ((j + i) % n);
+                        for (k = 0; k < 3; ++k) acc[k] += hk[i] * Fi[k];
+                    }
+                    memcpy(Fb + 3 * j, acc, sizeof acc);
+                }
+                /* vertex rule in level k-1 points */
+                {
+                    double se[3] = {0, 0, 0}, sd[3] = {0, 0, 0};
+                    double *vp = out->pos + 3 * v;
+                    h = h0;
+                    for (j = 0; j < n; ++j) {
+                        int e = next_he(in, h);
+                        add3(se, in->pos + 3 * in->hvert[e]);
+                        add3(sd, in->pos + 3 * in->hvert[next_he(in, e)]);
+                        h = rot_he(in, h);
+                    }
+                    for (k = 0; k < 3; ++k)
+                        vp[k] = t->alpha * V[k] + t->beta * se[k] / n +
+                                t->gamma * sd[k] / n;
+                }
+            } else {
+                for (j = 0; j < n; ++j) {
+                    const double *Fm = F + 3 * ((j + n - 1) % n);
+                    const double *Fp = F + 3 * ((j + 1) % n);
+                    for (k = 0; k < 3; ++k)
+                        Fb[3 * j + k] = (1.0 - d) * (Fm[k] + Fp[k]) / 2.0 +
+                                        d * F[3 * j + k];
+                }
             }
             h = h0;
             for (j = 0; j < n; ++j) {
@@ -491,6 +536,16 @@ fail:
     return -1;
 }
 
+int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas)
+{
+    return refine_impl(in, out, deltas, NULL);
+}
+
+int bf_refine_tuned(const bf_mesh *in, bf_mesh *out, const bf_tuned *tuned)
+{
+    return refine_impl(in, out, NULL, tuned);
+}
+
 int bf_is_isolated(const bf_mesh *m)
 {
     int f, h;
@@ -504,8 +559,9 @@ int bf_is_isolated(const bf_mesh *m)
     return 1;
 }
 
-int bf_subdivide(const bf_mesh *in, const double *deltas, int levels,
-                 bf_mesh *out, int *iso)
+static int subdivide_impl(const bf_mesh *in, const double *deltas,
+                          const bf_tuned *tuned, int levels, bf_mesh *out,
+                          int *iso)
 {
     bf_mesh cur, nxt;
     int steps = 0, l;
@@ -522,7 +578,8 @@ int bf_subdivide(const bf_mesh *in, const double *deltas, int levels,
     if (iso) *iso = steps;
     for (l = 1; l <= levels; ++l) {
         /* Level 1 is never modified; levels >= 2 are. */
-        if (bf_refine(&cur, &nxt, l >= 2 ? deltas : NULL)) {
+        if (refine_impl(&cur, &nxt, l >= 2 ? deltas : NULL,
+                        l >= 2 ? tuned : NULL)) {
             bf_mesh_free(&cur);
             return -1;
         }
@@ -531,6 +588,18 @@ int bf_subdivide(const bf_mesh *in, const double *deltas, int levels,
     }
     *out = cur;
     return 0;
+}
+
+int bf_subdivide(const bf_mesh *in, const double *deltas, int levels,
+                 bf_mesh *out, int *iso)
+{
+    return subdivide_impl(in, deltas, NULL, levels, out, iso);
+}
+
+int bf_subdivide_tuned(const bf_mesh *in, const bf_tuned *tuned, int levels,
+                       bf_mesh *out, int *iso)
+{
+    return subdivide_impl(in, NULL, tuned, levels, out, iso);
 }
 
 void bf_limit_point(const bf_mesh *m, int v, double out[3])
@@ -895,6 +964,109 @@ double bf_default_delta(int n)
         if (best == grid && dd_cost(n, 1.0) <= fm) return 1.0;
         return xm;
     }
+}
+
+/* ------------------------------------------------------------------------ */
+/* The tuned rule's parameters (TUNED.md "Parameters (closed form)"). */
+
+/* The root in (0.36, 0.5) of 5 l^3 - l^2 - l + 1/4: bisection, then Newton,
+ * in long double. */
+static double tuned_cubic_root(void)
+{
+    long double lo = 0.36L, hi = 0.5L, x;
+    int i;
+    for (i = 0; i < 200; ++i) {
+        long double mid = (lo + hi) / 2, f = ((5 * mid - 1) * mid - 1) * mid + 0.25L;
+        if (f < 0) lo = mid; else hi = mid;
+        if (hi - lo < 1e-19L) break;
+    }
+    x = (lo + hi) / 2;
+    for (i = 0; i < 3; ++i) {
+        long double f = ((5 * x - 1) * x - 1) * x + 0.25L;
+        long double df = (15 * x - 2) * x - 1;
+        x -= f / df;
+    }
+    return (double)x;
+}
+
+int bf_tuned_params(int n, bf_tuned *out)
+{
+    double L, t, disc, mup, mum, c1, c2;
+    if (n < 3 || n == 4 || n > BF_MAX_VALENCE) return -1;
+    if (n == 3) {
+        out->lambda1 = tuned_cubic_root();
+        out->kappa = 16.0 * out->lambda1 * out->lambda1 * out->lambda1;
+        out->sigma = out->kappa; /* omega = 2 is omega = -1 */
+        L = out->lambda1 * out->lambda1;
+    } else {
+        c1 = cos(2.0 * PI_D / n);
+        c2 = cos(4.0 * PI_D / n);
+        out->kappa = 1.0;
+        out->lambda1 = (5.0 + c1 + sqrt((5.0 + c1) * (5.0 + c1) - 16.0)) / 16.0;
+        L = out->lambda1 * out->lambda1;
+        out->sigma = 16.0 * L * (L - 0.25) / (2.0 * L * (3.0 + c2) - 1.0);
+    }
+    /* mu_minus, the small CC omega = 0 eigenvalue, from the product of the
+     * roots (no cancellation; 0 for n = 3) */
+    t = 0.75 - 7.0 / (4.0 * n);
+    disc = t * t - (1.0 - 3.0 / n) / 4.0;
+    mup = (t + sqrt(disc)) / 2.0;
+    mum = ((1.0 - 3.0 / n) / 16.0) / mup;
+    out->alpha = 0.25 + L + mum;
+    out->beta = (1.0 - 16.0 * L * mum) / 2.0;
+    out->gamma = 0.25 - L - mum + 8.0 * L * mum;
+    return 0;
+}
+
+void bf_tuned_table(bf_tuned tab[BF_MAX_VALENCE + 1])
+{
+    int n;
+    memset(tab, 0, sizeof(bf_tuned) * (BF_MAX_VALENCE + 1));
+    for (n = 3; n <= BF_MAX_VALENCE; ++n)
+        if (n != 4) bf_tuned_params(n, &tab[n]);
+}
+
+void bf_tuned_block(int n, const bf_tuned *t, double M[3][3], double *cup,
+                    double *mu_minus, double left[3])
+{
+    double tt = 0.75 - 7.0 / (4.0 * n), disc = tt * tt - (1.0 - 3.0 / n) / 4.0;
+    double l0 = 1.0, l1, l2, s;
+    M[0][0] = t->alpha;
+    M[0][1] = t->beta;
+    M[0][2] = t->gamma;
+    M[1][0] = 3.0 / 8;
+    M[1][1] = 0.5;
+    M[1][2] = 1.0 / 8;
+    M[2][0] = 0.25;
+    M[2][1] = 0.5;
+    M[2][2] = 0.25;
+    if (cup) *cup = t->lambda1 * t->lambda1;
+    if (mu_minus) *mu_minus = ((1.0 - 3.0 / n) / 16.0) / ((tt + sqrt(disc)) / 2.0);
+    /* l M = l: column 2 gives l1 = 6 l2 - 8 gamma l0, column 1 then
+     * l2 = (2/5)(beta + 4 gamma) l0 (column 0 follows from the row sums) */
+    l2 = 0.4 * (t->beta + 4.0 * t->gamma) * l0;
+    l1 = 6.0 * l2 - 8.0 * t->gamma * l0;
+    s = l0 + l1 + l2;
+    left[0] = l0 / s;
+    left[1] = l1 / s;
+    left[2] = l2 / s;
+}
+
+void bf_tuned_limit_point(const bf_mesh *m, int v, const bf_tuned *t,
+                          double out[3])
+{
+    double se[3] = {0, 0, 0}, sf[3] = {0, 0, 0}, M[3][3], l[3];
+    const double *V = m->pos + 3 * v;
+    int h = m->vhe[v], k, n = m->valence[v];
+    bf_tuned_block(n, t, M, NULL, NULL, l);
+    do {
+        int e = next_he(m, h);
+        add3(se, m->pos + 3 * m->hvert[e]);
+        add3(sf, m->pos + 3 * m->hvert[next_he(m, e)]);
+        h = rot_he(m, h);
+    } while (h != m->vhe[v]);
+    for (k = 0; k < 3; ++k)
+        out[k] = l[0] * V[k] + l[1] * se[k] / n + l[2] * sf[k] / n;
 }
 
 /* ------------------------------------------------------------------------ */

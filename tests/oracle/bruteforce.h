@@ -1,5 +1,6 @@
 /* Brute-force oracle: whole-mesh Catmull–Clark refinement with the paper's
- * face-point blend, written from SPEC.md §1–§3 only (independent of lib/).
+ * face-point blend, written from SPEC.md §1–§3 only (independent of lib/),
+ * and with the tuned rule, written from TUNED.md only.
  *
  * What it does, and why it is a trustworthy reference:
  *   - refines a closed, consistently oriented polygon 2-manifold one level
@@ -20,6 +21,9 @@
 
 #include <stddef.h>
 
+/* Largest valence the delta and tuned tables cover. */
+#define BF_MAX_VALENCE 128
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -28,9 +32,6 @@ extern "C" {
  * dyadic corners of refined faces are exact. Enough for 20+ levels. */
 #define BF_UV_BITS 24
 #define BF_UV_ONE (1 << BF_UV_BITS)
-
-/* Largest valence the delta table covers. */
-#define BF_MAX_VALENCE 128
 
 typedef struct bf_mesh {
     int nv;          /* vertices */
@@ -73,6 +74,48 @@ void bf_mesh_free(bf_mesh *m);
  * level being produced) whether to pass it. Returns 0, or -1 (out of memory,
  * overlapping 1-rings, non-quad face at an extraordinary vertex). */
 int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas);
+
+/* The tuned rule of TUNED.md at valence n: vertex rule
+ * V' = alpha V + beta avg(E) + gamma avg(F) (level k-1 points), face filter
+ * with Fourier response 1, kappa (omega = +-1), sigma (omega = +-2), 0
+ * otherwise; lambda1 the subdominant eigenvalue, cup = saddle = lambda1^2.
+ * For n = 3, omega = 2 is omega = -1: the filter uses kappa only and sigma
+ * is reported as kappa (the response at omega = +-2), as TUNED.md's table
+ * does. */
+typedef struct bf_tuned {
+    double lambda1, kappa, sigma, alpha, beta, gamma;
+} bf_tuned;
+
+/* Parameters from TUNED.md's closed forms (n = 3: the cubic
+ * 5 l^3 - l^2 - l + 1/4 = 0 solved in extended precision). Returns 0, or -1
+ * for n < 3, n = 4 or n > BF_MAX_VALENCE. */
+int bf_tuned_params(int n, bf_tuned *out);
+
+/* Fills tab[3..BF_MAX_VALENCE] (tab[0..2], tab[4] zeroed): the argument of
+ * the *_tuned functions. */
+void bf_tuned_table(bf_tuned tab[BF_MAX_VALENCE + 1]);
+
+/* The omega = 0 block [[alpha, beta, gamma], [3/8, 1/2, 1/8],
+ * [1/4, 1/2, 1/4]] acting on (V, avg E, avg F), its other eigenvalues
+ * (mu_minus, and the cup L = lambda1^2) and its left eigenvector for 1,
+ * normalised to sum 1. */
+void bf_tuned_block(int n, const bf_tuned *t, double M[3][3], double *cup,
+                    double *mu_minus, double left[3]);
+
+/* l . (V, avg E, avg F) of vertex v of m (quads around v): the tuned limit
+ * point when m is the level-1 net or any later tuned level (TUNED.md: the
+ * limit point is the left eigenvector applied to the level-1 net; the
+ * quantity is invariant under the tuned steps). */
+void bf_tuned_limit_point(const bf_mesh *m, int v, const bf_tuned *t,
+                          double out[3]);
+
+/* bf_refine with the tuned rule (tuned[valence]) instead of the paper's
+ * modification, at the same vertices. */
+int bf_refine_tuned(const bf_mesh *in, bf_mesh *out, const bf_tuned *tuned);
+
+/* bf_subdivide with the tuned rule on the steps producing level >= 2. */
+int bf_subdivide_tuned(const bf_mesh *in, const bf_tuned *tuned, int levels,
+                       bf_mesh *out, int *iso);
 
 /* Whether the mesh is a valid level 0 for patches: every face a quad with at
  * most one vertex of valence != 4. */

@@ -1,5 +1,6 @@
 # Oracle tests: the library against an independent brute-force refiner
-# (bruteforce.c, written from SPEC.md only). test_oracle_selfcheck checks
+# (bruteforce.c, written from SPEC.md and, for the tuned rule, TUNED.md
+# only; never from lib/). test_oracle_selfcheck checks
 # the oracle itself and does not need the library.
 oracle_lib = static_library('ccs_oracle', 'bruteforce.c',
   c_args: test_c_args,

@@ -17,10 +17,14 @@
  * at the same relative tolerance on the scale size * 4^L of the level L of
  * the oracle's face (the chain-rule factor of any evaluator). Curvature
  * (ccs_surface_curvature) is compared with K, H from the oracle's
- * derivatives. */
+ * derivatives. Rules: plain CC, paper at delta*(n) and at 0.5, and the
+ * tuned rule (TUNED.md), whose extraordinary corners must be TUNED.md's
+ * limit point; the tuned rule also runs on the cages of cage.h for the
+ * valences 8..32 that the shared meshes lack. */
 #include "ccsmooth.h"
 #include "testutil.h"
 #include "bruteforce.h"
+#include "cage.h"
 
 #include <limits.h>
 #include <string.h>
@@ -51,8 +55,20 @@ static int ptex_level(const bf_mesh *m, int f)
     return L;
 }
 
+/* Limit point of vertex v of a refined mesh (level >= 1): the closed form
+ * of SPEC §1 (CC and paper), or TUNED.md's l . (V, avg E, avg F) at
+ * extraordinary vertices for the tuned rule (tab != NULL). */
+static void limit_point(const bf_mesh *m, int v, const bf_tuned *tab, double out[3])
+{
+    if (tab && m->valence[v] != 4)
+        bf_tuned_limit_point(m, v, &tab[m->valence[v]], out);
+    else
+        bf_limit_point(m, v, out);
+}
+
 /* Samples on one refined mesh. */
-static int collect_samples(bf_mesh *ref, int paper, tu_rng *rng, sample_ref *out, int cap)
+static int collect_samples(bf_mesh *ref, int paper, const bf_tuned *tab, tu_rng *rng,
+                           sample_ref *out, int cap)
 {
     int *dist = (int *)malloc(sizeof(int) * (size_t)ref->nv);
     int *band_faces[24], band_count[24], f, b, count = 0, v, i;
@@ -97,7 +113,7 @@ static int collect_samples(bf_mesh *ref, int paper, tu_rng *rng, sample_ref *out
         for (j = 0; j < nc && count < cap; ++j) {
             sample_ref *s = &out[count++];
             memset(s->ref, 0, sizeof s->ref);
-            bf_limit_point(ref, v, s->ref);
+            limit_point(ref, v, tab, s->ref);
             s->s.face = ptex[j];
             s->s.u = uv[2 * j];
             s->s.v = uv[2 * j + 1];
@@ -114,7 +130,8 @@ static int collect_samples(bf_mesh *ref, int paper, tu_rng *rng, sample_ref *out
  * the oracle's ptex tracking): quad corners (0,0),(1,0),(1,1),(0,1) are
  * vertices 0..3, sub-face k of an n-gon has vertex k at (0,0). */
 static int input_corner_samples(const int *sizes, const int *verts, int nf,
-                                const bf_mesh *ref, sample_ref *out, int cap)
+                                const bf_mesh *ref, const bf_tuned *tab, sample_ref *out,
+                                int cap)
 {
     static const double cu[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     int f, p = 0, ofs = 0, count = 0, c;
@@ -123,7 +140,7 @@ static int input_corner_samples(const int *sizes, const int *verts, int nf,
             sample_ref *s = &out[count++];
             int vert = verts[ofs + c];
             memset(s->ref, 0, sizeof s->ref);
-            bf_limit_point(ref, vert, s->ref);
+            limit_point(ref, vert, tab, s->ref);
             s->s.face = sizes[f] == 4 ? p : p + c;
             s->s.u = sizes[f] == 4 ? cu[c][0] : 0.0;
             s->s.v = sizes[f] == 4 ? cu[c][1] : 0.0;
@@ -438,7 +455,9 @@ static int check_rejected_valence2(const char *name, const ccs_mesh *cm, const b
     return 1;
 }
 
-static void run_mesh(const char *name, int nv, double *pos, int nf, int *sizes, int *verts)
+/* rules: bit 0 plain CC, 1 paper default, 2 paper 0.5, 3 tuned */
+static void run_mesh(const char *name, int nv, double *pos, int nf, int *sizes, int *verts,
+                     unsigned rules)
 {
     char err[256];
     int iso = -1, k, i, c;
@@ -453,6 +472,9 @@ static void run_mesh(const char *name, int nv, double *pos, int nf, int *sizes, 
     static const lib_case def_cases[] = {{"paper default", 0, {ccs_rule_paper, CCS_DELTA_DEFAULT}},
                                          {"NULL (default)", 1, {ccs_rule_paper, 0}}};
     static const lib_case half_cases[] = {{"paper d=0.5", 0, {ccs_rule_paper, 0.5}}};
+    static const lib_case tuned_cases[] = {{"tuned", 0, {ccs_rule_tuned, 0.0}}};
+    static bf_tuned tab[BF_MAX_VALENCE + 1];
+    bf_tuned_table(tab);
 
     if (bf_mesh_build(&base, nv, pos, nf, sizes, verts, err, sizeof err)) {
         CHECK_MSG(0, "%s: %s", name, err);
@@ -486,22 +508,27 @@ static void run_mesh(const char *name, int nv, double *pos, int nf, int *sizes, 
     bf_mesh_free(&lvl0);
 
     smp = (sample_ref *)malloc(sizeof *smp * CAP);
-    for (c = 0; c < 3; ++c) {
+    for (c = 0; c < 4; ++c) {
         bf_mesh ref;
-        const lib_case *cases = c == 0 ? cc_cases : (c == 1 ? def_cases : half_cases);
-        int ncases = c == 1 ? 2 : 1, paper = c != 0, ns;
+        const lib_case *cases = c == 0 ? cc_cases : c == 1 ? def_cases : c == 2 ? half_cases
+                                                                        : tuned_cases;
+        int ncases = c == 1 ? 2 : 1, paper = c != 0, tuned = c == 3, ns, rc;
+        if (!(rules & (1u << c))) continue;
         if (c == 1)
             for (i = 0; i <= BF_MAX_VALENCE; ++i)
                 deltas[i] = i >= 3 ? ccs_default_delta(i) : 1.0;
         else
             for (i = 0; i <= BF_MAX_VALENCE; ++i) deltas[i] = 0.5;
-        if (bf_subdivide(&base, paper ? deltas : NULL, k, &ref, &iso)) {
+        rc = tuned ? bf_subdivide_tuned(&base, tab, k, &ref, &iso)
+                   : bf_subdivide(&base, paper ? deltas : NULL, k, &ref, &iso);
+        if (rc) {
             CHECK_MSG(0, "%s: refinement failed", name);
             continue;
         }
         rng.s = 0x5DEECE66DULL + (uint64_t)c * 7919u + (uint64_t)nf;
-        ns = collect_samples(&ref, paper, &rng, smp, CAP - 2000);
-        ns += input_corner_samples(sizes, verts, nf, &ref, smp + ns, CAP - ns);
+        ns = collect_samples(&ref, paper, tuned ? tab : NULL, &rng, smp, CAP - 2000);
+        ns += input_corner_samples(sizes, verts, nf, &ref, tuned ? tab : NULL, smp + ns,
+                                   CAP - ns);
         printf("%-22s oracle: iso %d + %d levels, %d faces\n", name, iso, k, ref.nf);
         for (i = 0; i < ncases; ++i) run_library(name, &cases[i], &cm, &base, iso, smp, ns, size);
         bf_mesh_free(&ref);
@@ -526,7 +553,7 @@ int main(void)
             CHECK_MSG(0, "%s: %s", path, err);
             continue;
         }
-        run_mesh(meshes[i], nv, pos, nf, sizes, verts);
+        run_mesh(meshes[i], nv, pos, nf, sizes, verts, 15u);
         free(pos);
         free(sizes);
         free(verts);
@@ -539,10 +566,25 @@ int main(void)
         rng.s = 4242u + (uint64_t)n;
         make_prism(n, &rng, &nv, &pos, &nf, &sizes, &verts);
         snprintf(name, sizeof name, "prism n=%d", n);
-        run_mesh(name, nv, pos, nf, sizes, verts);
+        run_mesh(name, nv, pos, nf, sizes, verts, 15u);
         free(pos);
         free(sizes);
         free(verts);
+    }
+    /* The tuned rule at the higher valences: the patch test's cages (a
+     * pole of valence n, 2n valence-3 seam vertices, the other pole). */
+    {
+        static const int cn[] = {8, 12, 16, 24, 32};
+        for (i = 0; i < (int)(sizeof cn / sizeof cn[0]); ++i) {
+            char name[32];
+            cage cg;
+            tu_rng rng;
+            rng.s = 31337u + (uint64_t)cn[i];
+            build_cage(&cg, cn[i], &rng);
+            snprintf(name, sizeof name, "cage n=%d", cn[i]);
+            run_mesh(name, cg.nv, cg.pos, cg.nf, cg.sizes, cg.verts, 8u);
+            free_cage(&cg);
+        }
     }
     return TEST_RESULT();
 }

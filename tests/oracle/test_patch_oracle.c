@@ -8,7 +8,14 @@
  * The patch (V, E1, F1, E2) is input face 0, so its ptex (u,v) is the
  * patch's (u,v). After k brute-force levels, every level-k face of the
  * patch with a regular 16-point block is an exact B-spline patch; that
- * covers max(u,v) >= 2^(1-k), i.e. the SPEC §3 levels m = 1..k-1. */
+ * covers max(u,v) >= 2^(1-k), i.e. the SPEC §3 levels m = 1..k-1.
+ *
+ * The tuned rule (TUNED.md) is one more case: the oracle refines with its
+ * own closed-form parameters (checked against TUNED.md's table in the
+ * self-check, against ccs_tuned_parameters here), the corner must be
+ * TUNED.md's limit point l . (V, avg E, avg F) of the level-1 net, and at
+ * n = 3 and 5 every parameter moved by 1e-6 in the oracle must make the
+ * comparison fail. */
 #include "ccsmooth.h"
 #include "testutil.h"
 #include "bruteforce.h"
@@ -116,6 +123,37 @@ typedef struct scheme_case {
     ccs_scheme s;
 } scheme_case;
 
+/* Teeth for the tuned case: the oracle with one tuned parameter moved by
+ * 1e-6 (which: 0 alpha, 1 beta, 2 gamma, 3 kappa, 4 sigma) refined to level
+ * 4, against the library. Returns the largest relative error of P, Su, Sv
+ * over the covered samples; the unperturbed comparison must pass and this
+ * one must not. */
+static double tuned_perturbed_err(const bf_mesh *base, int n, int which, const double *ctrl,
+                                  const double *uv, int ns, double size)
+{
+    static bf_tuned tab[BF_MAX_VALENCE + 1];
+    const ccs_scheme sch = {ccs_rule_tuned, 0.0};
+    bf_mesh ref;
+    double worst = 0, *p;
+    int iso, j;
+    bf_tuned_table(tab);
+    p = which == 0 ? &tab[n].alpha : which == 1 ? &tab[n].beta : which == 2 ? &tab[n].gamma
+        : which == 3 ? &tab[n].kappa : &tab[n].sigma;
+    *p += 1e-6;
+    if (bf_subdivide_tuned(base, tab, 4, &ref, &iso)) return -1;
+    for (j = 0; j < ns; ++j) {
+        double o[18], l[18];
+        int g;
+        if (!bf_eval(&ref, 1, 0, uv[2 * j], uv[2 * j + 1], o)) continue;
+        if (ccs_patch_evaluate(&sch, n, ctrl, uv[2 * j], uv[2 * j + 1], l) != ccs_status_ok)
+            continue;
+        for (g = 0; g < 3; ++g)
+            if (vdiff(o + 3 * g, l + 3 * g) / size > worst) worst = vdiff(o + 3 * g, l + 3 * g) / size;
+    }
+    bf_mesh_free(&ref);
+    return worst;
+}
+
 static void run_valence(int n, int k)
 {
     cage c;
@@ -125,7 +163,8 @@ static void run_valence(int n, int k)
     int iso = -1, i, si, ns, K = 2 * n + 8;
     double ctrl[3 * (2 * 128 + 8)], lo[3], hi[3], size, uv[2 * 256];
     double deltas[BF_MAX_VALENCE + 1];
-    double limit[3];
+    double limit[3], tlimit[3];
+    static bf_tuned tab[BF_MAX_VALENCE + 1];
     static const scheme_case cases[] = {
         {"cc", 0, {ccs_rule_catmull_clark, 0.0}},
         {"paper d=1", 0, {ccs_rule_paper, 1.0}},
@@ -133,6 +172,7 @@ static void run_valence(int n, int k)
         {"paper d=0.5", 0, {ccs_rule_paper, 0.5}},
         {"paper default", 0, {ccs_rule_paper, CCS_DELTA_DEFAULT}},
         {"NULL (default)", 1, {ccs_rule_paper, CCS_DELTA_DEFAULT}},
+        {"tuned", 0, {ccs_rule_tuned, 0.0}},
     };
     int ncases = (int)(sizeof cases / sizeof cases[0]);
 
@@ -158,6 +198,19 @@ static void run_valence(int n, int k)
     }
     size = vdiff(lo, hi);
     bf_limit_point(&base, 0, limit);
+    /* TUNED.md: the tuned limit point is l . (V, avg E, avg F) of the
+     * level-1 net (level 1 is plain) */
+    bf_tuned_table(tab);
+    {
+        bf_mesh l1;
+        if (bf_refine(&base, &l1, NULL) == 0) {
+            bf_tuned_limit_point(&l1, 0, &tab[n], tlimit);
+            bf_mesh_free(&l1);
+        } else {
+            CHECK_MSG(0, "n=%d: refinement failed", n);
+            tlimit[0] = tlimit[1] = tlimit[2] = 0;
+        }
+    }
     ns = make_samples(&rng, k - 1, uv, 256);
 
     /* Plain CC reference, shared by "cc" and (self-check) "paper d=1". */
@@ -171,7 +224,9 @@ static void run_valence(int n, int k)
 
     for (si = 0; si < ncases; ++si) {
         const scheme_case *sc = &cases[si];
-        int paper = sc->s.rule == ccs_rule_paper;
+        int tuned = sc->s.rule == ccs_rule_tuned;
+        int paper = sc->s.rule == ccs_rule_paper || tuned; /* strict exactness */
+        const double *want_limit = tuned ? tlimit : limit;
         double delta = sc->s.delta;
         const ccs_table *st = NULL, *ct = NULL;
         void *mem = NULL;
@@ -185,7 +240,22 @@ static void run_valence(int n, int k)
 
         if (n == 4 && !(si == 0 || si == 4)) continue; /* sanity case only */
 
-        if (paper) {
+        if (tuned) {
+            if (bf_subdivide_tuned(&base, tab, k, &ref, &iso)) {
+                CHECK_MSG(0, "n=%d %s: refinement failed", n, sc->name);
+                continue;
+            }
+            oracle = &ref;
+            /* TUNED.md: l . (V, avg E, avg F) is invariant under the tuned
+             * steps (checked for convergence in the self-check) */
+            {
+                double lk[3];
+                bf_tuned_limit_point(oracle, 0, &tab[n], lk);
+                vlim_err = vdiff(lk, tlimit) / size;
+                CHECK_MSG(vlim_err < 1e-13, "n=%d %s: limit point drifts by %.3g",
+                          n, sc->name, vlim_err);
+            }
+        } else if (paper) {
             fill_deltas(deltas, delta);
             if (bf_subdivide(&base, deltas, k, &ref, &iso)) {
                 CHECK_MSG(0, "n=%d %s: refinement failed", n, sc->name);
@@ -226,7 +296,7 @@ static void run_valence(int n, int k)
             /* paper at delta = 1 is plain CC; either name is right */
             CHECK_MSG(ts.rule == sc->s.rule || (paper && delta == 1.0),
                       "n=%d %s: table rule %d", n, sc->name, (int)ts.rule);
-            if (paper && ts.rule == ccs_rule_paper) {
+            if (!tuned && paper && ts.rule == ccs_rule_paper) {
                 double want = delta >= 0 ? delta : ccs_default_delta(n);
                 CHECK_MSG(ts.delta == want, "n=%d %s: table delta %.17g, expected %.17g",
                           n, sc->name, ts.delta, want);
@@ -247,7 +317,7 @@ static void run_valence(int n, int k)
                 ++uncovered;
                 continue;
             }
-            if (paper && delta == 1.0) {
+            if (!tuned && paper && delta == 1.0) {
                 double occ[18];
                 if (bf_eval(&ref_cc, 0, 0, u, v, occ)) {
                     int g;
@@ -293,7 +363,7 @@ static void run_valence(int n, int k)
         CHECK_MSG(uncovered == 0, "n=%d %s: %d samples not covered by the oracle",
                   n, sc->name, uncovered);
         CHECK_MSG(fails == 0, "n=%d %s: %d sample(s) beyond tolerance", n, sc->name, fails);
-        if (paper && delta == 1.0)
+        if (!tuned && paper && delta == 1.0)
             CHECK_MSG(selfcheck < 1e-14, "n=%d: oracle paper d=1 differs from CC by %.3g",
                       n, selfcheck);
 
@@ -306,7 +376,7 @@ static void run_valence(int n, int k)
                 cs = ccs_patch_evaluate_table(t, ctrl, 0.0, 0.0, l);
                 CHECK_MSG(cs == ccs_status_ok_corner, "n=%d %s: (0,0) gives %s", n,
                           sc->name, ccs_status_string(cs));
-                corner_err = vdiff(l, limit) / size;
+                corner_err = vdiff(l, want_limit) / size;
                 CHECK_MSG(corner_err <= TOL, "n=%d %s: corner P off by %.3g", n,
                           sc->name, corner_err);
                 for (g = 3; g < 18; ++g) if (l[g] != 0.0) zero = 0;
@@ -325,7 +395,21 @@ static void run_valence(int n, int k)
             printf("n=%-2d k=%d %-15s samples=%d  max rel err: %s | %s | corner %.2e%s\n", n,
                    k, sc->name, ns, sbuf, tbuf, corner_err, fails ? "  FAIL" : "");
         }
-        if (paper && delta == 1.0)
+        if (tuned && (n == 3 || n == 5) && ccs_static_table(lib_s, n)) {
+            static const char *pname[5] = {"alpha", "beta", "gamma", "kappa", "sigma"};
+            int w;
+            printf("       teeth (oracle parameter + 1e-6, level 4):");
+            for (w = 0; w < 5; ++w) {
+                double e;
+                if (n == 3 && w == 4) continue; /* sigma unused at n = 3 */
+                e = tuned_perturbed_err(&base, n, w, ctrl, uv, ns, size);
+                CHECK_MSG(e > 100 * TOL, "n=%d tuned: %s + 1e-6 not detected (max err %.3g)", n,
+                          pname[w], e);
+                printf(" %s %.1e", pname[w], e);
+            }
+            printf("\n");
+        }
+        if (!tuned && paper && delta == 1.0)
             printf("       oracle self-check: paper d=1 vs plain CC %.2e\n", selfcheck);
         free(mem);
         if (paper) bf_mesh_free(&ref);
@@ -361,12 +445,49 @@ static void check_default_delta(void)
            CCS_VALENCE_HARD_CAP, worst);
 }
 
+/* ccs_tuned_parameters against the oracle's closed forms (the oracle's
+ * own values are checked against TUNED.md's table in the self-check). */
+static void check_tuned_parameters(void)
+{
+    int n;
+    double worst = 0;
+    ccs_tuned_params lp;
+    bf_tuned bp;
+    for (n = 3; n <= CCS_VALENCE_HARD_CAP && n <= BF_MAX_VALENCE; ++n) {
+        double d[6];
+        int i;
+        ccs_status st;
+        if (n == 4) continue;
+        st = ccs_tuned_parameters(n, &lp);
+        CHECK_MSG(st == ccs_status_ok, "ccs_tuned_parameters(%d): %s", n, ccs_status_string(st));
+        if (st != ccs_status_ok) continue;
+        bf_tuned_params(n, &bp);
+        d[0] = fabs(lp.lambda1 - bp.lambda1);
+        d[1] = fabs(lp.kappa - bp.kappa);
+        d[2] = n == 3 ? 0.0 : fabs(lp.sigma - bp.sigma); /* sigma unused at n = 3 */
+        d[3] = fabs(lp.alpha - bp.alpha);
+        d[4] = fabs(lp.beta - bp.beta);
+        d[5] = fabs(lp.gamma - bp.gamma);
+        for (i = 0; i < 6; ++i) {
+            if (d[i] > worst) worst = d[i];
+            CHECK_MSG(d[i] <= 1e-14, "ccs_tuned_parameters(%d) field %d differs from the oracle "
+                      "by %.3g", n, i, d[i]);
+        }
+        if (n == 3 && fabs(lp.sigma - bp.sigma) > 1e-14)
+            printf("note: n=3 sigma (unused): library %.17g, oracle/TUNED.md table %.17g\n",
+                   lp.sigma, bp.sigma);
+    }
+    printf("tuned parameters: max |library - oracle| over n=3..%d: %.2e\n",
+           CCS_VALENCE_HARD_CAP, worst);
+}
+
 int main(void)
 {
     /* 40: above the default static range (max_valence = 32), run-time tables */
     static const int valences[] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 16, 24, 32, 40};
     int i;
     check_default_delta();
+    check_tuned_parameters();
     for (i = 0; i < (int)(sizeof valences / sizeof valences[0]); ++i) {
         int n = valences[i], k = 4;
         /* deepest level with at most ~450k faces; refinement cost is 4x
