@@ -132,6 +132,7 @@ const ccs_table *ccs__static_lookup(int rule, int n);
 #define CCS_WANT_P 1
 #define CCS_WANT_D1 2
 #define CCS_WANT_D2 4
+#define CCS_WANT_N 8  /* unit normal (else nrm is Su x Sv unnormalised) */
 
 /* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
  * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */

@@ -51,6 +51,12 @@
 #  define CCSK_CELL_POINTS ccs__cell_points
 #endif
 #define CCSK_FN static inline
+#ifdef __OPENCL_VERSION__
+#  define FLT_OR_DBL_MAX MAXFLOAT
+#else
+#  include <float.h>
+#  define FLT_OR_DBL_MAX DBL_MAX
+#endif
 
 typedef CCSK_REAL ccsk_real;
 
@@ -95,46 +101,85 @@ CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
     DD[3] = t;
 }
 
+/* Cubic B-spline basis and first derivative only (the common P + Su + Sv
+ * request). */
+CCSK_FN void ccsk_basis1(ccsk_real t, ccsk_real *N, ccsk_real *D)
+{
+    ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
+    N[0] = s * s * s / CCSK_K(6.0);
+    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) / CCSK_K(6.0);
+    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) / CCSK_K(6.0);
+    N[3] = t3 / CCSK_K(6.0);
+    D[0] = CCSK_K(-0.5) * s * s;
+    D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
+    D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
+    D[3] = CCSK_K(0.5) * t2;
+}
+
 /* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
- * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */
+ * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled; the second derivatives
+ * are 0 unless want has CCS_WANT_D2). Contracted along u first. */
 CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int want, ccsk_real *out)
 {
-    ccsk_real Ns[4], Ds[4], DDs[4], Nt[4], Dt[4], DDt[4];
+    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4];
+    if (!(want & CCS_WANT_D2)) {
+        ccsk_basis1(s, Ns, Ds);
+        ccsk_basis1(t, Nt, Dt);
+        for (int x = 0; x < 3; ++x) {
+            ccsk_real P = CCSK_K(0.0), Su = CCSK_K(0.0), Sv = CCSK_K(0.0);
+            for (int b = 0; b < 4; ++b) {
+                const ccsk_real *p = pts + 12 * b + x;
+                ccsk_real r0 = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
+                ccsk_real r1 = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
+                P += Nt[b] * r0;
+                Su += Nt[b] * r1;
+                Sv += Dt[b] * r0;
+            }
+            out[x] = P; out[3 + x] = Su; out[6 + x] = Sv;
+            out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
+        }
+        return;
+    }
+    ccsk_real DDs[4], DDt[4];
     ccsk_basis(s, Ns, Ds, DDs);
     ccsk_basis(t, Nt, Dt, DDt);
-    /* Contract along u first: r0 = sum N p, r1 = sum N' p, r2 = sum N'' p. */
-    ccsk_real r0[4][3], r1[4][3], r2[4][3];
-    for (int b = 0; b < 4; ++b)
-        for (int x = 0; x < 3; ++x) {
-            const ccsk_real *p = pts + 12 * b + x;
-            r0[b][x] = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
-            r1[b][x] = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
-            r2[b][x] = (want & CCS_WANT_D2) ? DDs[0] * p[0] + DDs[1] * p[3] + DDs[2] * p[6] + DDs[3] * p[9] : CCSK_K(0.0);
-        }
     for (int x = 0; x < 3; ++x) {
         ccsk_real P = 0, Su = 0, Sv = 0, Suu = 0, Suv = 0, Svv = 0;
         for (int b = 0; b < 4; ++b) {
-            P += Nt[b] * r0[b][x];
-            Su += Nt[b] * r1[b][x];
-            Sv += Dt[b] * r0[b][x];
-            Suu += Nt[b] * r2[b][x];
-            Suv += Dt[b] * r1[b][x];
-            Svv += DDt[b] * r0[b][x];
+            const ccsk_real *p = pts + 12 * b + x;
+            ccsk_real r0 = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
+            ccsk_real r1 = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
+            ccsk_real r2 = DDs[0] * p[0] + DDs[1] * p[3] + DDs[2] * p[6] + DDs[3] * p[9];
+            P += Nt[b] * r0;
+            Su += Nt[b] * r1;
+            Sv += Dt[b] * r0;
+            Suu += Nt[b] * r2;
+            Suv += Dt[b] * r1;
+            Svv += DDt[b] * r0;
         }
         out[x] = P; out[3 + x] = Su; out[6 + x] = Sv;
         out[9 + x] = Suu; out[12 + x] = Suv; out[15 + x] = Svv;
     }
 }
 
+/* x * 2^e for 0 <= e < 64 (exact): cheaper than ldexp's library call. */
+CCSK_FN ccsk_real ccsk_pow2(int e) { return (ccsk_real)(1ull << e); }
+
 /* Level m >= 1 and cell (cu,cv), local (s,t), of (u,v) != (0,0) in an EV
  * patch (SPEC §3). */
 CCSK_FN int ccsk_locate(ccsk_real u, ccsk_real v, int *cu, int *cv, ccsk_real *s, ccsk_real *t)
 {
-    int e;
-    (void)frexp(u > v ? u : v, &e);
-    int m = 1 - e;
-    if (m < 1) m = 1;
-    ccsk_real U = ldexp(u, m + 1), V = ldexp(v, m + 1);
+    ccsk_real mx = u > v ? u : v, U, V;
+    int m;
+    /* Levels 1 and 2 hold 15/16 of the patch: no library call there. */
+    if (mx >= CCSK_K(0.5)) { m = 1; U = CCSK_K(4.0) * u; V = CCSK_K(4.0) * v; }
+    else if (mx >= CCSK_K(0.25)) { m = 2; U = CCSK_K(8.0) * u; V = CCSK_K(8.0) * v; }
+    else {
+        int e;
+        (void)frexp(mx, &e);
+        m = 1 - e;
+        U = ldexp(u, m + 1); V = ldexp(v, m + 1);
+    }
     int a = (int)U, b = (int)V;
     if (a > 3) a = 3;
     if (b > 3) b = 3;
@@ -171,7 +216,7 @@ CCSK_FN void ccsk_ev_net45(CCSK_G const ccsk_real *net45, int m, int cu, int cv,
         for (int x = 0; x < 3; ++x) pts[3 * k + x] = net45[3 * idx[k] + x];
     ccsk_bspline16(pts, s, t, want, out);
     if (nrm) ccsk_cross3(out + 3, out + 6, nrm);
-    ccsk_real d1 = ldexp(CCSK_K(1.0), m + 1);
+    ccsk_real d1 = ccsk_pow2(m + 1);
     ccsk_scale_out(out, d1, d1 * d1);
 }
 
@@ -203,6 +248,11 @@ CCSK_FN void ccsk_ev_deep(int K, ccsk_real L, CCSK_G const ccsk_real *lambda, CC
     ccsk_real lp = ccsk_ipow(L, e);
     for (int x = 0; x < 3; ++x) out[x] = c[x] + lp * out[x];
     ccsk_scale_out(out, CCSK_K(8.0) * ccsk_ipow(CCSK_K(2.0) * L, e), CCSK_K(64.0) * ccsk_ipow(CCSK_K(4.0) * L, e));
+    /* Within ~1e-250 of the vertex the true second derivatives, about
+     * (4 lambda1)^m, leave the floating-point range: saturate them (and
+     * keep exact zeros) rather than return inf or inf * 0 = NaN. */
+    for (int k = 9; k < 18; ++k)
+        if (!isfinite(out[k])) out[k] = isnan(out[k]) ? CCSK_K(0.0) : copysign(FLT_OR_DBL_MAX, out[k]);
 }
 
 /* ---- evaluation of a built surface (SPEC §2 frames, ptex addressing) ---- */
@@ -212,7 +262,7 @@ CCSK_FN void ccsk_ev_deep(int K, ccsk_real L, CCSK_G const ccsk_real *lambda, CC
 CCSK_FN void ccsk_ptex_cell(int d, ccsk_real u, ccsk_real v, int *ci, int *cj, ccsk_real *a, ccsk_real *b)
 {
     int side = 1 << d;
-    ccsk_real U = ldexp(u, d), V = ldexp(v, d);
+    ccsk_real U = u * (ccsk_real)side, V = v * (ccsk_real)side;
     int i = (int)U, j = (int)V;
     if (i >= side) i = side - 1;
     if (j >= side) j = side - 1;
@@ -349,7 +399,7 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         for (int k = 3; k < 9; ++k) o[k] *= d1;
         for (int k = 9; k < 18; ++k) o[k] *= d2;
     }
-    ccsk_normalize3(nrm);
+    if (want & CCS_WANT_N) ccsk_normalize3(nrm);
     return 0u;
 }
 

@@ -58,7 +58,7 @@ ccs_status ccs_surface_evaluate(const ccs_surface *s, const ccs_sample *samples,
         }
     }
     int want = ((out->P || out->N) ? CCS_WANT_P : 0) | CCS_WANT_D1 |
-               ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0);
+               ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0) | (out->N ? CCS_WANT_N : 0);
     for (size_t i = 0; i < count; ++i) {
         double o[18], nrm[3];
         unsigned fl = eval_one(s, samples[i].face, samples[i].u, samples[i].v, want, o, nrm);

@@ -571,7 +571,7 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     }
     void *const outs[7] = {out->P, out->Su, out->Sv, out->Suu, out->Suv, out->Svv, out->N};
     int want = ((out->P || out->N) ? CCS_WANT_P : 0) | CCS_WANT_D1 |
-               ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0);
+               ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0) | (out->N ? CCS_WANT_N : 0);
     if (count == 0) { if (timing) timing->total_s = now_s() - t0; return ccs_cl_status_ok; }
     size_t batch = s->c->max_alloc / 12 / s->c->local_size * s->c->local_size;
     if (batch == 0) batch = s->c->max_alloc / 12;
