@@ -10,6 +10,7 @@
 #include "gltf_writer.h"
 #include "progress.h"
 #include "surface_loader.h"
+#include "surface_sampler.h"
 #include "tess_rates.h"
 #include "tessellator.h"
 
@@ -48,6 +49,9 @@ const char kHelp[] =
     "                      |H|; use one range for files that are compared\n"
     "  --ptex-uv           TEXCOORD_0 = the ptex face's own (u,v) (vertices split\n"
     "                      along ptex face borders)\n"
+    "  --threads N         evaluation threads (default: the number of CPUs, at\n"
+    "                      most 8; the output does not depend on it)\n"
+    "  --timings           also print the wall time of each phase on stderr\n"
     "  --quiet             no progress and no summary on stderr\n"
     "  -h, --help          this help\n"
     "\n"
@@ -85,7 +89,7 @@ int run_tessellate(int argc, char **argv)
     TessOptions opt;
     SchemeChoice scheme;
     bool rule_given = false, delta_given = false, level_given = false, quiet = false;
-    bool ptex_uv = false, range_given = false;
+    bool ptex_uv = false, range_given = false, timings = false;
     double range_lo = 0, range_hi = 0;
     for (int i = 0; i < argc; ++i) {
         std::string a = argv[i], err;
@@ -99,11 +103,14 @@ int run_tessellate(int argc, char **argv)
             if (a == "--scheme") rule_given = true;
             continue;
         }
-        if (a == "-o" || a == "--output" || a == "--level" || a == "--tolerance") {
+        if (a == "-o" || a == "--output" || a == "--level" || a == "--tolerance" || a == "--threads") {
             if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
             std::string v = argv[++i];
             if (a == "-o" || a == "--output") {
                 output = v;
+            } else if (a == "--threads") {
+                if (!parse_int_arg(v, &opt.threads) || opt.threads < 1 || opt.threads > 256)
+                    return usage_error(cmd, "--threads must be an integer in 1..256, not '" + v + "'");
             } else if (a == "--level") {
                 if (!parse_int_arg(v, &opt.level) || opt.level < 0 || opt.level > kMaxLevel)
                     return usage_error(cmd, "--level must be an integer in 0.." +
@@ -127,6 +134,8 @@ int run_tessellate(int argc, char **argv)
             ptex_uv = true;
         } else if (a == "--quiet") {
             quiet = true;
+        } else if (a == "--timings") {
+            timings = true;
         } else if (!a.empty() && a[0] == '-' && a != "-") {
             return usage_error(cmd, "unknown option '" + a + "'");
         } else if (input.empty()) {
@@ -162,6 +171,7 @@ int run_tessellate(int argc, char **argv)
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
+    const double t_surface = progress.seconds(), c_surface = process_cpu_seconds();
     if (!quiet) std::fputs(mesh.tag_warnings().c_str(), stderr);
 
     opt.tex = ptex_uv ? TexMode::ptex : (mesh.obj().face_texcoords ? TexMode::obj : TexMode::none);
@@ -181,7 +191,7 @@ int run_tessellate(int argc, char **argv)
                      "tolerance is not met there\n",
                      tm.rate_capped_sides, opt.max_rate);
 
-    const bool identity = tm.vertex_point.size() == tm.samples.size() && !tm.has_texcoord();
+    const bool identity = tm.vertex_point.size() == tm.point_count && !tm.has_texcoord();
     const uint32_t *remap = identity ? nullptr : tm.vertex_point.data();
     GltfMesh gm;
     gm.name = base_name(input);
@@ -227,9 +237,23 @@ int run_tessellate(int argc, char **argv)
     gm.indices = tm.indices.data();
     gm.index_count = tm.indices.size();
 
+    const double t_write0 = progress.seconds(), c_write0 = process_cpu_seconds();
     if (!out.write(gm, err)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
+    }
+    if (timings) {
+        const double t_end = progress.seconds(), c_end = process_cpu_seconds();
+        std::fprintf(stderr,
+                     "ccsmooth: timings, wall / cpu seconds: read and build surface %.3f / %.3f, topology and "
+                     "rates %.3f / %.3f, points and triangles %.3f / %.3f, evaluation (%d threads) %.3f / %.3f, "
+                     "attributes and write %.3f / %.3f, total %.3f / %.3f\n",
+                     t_surface, c_surface, tm.seconds_rates, tm.cpu_rates, tm.seconds_build, tm.cpu_build,
+                     eval_threads(opt.threads, tm.point_count), tm.seconds_evaluate, tm.cpu_evaluate,
+                     t_end - t_write0 + (t_write0 - t_surface - tm.seconds_rates - tm.seconds_build -
+                                         tm.seconds_evaluate),
+                     c_end - c_write0 + (c_write0 - c_surface - tm.cpu_rates - tm.cpu_build - tm.cpu_evaluate),
+                     t_end, c_end);
     }
     if (!quiet)
         std::fprintf(stderr,

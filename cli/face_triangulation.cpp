@@ -42,6 +42,13 @@ void zipper(const std::vector<uint32_t> &outer, const std::vector<uint32_t> &inn
     }
 }
 
+// Per-thread scratch for the id grid of a face.
+std::vector<uint32_t> &grid_scratch()
+{
+    static thread_local std::vector<uint32_t> g;
+    return g;
+}
+
 template <class F>
 std::vector<uint32_t> collect(int count, F f)
 {
@@ -62,26 +69,41 @@ void triangulate_face(const FaceVertices &f, std::vector<uint32_t> &out)
     const int nu = f.nu, nv = f.nv;
 
     if (face_is_grid(r0, r1, r2, r3, nu, nv)) {
-        auto id = [&](int i, int j) -> uint32_t {
-            if (j == 0) return f.side[0][static_cast<size_t>(i)];
-            if (j == nv) return f.side[2][static_cast<size_t>(i)];
-            if (i == 0) return f.side[3][static_cast<size_t>(j)];
-            if (i == nu) return f.side[1][static_cast<size_t>(j)];
-            return f.grid(i, j);
-        };
-        for (int j = 0; j < nv; ++j)
+        // The (nu+1) x (nv+1) grid of ids, row by row, then two triangles
+        // per cell.
+        std::vector<uint32_t> &g = grid_scratch();
+        const size_t w = static_cast<size_t>(nu) + 1;
+        g.resize(w * (static_cast<size_t>(nv) + 1));
+        for (int j = 0; j <= nv; ++j) {
+            uint32_t *row = &g[static_cast<size_t>(j) * w];
+            if (j == 0 || j == nv) {
+                const std::vector<uint32_t> &side = j == 0 ? f.side[0] : f.side[2];
+                for (int i = 0; i <= nu; ++i) row[i] = side[static_cast<size_t>(i)];
+            } else {
+                row[0] = f.side[3][static_cast<size_t>(j)];
+                for (int i = 1; i < nu; ++i) row[i] = f.grid(i, j);
+                row[nu] = f.side[1][static_cast<size_t>(j)];
+            }
+        }
+        size_t at = out.size();
+        out.resize(at + 6 * static_cast<size_t>(nu) * static_cast<size_t>(nv));
+        uint32_t *o = &out[at];
+        for (int j = 0; j < nv; ++j) {
+            const uint32_t *lo = &g[static_cast<size_t>(j) * w], *hi = lo + w;
             for (int i = 0; i < nu; ++i) {
-                uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+                uint32_t a = lo[i], b = lo[i + 1], c = hi[i + 1], d = hi[i];
                 // Alternate the diagonal so the pattern is symmetric under
                 // the face's rotations.
                 if (((i < nu / 2) ^ (j < nv / 2)) == 0) {
-                    tri(out, a, b, c);
-                    tri(out, a, c, d);
+                    o[0] = a; o[1] = b; o[2] = c;
+                    o[3] = a; o[4] = c; o[5] = d;
                 } else {
-                    tri(out, a, b, d);
-                    tri(out, b, c, d);
+                    o[0] = a; o[1] = b; o[2] = d;
+                    o[3] = b; o[4] = c; o[5] = d;
                 }
+                o += 6;
             }
+        }
         return;
     }
 

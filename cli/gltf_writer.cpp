@@ -38,22 +38,55 @@ struct View {
     uint64_t offset, length;
 };
 
-// Streams attribute values (gathered) through a small buffer.
+// Streams attribute values: straight from the caller's array when there is
+// no remap (one call), else gathered through a buffer of a few MB.
 template <class Sink>
 bool stream_attribute(const GltfAttribute &a, size_t count, Sink &&sink)
 {
-    constexpr size_t kChunk = 1 << 14;
-    std::vector<float> buf(kChunk * static_cast<size_t>(a.components));
     const size_t nc = static_cast<size_t>(a.components);
+    if (!a.remap) return count == 0 || sink(a.data, count * nc * sizeof(float));
+    constexpr size_t kChunk = 1 << 18;
+    std::vector<float> buf(std::min(kChunk, count) * nc);
     for (size_t at = 0; at < count; at += kChunk) {
         size_t n = std::min(kChunk, count - at);
         for (size_t i = 0; i < n; ++i) {
-            size_t src = a.remap ? a.remap[at + i] : at + i;
-            std::memcpy(&buf[i * nc], a.data + src * nc, nc * sizeof(float));
+            const float *src = a.data + static_cast<size_t>(a.remap[at + i]) * nc;
+            for (size_t c = 0; c < nc; ++c) buf[i * nc + c] = src[c];
         }
         if (!sink(buf.data(), n * nc * sizeof(float))) return false;
     }
     return true;
+}
+
+// Per-component min and max of n values of nc components (all finite?).
+bool min_max(const float *p, size_t n, size_t nc, float *lo, float *hi)
+{
+    bool finite = true;
+    if (nc == 3) {
+        float l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];
+        for (size_t i = 0; i < n; ++i) {
+            float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+            finite &= std::isfinite(x) & std::isfinite(y) & std::isfinite(z);
+            l0 = x < l0 ? x : l0; h0 = x > h0 ? x : h0;
+            l1 = y < l1 ? y : l1; h1 = y > h1 ? y : h1;
+            l2 = z < l2 ? z : l2; h2 = z > h2 ? z : h2;
+        }
+        lo[0] = l0; lo[1] = l1; lo[2] = l2;
+        hi[0] = h0; hi[1] = h1; hi[2] = h2;
+        return finite;
+    }
+    for (size_t c = 0; c < nc; ++c) {
+        float l = std::numeric_limits<float>::infinity(), h = -l;
+        for (size_t i = 0; i < n; ++i) {
+            float x = p[i * nc + c];
+            finite &= std::isfinite(x);
+            l = x < l ? x : l;
+            h = x > h ? x : h;
+        }
+        lo[c] = std::min(lo[c], l);
+        hi[c] = std::max(hi[c], h);
+    }
+    return finite;
 }
 
 }  // namespace
@@ -148,14 +181,9 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
             hi[c] = -std::numeric_limits<float>::infinity();
         }
         bool finite = true;
+        const size_t nc = static_cast<size_t>(a.components);
         stream_attribute(a, V, [&](const float *p, size_t bytes) {
-            size_t n = bytes / sizeof(float);
-            for (size_t i = 0; i < n; ++i) {
-                int c = static_cast<int>(i % static_cast<size_t>(a.components));
-                if (!std::isfinite(p[i])) finite = false;
-                lo[c] = std::min(lo[c], p[i]);
-                hi[c] = std::max(hi[c], p[i]);
-            }
+            finite &= min_max(p, bytes / (sizeof(float) * nc), nc, lo, hi);
             return true;
         });
         if (!finite) {

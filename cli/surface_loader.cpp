@@ -78,23 +78,37 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
 
     ccs_error e;
     std::memset(&e, 0, sizeof e);
+    // Sizing. ccs_surface_memory_bound() answers from the counts alone, but
+    // for schemes resolved per valence (the paper's default delta*(n)) it
+    // currently resolves every valence up to the hard cap, which costs
+    // ~0.15 s. Plain Catmull-Clark's bound is cheap and, for every scheme
+    // with static tables at the same valences (cc, paper at delta*, tuned),
+    // the same number; when it is too small the build says how many bytes
+    // this mesh needs (bytes_needed) and is run again with that.
+    const ccs_scheme cc = {ccs_rule_catmull_clark, 1.0};
     size_t bound = 0;
-    ccs_status st = ccs_surface_memory_bound(&mesh, scheme.get(), &bound);
+    ccs_status st = ccs_surface_memory_bound(&mesh, &cc, &bound);
     if (!CCS_SUCCEEDED(st)) {
         if (status_out) *status_out = st;
         err = path_ + ": " + ccs_status_string(st) + ": cannot size the surface";
         return false;
     }
-    bound_bytes_ = bound;
-    std::free(memory_);
-    memory_ = std::malloc(bound ? bound : 1);
-    if (!memory_) {
-        if (status_out) *status_out = ccs_status_mesh_too_large;
-        err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)";
-        return false;
-    }
     ccs_surface *surface = nullptr;
-    st = ccs_surface_build(&mesh, scheme.get(), memory_, bound, &surface, &e);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        bound_bytes_ = bound;
+        std::free(memory_);
+        memory_ = std::malloc(bound ? bound : 1);
+        if (!memory_) {
+            if (status_out) *status_out = ccs_status_mesh_too_large;
+            err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)";
+            return false;
+        }
+        surface = nullptr;
+        std::memset(&e, 0, sizeof e);
+        st = ccs_surface_build(&mesh, scheme.get(), memory_, bound, &surface, &e);
+        if (st != ccs_status_workspace_too_small || attempt > 0 || e.bytes_needed <= bound) break;
+        bound = e.bytes_needed;
+    }
     if (status_out) *status_out = st;
     if (!CCS_SUCCEEDED(st) || !surface) {
         std::string where = path_;

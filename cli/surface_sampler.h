@@ -13,18 +13,24 @@ namespace ccs_cli {
 
 struct SampleRequest {
     bool curvature = false;
+    int threads = 0;  // evaluation threads; 0: automatic (see eval_threads)
 };
+
+// Threads used for `count` samples when `requested` were asked for (0:
+// the hardware's count, at most 8; 1 below 65536 samples).
+int eval_threads(int requested, size_t count);
 
 // Positions only, in double (xyz per sample).
 bool evaluate_positions(const ccs_surface *surface, const ccs_sample *samples, size_t count,
                         double *P, std::string &err);
 
-// Fills out.position, out.normal (and the curvature arrays) for
-// out.samples... samples. Where a sample sits at an extraordinary vertex
+// Fills out.position, out.normal (and the curvature arrays) for the
+// points out.samples() lists, in batches of a few thousand spread over
+// req.threads threads (each sample is evaluated independently, so the
+// result does not depend on the thread count). Where a sample sits at an extraordinary vertex
 // (derivatives 0, curvature undefined) its curvature is taken a little
 // inside its face, at distance kCornerOffset in u and v.
-bool evaluate_points(const ccs_surface *surface, const std::vector<ccs_sample> &samples,
-                     const SampleRequest &req, TessMesh &out,
+bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessMesh &out,
                      const std::function<void(const char *, long long, long long)> &progress,
                      std::string &err);
 

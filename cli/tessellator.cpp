@@ -1,9 +1,12 @@
 #include "tessellator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include <sys/resource.h>
 
 #include "curvature.h"
 #include "face_triangulation.h"
@@ -69,7 +72,8 @@ private:
     int face_ = 0;  // ptex face being processed
     int base_ = 0;  // its input face
 
-    uint32_t new_point(double u, double v);
+    uint32_t new_point(double u, double v);  // on a side: explicit (u,v)
+    uint32_t new_inner_point();              // next of the inner grid
     uint32_t curve_point(int c, int i, double u, double v);
     UV corner_tex_at(int corner) const;
     UV corner_tex(int vertex) const;
@@ -81,13 +85,17 @@ private:
 
 uint32_t Builder::new_point(double u, double v)
 {
-    ccs_sample s;
-    s.face = face_;
-    s.u = u;
-    s.v = v;
-    out_.samples.push_back(s);
-    point_vertex_.push_back(kNone);
-    return static_cast<uint32_t>(out_.samples.size() - 1);
+    out_.explicit_uv.push_back(u);
+    out_.explicit_uv.push_back(v);
+    ++out_.blocks.back().explicit_count;
+    if (opt_.tex != TexMode::none) point_vertex_.push_back(kNone);
+    return static_cast<uint32_t>(out_.point_count++);
+}
+
+uint32_t Builder::new_inner_point()
+{
+    if (opt_.tex != TexMode::none) point_vertex_.push_back(kNone);
+    return static_cast<uint32_t>(out_.point_count++);
 }
 
 // Point of sample i of curve c, created at (u, v) of the current face.
@@ -186,11 +194,21 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
         ctex[3] = curve_tex(pf.side[2].curve, first);
         ctex[2] = curve_tex(pf.side[2].curve, last);
     }
-    // The face's vertices get local ids (0, 1, ...); local_vertex_ maps
-    // them to output vertices, local_uv_ holds their (u,v) in this face.
+    // When triangles record their (u,v), the face's vertices get local ids
+    // (0, 1, ...): local_vertex_ maps them to output vertices, local_uv_
+    // holds their (u,v) in this face. Otherwise fv holds output vertices.
+    const bool local = opt_.record_triangle_uv;
     local_vertex_.clear();
     local_uv_.clear();
+    PointBlock blk;
+    blk.face = face_;
+    blk.first = static_cast<uint32_t>(out_.point_count);
+    blk.explicit_first = static_cast<uint32_t>(out_.explicit_uv.size() / 2);
+    blk.nu = nu;
+    blk.nv = nv;
+    out_.blocks.push_back(blk);
     auto add_local = [&](uint32_t vtx, double u, double v) {
+        if (!local) return vtx;
         local_vertex_.push_back(vtx);
         local_uv_.push_back({u, v});
         return static_cast<uint32_t>(local_vertex_.size() - 1);
@@ -218,15 +236,19 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
     for (int j = 1; j < nv; ++j)
         for (int i = 1; i < nu; ++i) {
             double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;
-            uint32_t p = new_point(u, v);
+            uint32_t p = new_inner_point();
             UV uv = {u, v};
             if (opt_.tex == TexMode::obj) uv = bilinear(ctex, u, v);
             fv.inner.push_back(add_local(vertex(p, uv), u, v));
         }
+    if (!local) {
+        triangulate_face(fv, out_.indices);
+        return;
+    }
     local_tris_.clear();
     triangulate_face(fv, local_tris_);
     for (uint32_t l : local_tris_) out_.indices.push_back(local_vertex_[l]);
-    if (opt_.record_triangle_uv) {
+    {
         for (size_t t = 0; t < local_tris_.size(); t += 3) {
             out_.triangle_face.push_back(face_);
             for (int c = 0; c < 3; ++c) {
@@ -240,6 +262,20 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
 
 void Builder::run(const std::vector<InnerRate> &inner)
 {
+    // Upper bounds (points on shared sides counted once per face; a ring
+    // stitched to the inner grid has at most a triangle per segment on either
+    // side): reserving touches no memory, and the arrays never move.
+    size_t points_bound = 0, indices_bound = 0;
+    for (size_t p = 0; p < topo_.faces.size(); ++p) {
+        size_t nu = static_cast<size_t>(std::max(inner[p].nu, 2)), nv = static_cast<size_t>(std::max(inner[p].nv, 2));
+        size_t sides = 0;
+        for (int k = 0; k < 4; ++k) sides += static_cast<size_t>(topo_.side_rate(topo_.faces[p].side[k]));
+        points_bound += (nu - 1) * (nv - 1) + sides + 4;
+        indices_bound += 3 * (2 * nu * nv + sides + 2 * (nu + nv));
+    }
+    out_.blocks.reserve(topo_.faces.size());
+    out_.indices.reserve(indices_bound);
+    if (opt_.tex != TexMode::none) point_vertex_.reserve(points_bound);
     vertex_point_.assign(static_cast<size_t>(obj_.vertex_count), kNone);
     centre_point_.assign(static_cast<size_t>(obj_.face_count), kNone);
     curve_offset_.resize(topo_.curves.size());
@@ -265,7 +301,7 @@ void Builder::run(const std::vector<InnerRate> &inner)
         process_face(pf, r, nu, nv, fv);
     }
     if (opt_.tex == TexMode::none) {
-        out_.vertex_point.resize(out_.samples.size());
+        out_.vertex_point.resize(out_.point_count);
         for (size_t i = 0; i < out_.vertex_point.size(); ++i)
             out_.vertex_point[i] = static_cast<uint32_t>(i);
     }
@@ -273,10 +309,72 @@ void Builder::run(const std::vector<InnerRate> &inner)
 
 }  // namespace
 
+ccs_sample TessMesh::sample(size_t i) const
+{
+    ccs_sample s;
+    expand_samples(i, 1, &s);
+    return s;
+}
+
+void TessMesh::expand_samples(size_t first, size_t count, ccs_sample *out) const
+{
+    if (count == 0) return;
+    // The block holding `first`: the last one starting at or before it.
+    size_t b = static_cast<size_t>(
+        std::upper_bound(blocks.begin(), blocks.end(), first,
+                         [](size_t x, const PointBlock &blk) { return x < blk.first; }) -
+        blocks.begin()) - 1;
+    size_t k = first - blocks[b].first;
+    for (size_t done = 0; done < count;) {
+        const PointBlock &blk = blocks[b];
+        const size_t inner = static_cast<size_t>(blk.nu - 1) * static_cast<size_t>(blk.nv - 1);
+        const size_t size = blk.explicit_count + inner;
+        for (; k < blk.explicit_count && done < count; ++k, ++done) {
+            out[done].face = blk.face;
+            out[done].u = explicit_uv[2 * (blk.explicit_first + k)];
+            out[done].v = explicit_uv[2 * (blk.explicit_first + k) + 1];
+        }
+        if (k < size && done < count) {
+            const size_t g = k - blk.explicit_count, w = static_cast<size_t>(blk.nu - 1);
+            int i = static_cast<int>(g % w) + 1, j = static_cast<int>(g / w) + 1;
+            for (; k < size && done < count; ++k, ++done) {
+                out[done].face = blk.face;
+                out[done].u = static_cast<double>(i) / blk.nu;
+                out[done].v = static_cast<double>(j) / blk.nv;
+                if (++i == blk.nu) {
+                    i = 1;
+                    ++j;
+                }
+            }
+        }
+        ++b;
+        k = 0;
+    }
+}
+
+std::vector<ccs_sample> TessMesh::samples() const
+{
+    std::vector<ccs_sample> s(point_count);
+    expand_samples(0, point_count, s.data());
+    return s;
+}
+
+double process_cpu_seconds()
+{
+    struct rusage ru;
+    if (getrusage(RUSAGE_SELF, &ru) != 0) return 0;
+    return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOptions &opt,
                 TessMesh &out, std::string &err)
 {
     out = TessMesh();
+    using clock = std::chrono::steady_clock;
+    auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+    clock::time_point t0 = clock::now();
+    double c0 = process_cpu_seconds();
     PtexTopology topo;
     if (!topo.build(obj, err)) return false;
     out.ptex_faces = static_cast<int>(topo.faces.size());
@@ -307,12 +405,23 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
         return false;
     }
 
+    out.seconds_rates = since(t0);
+    out.cpu_rates = process_cpu_seconds() - c0;
+    t0 = clock::now();
+    c0 = process_cpu_seconds();
     Builder b(obj, topo, opt, out);
     b.run(inner);
+    out.seconds_build = since(t0);
+    out.cpu_build = process_cpu_seconds() - c0;
+    t0 = clock::now();
+    c0 = process_cpu_seconds();
 
     SampleRequest req;
     req.curvature = opt.curvature;
-    if (!evaluate_points(surface, out.samples, req, out, opt.progress, err)) return false;
+    req.threads = opt.threads;
+    if (!evaluate_points(surface, req, out, opt.progress, err)) return false;
+    out.seconds_evaluate = since(t0);
+    out.cpu_evaluate = process_cpu_seconds() - c0;
     return true;
 }
 

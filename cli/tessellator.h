@@ -27,6 +27,7 @@ struct TessOptions {
     int max_rate = 512;        // adaptive: most segments per ptex side
     bool curvature = false;    // also mean and Gaussian curvature
     TexMode tex = TexMode::none;
+    int threads = 0;           // evaluation threads, 0: automatic
     // Tests: also record each triangle's ptex face and its corners' (u,v)
     // in that face (TessMesh::triangle_face, triangle_uv).
     bool record_triangle_uv = false;
@@ -34,9 +35,24 @@ struct TessOptions {
     std::function<void(const char *, long long, long long)> progress;
 };
 
+// The points created by one ptex face, in creation order: first those it
+// reached first on its sides (their (u,v) listed explicitly), then its inner
+// grid, (nu-1) x (nv-1) points at (i/nu, j/nv), i fastest.
+struct PointBlock {
+    int face = 0;
+    uint32_t first = 0;           // index of the block's first point
+    uint32_t explicit_first = 0;  // into TessMesh::explicit_uv (pairs)
+    uint32_t explicit_count = 0;
+    int nu = 1, nv = 1;
+};
+
 struct TessMesh {
+    // Where each distinct surface point is evaluated, compactly (8 bytes a
+    // point on the sides, none inside): see sample() / expand_samples().
+    std::vector<PointBlock> blocks;
+    std::vector<double> explicit_uv;
+    size_t point_count = 0;
     // One entry per distinct surface point.
-    std::vector<ccs_sample> samples;   // where the point was evaluated
     std::vector<float> position;       // xyz
     std::vector<float> normal;         // xyz, unit (the library's N)
     std::vector<float> mean_curvature, gaussian_curvature;  // with curvature
@@ -48,9 +64,22 @@ struct TessMesh {
     std::vector<double> triangle_uv;   // 6 per triangle, with record_triangle_uv
     int ptex_faces = 0;
     int rate_capped_sides = 0;         // adaptive: sides held at max_rate
+    // Wall and CPU (process user + system, all threads) seconds of the
+    // phases: topology and rates, points and triangles, evaluation.
+    double seconds_rates = 0, seconds_build = 0, seconds_evaluate = 0;
+    double cpu_rates = 0, cpu_build = 0, cpu_evaluate = 0;
     bool has_texcoord() const { return !texcoord.empty(); }
     size_t vertex_count() const { return vertex_point.size(); }
+
+    // The sample point `i` was evaluated at; samples of points first ..
+    // first+count-1 into out; all of them.
+    ccs_sample sample(size_t i) const;
+    void expand_samples(size_t first, size_t count, ccs_sample *out) const;
+    std::vector<ccs_sample> samples() const;
 };
+
+// CPU seconds used so far by the process (user + system, all threads).
+double process_cpu_seconds();
 
 // Tessellates. The mesh must be the one `surface` was built from. On
 // failure `err` says why (evaluation errors name the ptex face).

@@ -96,6 +96,7 @@ int main(int argc, char **argv)
     expect_failure("eval delta with tuned", {"eval", cage, "--delta", "0.5", "--scheme", "tuned"}, 2, {"--delta"},
                    out);
     expect_failure("info bad scheme", {"info", cage, "--scheme", "tuned2"}, 2, {"cc, paper or tuned"}, out);
+    expect_failure("bad threads", {"tessellate", cage, "-o", glb, "--threads", "0"}, 2, {"--threads"}, out);
     expect_failure("unknown option", {"tessellate", cage, "-o", glb, "--frob"}, 2, {"unknown option"}, out);
     expect_failure("missing value", {"tessellate", cage, "-o"}, 2, {"needs a value"}, out);
     expect_failure("eval without mesh", {"eval"}, 2, {"no input"}, out);

@@ -13,7 +13,8 @@
 //   - vertices are split only where TEXCOORD_0 differs (normals bit-equal);
 //   - normals are unit and agree with area-weighted normals of the output;
 //   - adaptive mode keeps the chord error below the tolerance;
-//   - indices are uint16 exactly when the vertex count allows.
+//   - indices are uint16 exactly when the vertex count allows;
+//   - the output does not depend on --threads.
 // Usage: test_cli_tessellate PATH/TO/ccsmooth
 #include <algorithm>
 #include <cmath>
@@ -188,7 +189,10 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
     CHECK_MSG(pos_mismatch == 0, "%s: %lld vertices differ between file and tessellator", tag.c_str(), pos_mismatch);
 
     // 2. Positions and normals are the library's values at the samples.
-    const size_t P = tm.samples.size();
+    const std::vector<ccs_sample> samples = tm.samples();
+    const size_t P = samples.size();
+    CHECK_MSG(P == tm.point_count && P == tm.position.size() / 3, "%s: %zu samples, %zu points", tag.c_str(), P,
+              tm.point_count);
     std::vector<double> EP(3 * P), EN(3 * P);
     {
         ccs_outputs o;
@@ -197,7 +201,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         o.N = EN.data();
         ccs_error e;
         std::memset(&e, 0, sizeof e);
-        ccs_status st = ccs_surface_evaluate(mesh.surface(), tm.samples.data(), P, &o, &e);
+        ccs_status st = ccs_surface_evaluate(mesh.surface(), samples.data(), P, &o, &e);
         CHECK_MSG(CCS_SUCCEEDED(st), "%s: evaluate: %s", tag.c_str(), ccs_status_string(st));
         long long bad = 0;
         for (size_t i = 0; i < 3 * P; ++i)
@@ -402,5 +406,24 @@ int main(int argc, char **argv)
         for (const Mode &mode : modes) check_run(m, mode, dir);
     // A large uniform level: uint32 indices.
     check_run(source_path("examples/cage.obj"), {"level 5 glb", {}, ".glb", 5}, dir);
+    // The evaluation threads do not change a byte of the output.
+    {
+        std::string bytes[3];
+        const char *threads[3] = {"1", "2", "5"};
+        for (int k = 0; k < 3; ++k) {
+            const std::string out = dir / ("threads" + std::to_string(k) + ".glb");
+            RunResult r = run({g_tool, "tessellate", source_path("examples/ev_cage.obj"), "-o", out, "--level", "4",
+                               "--curvature", "--scheme", "tuned", "--threads", threads[k], "--timings"});
+            CHECK_MSG(r.status == 0 && contains(r.err, "timings") &&
+                          contains(r.err, std::string("evaluation (") + threads[k] + " threads)"),
+                      "--threads %s: exit %d: %s", threads[k], r.status, r.err.c_str());
+            bytes[k] = read_file(out);
+        }
+        CHECK_MSG(!bytes[0].empty() && bytes[0] == bytes[1] && bytes[0] == bytes[2],
+                  "outputs differ between thread counts (%zu, %zu, %zu bytes)", bytes[0].size(), bytes[1].size(),
+                  bytes[2].size());
+        std::printf("  ev_cage level 4 --curvature: identical output with 1, 2 and 5 threads (%zu bytes)\n",
+                    bytes[0].size());
+    }
     return TEST_RESULT();
 }
