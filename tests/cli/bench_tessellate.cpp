@@ -1,11 +1,13 @@
 // Tessellation benchmark (built, not a test).
-//   bench_tessellate PATH/TO/ccsmooth [CAGE.obj] [STEPS] [LEVEL]
+//   bench_tessellate PATH/TO/ccsmooth [CAGE.obj] [STEPS] [LEVEL] [RUNS] [TOOL OPTIONS...]
 // Subdivides CAGE (default examples/cage.obj, 148 quads) STEPS times with
 // plain Catmull-Clark (default 3: 9472 quads), writes that cage, then times
-// `ccsmooth tessellate CAGE -o OUT.glb --level LEVEL` (default 4: about 2.4 M
-// vertices) as a child process and prints: wall time, the time a plain
-// fwrite of the same bytes takes and the ratio, and the child's peak
-// resident memory (getrusage/wait4) against the output size.
+// `ccsmooth tessellate CAGE -o OUT.glb --level LEVEL [TOOL OPTIONS]`
+// (default 4: about 2.4 M vertices) as a child process RUNS times (default
+// 3) and prints per run and best: wall time and CPU time (user + system,
+// getrusage/wait4), the best of 3 plain fwrites of the same bytes and the
+// ratio, and the child's peak resident memory against the output size.
+// On a shared machine compare CPU times: wall time counts waiting for a core.
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -115,6 +117,9 @@ int main(int argc, char **argv)
     const std::string cage = argc > 2 ? argv[2] : source_path("examples/cage.obj");
     const int steps = argc > 3 ? std::atoi(argv[3]) : 3;
     const int level = argc > 4 ? std::atoi(argv[4]) : 4;
+    const int runs = argc > 5 ? std::max(1, std::atoi(argv[5])) : 3;
+    std::vector<std::string> extra;
+    for (int i = 6; i < argc; ++i) extra.push_back(argv[i]);
 
     ccs_obj o;
     char err[512];
@@ -146,22 +151,37 @@ int main(int argc, char **argv)
                 m.faces.size(), level);
 
     const std::string out = dir / "big.glb";
-    double t0 = now();
-    pid_t pid = fork();
-    if (pid == 0) {
-        std::string lv = std::to_string(level);
-        execl(tool.c_str(), tool.c_str(), "tessellate", big.c_str(), "-o", out.c_str(), "--level", lv.c_str(),
-              static_cast<char *>(nullptr));
-        _exit(127);
-    }
-    int status = 0;
-    struct rusage ru;
-    std::memset(&ru, 0, sizeof ru);
-    wait4(pid, &status, 0, &ru);
-    double t_tool = now() - t0;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "ccsmooth failed (status %d)\n", status);
-        return 1;
+    double t_tool = 1e300, cpu = 1e300, peak = 0;
+    for (int rep = 0; rep < runs; ++rep) {
+        std::remove(out.c_str());
+        double t0 = now();
+        pid_t pid = fork();
+        if (pid == 0) {
+            std::string lv = std::to_string(level);
+            std::vector<const char *> av = {tool.c_str(), "tessellate", big.c_str(), "-o", out.c_str(), "--level",
+                                            lv.c_str()};
+            for (const std::string &e : extra) av.push_back(e.c_str());
+            av.push_back(nullptr);
+            execv(tool.c_str(), const_cast<char *const *>(av.data()));
+            _exit(127);
+        }
+        int status = 0;
+        struct rusage ru;
+        std::memset(&ru, 0, sizeof ru);
+        wait4(pid, &status, 0, &ru);
+        double wall = now() - t0;
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            std::fprintf(stderr, "ccsmooth failed (status %d)\n", status);
+            return 1;
+        }
+        double c = static_cast<double>(ru.ru_utime.tv_sec) + ru.ru_utime.tv_usec * 1e-6 +
+                   static_cast<double>(ru.ru_stime.tv_sec) + ru.ru_stime.tv_usec * 1e-6;
+        std::printf("run %d: %.3f s wall, %.3f s cpu (user %.3f, system %.3f)\n", rep + 1, wall, c,
+                    static_cast<double>(ru.ru_utime.tv_sec) + ru.ru_utime.tv_usec * 1e-6,
+                    static_cast<double>(ru.ru_stime.tv_sec) + ru.ru_stime.tv_usec * 1e-6);
+        t_tool = std::min(t_tool, wall);
+        cpu = std::min(cpu, c);
+        peak = std::max(peak, static_cast<double>(ru.ru_maxrss) * 1024.0);  // Linux: KiB
     }
     std::string bytes = read_file(out);
     // The same bytes through a plain fwrite (fresh file, same folder).
@@ -175,13 +195,10 @@ int main(int argc, char **argv)
         best_fwrite = std::min(best_fwrite, now() - t1);
         std::remove(copy.c_str());
     }
-    double peak = static_cast<double>(ru.ru_maxrss) * 1024.0;  // Linux: KiB
-    double cpu = static_cast<double>(ru.ru_utime.tv_sec) + ru.ru_utime.tv_usec * 1e-6 +
-                 static_cast<double>(ru.ru_stime.tv_sec) + ru.ru_stime.tv_usec * 1e-6;
     std::printf("output: %.1f MB (.glb)\n", static_cast<double>(bytes.size()) / 1e6);
-    std::printf("tessellate: %.3f s wall, %.3f s cpu\n", t_tool, cpu);
-    std::printf("plain fwrite of the same bytes: %.3f s; ratio tessellate/fwrite %.1f\n", best_fwrite,
-                t_tool / best_fwrite);
+    std::printf("tessellate, best of %d: %.3f s wall, %.3f s cpu\n", runs, t_tool, cpu);
+    std::printf("plain fwrite of the same bytes: %.3f s; ratio tessellate/fwrite %.1f (wall), %.1f (cpu)\n",
+                best_fwrite, t_tool / best_fwrite, cpu / best_fwrite);
     std::printf("peak resident memory: %.1f MB = %.2f x output size\n", peak / 1e6,
                 peak / static_cast<double>(bytes.size()));
     return 0;
