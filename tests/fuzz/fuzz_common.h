@@ -57,14 +57,24 @@ static inline double fz_coord(fz_reader *r, int raw) {
     return (double)(int16_t)fz_u16(r) / 256.0;
 }
 
-/* A scheme from the input: rule, and delta from a short list or raw. */
+/* A scheme from the input: bits 0-1 the rule (cc, paper, tuned, paper),
+ * bits 2-4 delta from a short list or raw; bit 7 set: a rule from -1..3
+ * (invalid ones included). */
 static inline void fz_scheme(fz_reader *r, int *rule, double *delta) {
     unsigned b = fz_u8(r);
     static const double d[7] = {-1.0, 1.0, 0.0, 0.5, 0.75, 0.9952, 1e-17};
-    *rule = (int)(b & 1u);
-    if (b & 0x80u) *rule = (int)(b % 5u) - 1;       /* invalid rules too */
-    b = (b >> 1) & 7u;
+    static const int rules[4] = {0, 1, 2, 1};
+    *rule = rules[b & 3u];
+    if (b & 0x80u) *rule = (int)((b >> 5) & 3u) + ((b & 4u) ? 2 : -1);  /* -1..5 */
+    b = (b >> 2) & 7u;
     *delta = b < 7 ? d[b] : fz_raw_double(r);
+}
+
+/* Whether the public header documents (rule, delta) as valid: cc and tuned
+ * ignore delta; paper takes [0,1] or CCS_DELTA_DEFAULT. */
+static inline int fz_scheme_valid(int rule, double delta) {
+    if (rule == 0 || rule == 2) return 1;
+    return rule == 1 && (delta == -1.0 || (delta >= 0.0 && delta <= 1.0));
 }
 
 static inline int fz_all_finite(const double *a, size_t n) {

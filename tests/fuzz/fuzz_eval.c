@@ -47,8 +47,7 @@ static ccs_surface *get_surface(int kind, const ccs_scheme *sp)
     void *mem = malloc(bound);
     ccs_surface *s = NULL;
     st = ccs_surface_build(&m, sp, mem, bound, &s, &e);
-    int valid = !sp || sp->rule == ccs_rule_catmull_clark ||
-        (sp->rule == ccs_rule_paper && (sp->delta == CCS_DELTA_DEFAULT || (sp->delta >= 0 && sp->delta <= 1)));
+    int valid = !sp || fz_scheme_valid((int)sp->rule, sp->delta);
     if (st != ccs_status_ok) {
         FUZZ_ASSERT(!valid, "mesh %d, valid scheme: %s (%s)", kind, ccs_status_string(st), e.message);
         FUZZ_ASSERT(st == ccs_status_invalid_scheme || st == ccs_status_table_failed,

@@ -61,8 +61,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int i = 0; i < 3 * k; ++i) ctrl[i] = fz_coord(&r, raw);
     if (!raw) FUZZ_ASSERT(fz_all_finite(ctrl, 3 * (size_t)k), "decoder");
 
-    int valid_scheme = sp == NULL || ((rule == 0 || rule == 1) &&
-        (rule == 0 || delta == CCS_DELTA_DEFAULT || (delta >= 0.0 && delta <= 1.0)));
+    int valid_scheme = sp == NULL || fz_scheme_valid(rule, delta);
     int uv_ok = u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0;
 
     double out[18], nrm[3];
