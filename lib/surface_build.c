@@ -399,7 +399,8 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
                        st == ccs_status_mesh_too_large ? "mesh too large for 32-bit indices" : "invalid mesh description");
         return st;
     }
-    ccs_arena a = {(char *)memory, memory ? bytes : 0, 0, 0, 0};
+    /* Scratch is taken from the end: keep it 8-byte aligned. */
+    ccs_arena a = {(char *)memory, memory ? bytes & ~(size_t)7u : 0, 0, 0, 0};
     st = build(mesh, scheme, &a, out_surface, err);
     if (st == ccs_status_workspace_too_small && !(err && err->bytes_needed)) {
         ccs__set_error(err, st, -1, -1, -1, -1, "workspace of %zu bytes is too small (ccs_surface_memory_bound gives %zu)",
