@@ -62,6 +62,32 @@ bool AtomicFile::write(const void *data, size_t bytes)
     return !failed_;
 }
 
+bool AtomicFile::write_at(const void *data, size_t bytes, uint64_t offset)
+{
+    if (!file_ || failed_) return false;
+    const int fd = fileno(file_);
+    const char *p = static_cast<const char *>(data);
+    while (bytes > 0) {
+        ssize_t n = pwrite(fd, p, bytes, static_cast<off_t>(offset));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            errno_ = n < 0 ? errno : EIO;
+            failed_ = true;
+            return false;
+        }
+        p += n;
+        bytes -= static_cast<size_t>(n);
+        offset += static_cast<uint64_t>(n);
+    }
+    return true;
+}
+
+std::string AtomicFile::error() const
+{
+    if (!failed_) return "";
+    return target_ + ": write failed: " + (errno_ ? std::strerror(errno_.load()) : "I/O error");
+}
+
 bool AtomicFile::commit(std::string &err)
 {
     if (!file_) {
@@ -80,7 +106,7 @@ bool AtomicFile::commit(std::string &err)
         errno_ = errno;
     }
     if (failed_) {
-        err = target_ + ": write failed: " + (errno_ ? std::strerror(errno_) : "I/O error");
+        err = target_ + ": write failed: " + (errno_ ? std::strerror(errno_.load()) : "I/O error");
         unlink(temp_.c_str());
         temp_.clear();
         return false;

@@ -4,7 +4,9 @@
 #ifndef CCS_CLI_ATOMIC_FILE_H
 #define CCS_CLI_ATOMIC_FILE_H
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -21,17 +23,22 @@ public:
     bool open(const std::string &target, std::string &err);
     bool write(const void *data, size_t bytes);  // false once any write failed
     bool write(const std::string &s) { return write(s.data(), s.size()); }
+    // Writes at a byte offset (pwrite), not through the stream: safe from
+    // several threads at once; do not mix with write() on one file.
+    bool write_at(const void *data, size_t bytes, uint64_t offset);
     // Flushes, closes and renames onto the target.
     bool commit(std::string &err);
     void discard();
 
     const std::string &target() const { return target_; }
+    // "target: write failed: reason" once a write failed, else empty.
+    std::string error() const;
 
 private:
     std::FILE *file_ = nullptr;
     std::string target_, temp_;
-    bool failed_ = false;
-    int errno_ = 0;
+    std::atomic<bool> failed_{false};
+    std::atomic<int> errno_{0};
 };
 
 }  // namespace ccs_cli

@@ -72,12 +72,85 @@ std::string base_name(const std::string &path)
     return dot == std::string::npos || dot == 0 ? b : b.substr(0, dot);
 }
 
+// Streams a tessellation without texture coordinates or curvature into the
+// output as it is made (big meshes only: uint32 indices).
+class StreamSink : public TessSink {
+public:
+    StreamSink(GltfOutput &out, const std::string &name, const std::string &generator, const std::string &extras)
+        : out_(out), name_(name), generator_(generator), extras_(extras) {}
+    bool accept(size_t min_points, size_t max_points, size_t max_indices) override
+    {
+        // uint16 indices, or a buffer that might not fit a .glb: the
+        // in-memory path decides and says so.
+        if (min_points <= 65535) return false;
+        if (out_.binary() && (static_cast<double>(max_points) * 24 + static_cast<double>(max_indices) * 4) > 4.0e9)
+            return false;
+        out_.stream_begin(name_, generator_, extras_, {{"POSITION", 3}, {"NORMAL", 3}}, max_points, max_indices);
+        return true;
+    }
+    bool indices(size_t first, const uint32_t *v, size_t n) override { return out_.stream_indices(first, v, n); }
+    void counts(size_t points, size_t indices) override { out_.stream_counts(points, indices); }
+    bool points(size_t first, size_t n, const float *P, const float *N) override
+    {
+        return out_.stream_attribute(0, first, P, n) && out_.stream_attribute(1, first, N, n);
+    }
+
+private:
+    GltfOutput &out_;
+    std::string name_, generator_, extras_;
+};
+
 std::string json_number(double d)
 {
     if (!std::isfinite(d)) return "null";
     char b[40];
     std::snprintf(b, sizeof b, "%.9g", d);
     return b;
+}
+
+// The in-memory path: every attribute gathered through the vertex remap,
+// curvature colours from the whole range.
+bool write_in_memory(TessMesh &tm, const TessOptions &opt, GltfOutput &out, const std::string &name,
+                     const std::string &generator, std::string extras, bool range_given, double range_lo,
+                     double range_hi, std::string &err)
+{
+    const bool identity = tm.vertex_point.size() == tm.point_count && !tm.has_texcoord();
+    const uint32_t *remap = identity ? nullptr : tm.vertex_point.data();
+    GltfMesh gm;
+    gm.name = name;
+    gm.generator = generator;
+    gm.vertex_count = tm.vertex_count();
+    gm.attributes.push_back({"POSITION", 3, tm.position.data(), remap});
+    gm.attributes.push_back({"NORMAL", 3, tm.normal.data(), remap});
+    if (tm.has_texcoord()) gm.attributes.push_back({"TEXCOORD_0", 2, tm.texcoord.data(), nullptr});
+    std::vector<float> colour;
+    if (opt.curvature) {
+        for (float &h : tm.mean_curvature) if (!std::isfinite(h)) h = 0;
+        for (float &k : tm.gaussian_curvature) if (!std::isfinite(k)) k = 0;
+        double lo = range_lo, hi = range_hi;
+        if (!range_given) {
+            hi = symmetric_range(tm.mean_curvature);
+            lo = -hi;
+        }
+        colour.resize(3 * tm.mean_curvature.size());
+        for (size_t i = 0; i < tm.mean_curvature.size(); ++i)
+            cool_warm((tm.mean_curvature[i] - lo) / (hi - lo), &colour[3 * i]);
+        gm.attributes.push_back({"COLOR_0", 3, colour.data(), remap});
+        gm.attributes.push_back({"_MEAN_CURVATURE", 1, tm.mean_curvature.data(), remap});
+        gm.attributes.push_back({"_GAUSSIAN_CURVATURE", 1, tm.gaussian_curvature.data(), remap});
+        if (range_given)
+            extras += ",\"color_map\":\"Moreland cool-warm over mean_curvature_range (blue low, grey at the "
+                      "middle, red high)\"";
+        else
+            extras += ",\"color_map\":\"Moreland cool-warm (blue negative, grey 0, red positive mean "
+                      "curvature)\"";
+        extras += ",\"mean_curvature_range\":[" + json_number(lo) + "," + json_number(hi) + "]";
+    }
+    extras += "}}";
+    gm.asset_extras_json = extras;
+    gm.indices = tm.indices.data();
+    gm.index_count = tm.indices.size();
+    return out.write(gm, err);
 }
 
 }  // namespace
@@ -178,10 +251,25 @@ int run_tessellate(int argc, char **argv)
     opt.progress = [&](const char *phase, long long done, long long total) {
         progress.update(phase, done, total);
     };
+    const std::string name = base_name(input);
+    const std::string generator = "ccsmooth " + std::to_string(CCSMOOTH_VERSION_MAJOR) + "." +
+                                  std::to_string(CCSMOOTH_VERSION_MINOR) + "." +
+                                  std::to_string(CCSMOOTH_VERSION_PATCH);
+    std::string extras = "{\"ccsmooth\":{\"source\":" + json_string(input) +
+                         ",\"scheme\":" + json_string(scheme.describe());
+    if (opt.tolerance > 0) extras += ",\"tolerance\":" + json_number(opt.tolerance);
+    else extras += ",\"level\":" + std::to_string(opt.level);
+    if (opt.tex == TexMode::ptex) extras += ",\"texcoord\":\"ptex (u,v)\"";
+    else if (opt.tex == TexMode::obj) extras += ",\"texcoord\":\"obj vt, v flipped\"";
+    StreamSink sink(out, name, generator, extras + "}}");
+    opt.sink = &sink;
     TessMesh tm;
     if (!tessellate(mesh.obj(), mesh.surface(), opt, tm, err)) {
         progress.finish();
-        std::fprintf(stderr, "ccsmooth: %s: %s\n", input.c_str(), err.c_str());
+        if (!out.write_error().empty())
+            std::fprintf(stderr, "ccsmooth: %s\n", out.write_error().c_str());
+        else
+            std::fprintf(stderr, "ccsmooth: %s: %s\n", input.c_str(), err.c_str());
         return kExitFailure;
     }
     progress.finish();
@@ -191,76 +279,36 @@ int run_tessellate(int argc, char **argv)
                      "tolerance is not met there\n",
                      tm.rate_capped_sides, opt.max_rate);
 
-    const bool identity = tm.vertex_point.size() == tm.point_count && !tm.has_texcoord();
-    const uint32_t *remap = identity ? nullptr : tm.vertex_point.data();
-    GltfMesh gm;
-    gm.name = base_name(input);
-    gm.generator = "ccsmooth " + std::to_string(CCSMOOTH_VERSION_MAJOR) + "." +
-                   std::to_string(CCSMOOTH_VERSION_MINOR) + "." +
-                   std::to_string(CCSMOOTH_VERSION_PATCH);
-    gm.vertex_count = tm.vertex_count();
-    gm.attributes.push_back({"POSITION", 3, tm.position.data(), remap});
-    gm.attributes.push_back({"NORMAL", 3, tm.normal.data(), remap});
-    if (tm.has_texcoord()) gm.attributes.push_back({"TEXCOORD_0", 2, tm.texcoord.data(), nullptr});
-
-    std::string extras = "{\"ccsmooth\":{\"source\":" + json_string(input) +
-                         ",\"scheme\":" + json_string(scheme.describe());
-    if (opt.tolerance > 0) extras += ",\"tolerance\":" + json_number(opt.tolerance);
-    else extras += ",\"level\":" + std::to_string(opt.level);
-    if (opt.tex == TexMode::ptex) extras += ",\"texcoord\":\"ptex (u,v)\"";
-    else if (opt.tex == TexMode::obj) extras += ",\"texcoord\":\"obj vt, v flipped\"";
-    std::vector<float> colour;
-    if (opt.curvature) {
-        for (float &h : tm.mean_curvature) if (!std::isfinite(h)) h = 0;
-        for (float &k : tm.gaussian_curvature) if (!std::isfinite(k)) k = 0;
-        double lo = range_lo, hi = range_hi;
-        if (!range_given) {
-            hi = symmetric_range(tm.mean_curvature);
-            lo = -hi;
-        }
-        colour.resize(3 * tm.mean_curvature.size());
-        for (size_t i = 0; i < tm.mean_curvature.size(); ++i)
-            cool_warm((tm.mean_curvature[i] - lo) / (hi - lo), &colour[3 * i]);
-        gm.attributes.push_back({"COLOR_0", 3, colour.data(), remap});
-        gm.attributes.push_back({"_MEAN_CURVATURE", 1, tm.mean_curvature.data(), remap});
-        gm.attributes.push_back({"_GAUSSIAN_CURVATURE", 1, tm.gaussian_curvature.data(), remap});
-        if (range_given)
-            extras += ",\"color_map\":\"Moreland cool-warm over mean_curvature_range (blue low, grey at the "
-                      "middle, red high)\"";
-        else
-            extras += ",\"color_map\":\"Moreland cool-warm (blue negative, grey 0, red positive mean "
-                      "curvature)\"";
-        extras += ",\"mean_curvature_range\":[" + json_number(lo) + "," + json_number(hi) + "]";
-    }
-    extras += "}}";
-    gm.asset_extras_json = extras;
-    gm.indices = tm.indices.data();
-    gm.index_count = tm.indices.size();
-
     const double t_write0 = progress.seconds(), c_write0 = process_cpu_seconds();
-    if (!out.write(gm, err)) {
+    if (tm.streamed) {
+        if (!out.stream_finish(err)) {
+            std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
+            return kExitFailure;
+        }
+    } else if (!write_in_memory(tm, opt, out, name, generator, extras, range_given, range_lo, range_hi, err)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
+    const size_t vertices = tm.streamed ? tm.point_count : tm.vertex_count();
     if (timings) {
         const double t_end = progress.seconds(), c_end = process_cpu_seconds();
         std::fprintf(stderr,
                      "ccsmooth: timings, wall / cpu seconds: read and build surface %.3f / %.3f, topology and "
                      "rates %.3f / %.3f, points and triangles %.3f / %.3f, evaluation (%d threads) %.3f / %.3f, "
-                     "attributes and write %.3f / %.3f, total %.3f / %.3f\n",
+                     "attributes and write %.3f / %.3f, total %.3f / %.3f%s\n",
                      t_surface, c_surface, tm.seconds_rates, tm.cpu_rates, tm.seconds_build, tm.cpu_build,
                      eval_threads(opt.threads, tm.point_count), tm.seconds_evaluate, tm.cpu_evaluate,
                      t_end - t_write0 + (t_write0 - t_surface - tm.seconds_rates - tm.seconds_build -
                                          tm.seconds_evaluate),
                      c_end - c_write0 + (c_write0 - c_surface - tm.cpu_rates - tm.cpu_build - tm.cpu_evaluate),
-                     t_end, c_end);
+                     t_end, c_end, tm.streamed ? " (streamed: written during the phases)" : "");
     }
     if (!quiet)
         std::fprintf(stderr,
                      "ccsmooth: %s: %d faces (%d ptex), %zu vertices, %zu triangles, %.3f s -> %s "
                      "(%llu bytes)\n",
-                     input.c_str(), mesh.obj().face_count, tm.ptex_faces, tm.vertex_count(),
-                     tm.indices.size() / 3, progress.seconds(), output.c_str(),
+                     input.c_str(), mesh.obj().face_count, tm.ptex_faces, vertices,
+                     tm.index_count / 3, progress.seconds(), output.c_str(),
                      static_cast<unsigned long long>(out.bytes_written()));
     return kExitOk;
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mutex>
 
 namespace ccs_cli {
 
@@ -41,7 +42,7 @@ struct View {
 // Streams attribute values: straight from the caller's array when there is
 // no remap (one call), else gathered through a buffer of a few MB.
 template <class Sink>
-bool stream_attribute(const GltfAttribute &a, size_t count, Sink &&sink)
+bool gather_attribute(const GltfAttribute &a, size_t count, Sink &&sink)
 {
     const size_t nc = static_cast<size_t>(a.components);
     if (!a.remap) return count == 0 || sink(a.data, count * nc * sizeof(float));
@@ -143,6 +144,78 @@ bool GltfOutput::open(const std::string &path, std::string &err)
     return true;
 }
 
+namespace {
+
+// Buffer layout, shared by both ways of writing: the indices first, then
+// each attribute's values; every offset a multiple of 4.
+struct Layout {
+    uint64_t index_offset = 0, index_length = 0;
+    std::vector<uint64_t> offset, length;  // per attribute
+    uint64_t buffer_length = 0;
+};
+
+Layout make_layout(size_t vertex_count, size_t index_count, bool short_indices,
+                   const std::vector<int> &components)
+{
+    Layout l;
+    l.index_length = static_cast<uint64_t>(index_count) * (short_indices ? 2 : 4);
+    uint64_t at = (l.index_length + 3) & ~uint64_t(3);
+    for (int c : components) {
+        l.offset.push_back(at);
+        l.length.push_back(static_cast<uint64_t>(vertex_count) * static_cast<uint64_t>(c) * 4);
+        at += l.length.back();
+    }
+    l.buffer_length = at;
+    return l;
+}
+
+std::string make_json(const GltfJsonInput &in)
+{
+    const Layout l = make_layout(in.vertex_count, in.index_count, in.short_indices, in.components);
+    std::string accessors, views, attributes;
+    char head[320];
+    // Accessor and view 0: the indices.
+    std::snprintf(head, sizeof head, "{\"bufferView\":0,\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\",",
+                  in.short_indices ? kUShort : kUInt, in.index_count);
+    accessors += std::string(head) + "\"min\":[" + in.index_min + "],\"max\":[" + in.index_max + "]}";
+    std::snprintf(head, sizeof head, "{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
+                  static_cast<unsigned long long>(l.index_offset), static_cast<unsigned long long>(l.index_length),
+                  kElementArrayBuffer);
+    views += head;
+    for (size_t k = 0; k < in.semantic.size(); ++k) {
+        std::snprintf(head, sizeof head,
+                      ",{\"bufferView\":%zu,\"componentType\":%d,\"count\":%zu,\"type\":\"%s\",", k + 1, kFloat,
+                      in.vertex_count, type_name(in.components[k]));
+        accessors += std::string(head) + "\"min\":[" + in.min[k] + "],\"max\":[" + in.max[k] + "]}";
+        std::snprintf(head, sizeof head, ",{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
+                      static_cast<unsigned long long>(l.offset[k]), static_cast<unsigned long long>(l.length[k]),
+                      kArrayBuffer);
+        views += head;
+        attributes += std::string(k ? "," : "") + json_string(in.semantic[k]) + ":" + std::to_string(k + 1);
+    }
+    std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":" + json_string(in.generator);
+    if (!in.extras.empty()) json += ",\"extras\":" + in.extras;
+    json += "},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"name\":" + json_string(in.name) +
+            "}],\"meshes\":[{\"name\":" + json_string(in.name) + ",\"primitives\":[{\"attributes\":{" + attributes +
+            "},\"indices\":0,\"mode\":4}]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
+            "],\"buffers\":[{\"byteLength\":" + std::to_string(l.buffer_length);
+    if (!in.bin_uri.empty()) json += ",\"uri\":" + json_string(in.bin_uri);
+    json += "}]}";
+    return json;
+}
+
+std::string join_floats(const float *v, int n)
+{
+    std::string s;
+    for (int c = 0; c < n; ++c) {
+        if (c) s += ',';
+        s += json_float(v[c]);
+    }
+    return s;
+}
+
+}  // namespace
+
 bool GltfOutput::write(const GltfMesh &m, std::string &err)
 {
     const size_t V = m.vertex_count;
@@ -151,30 +224,26 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
             err = "internal error: bad attribute " + a.semantic;
             return false;
         }
-    const bool short_indices = V <= 65535;  // 65535 is the restart value
-    const uint64_t index_size = short_indices ? 2 : 4;
-
-    // Layout: one buffer view per attribute, then the indices; all offsets
-    // multiples of 4.
-    std::vector<View> views;
-    uint64_t offset = 0;
+    GltfJsonInput in;
+    in.name = m.name;
+    in.generator = m.generator;
+    in.extras = m.asset_extras_json;
+    in.bin_uri = binary_ ? "" : bin_name_;
+    in.vertex_count = V;
+    in.index_count = m.index_count;
+    in.short_indices = V <= 65535;  // 65535 is the restart value
     for (const GltfAttribute &a : m.attributes) {
-        uint64_t len = static_cast<uint64_t>(V) * static_cast<uint64_t>(a.components) * 4;
-        views.push_back({offset, len});
-        offset += len;
+        in.semantic.push_back(a.semantic);
+        in.components.push_back(a.components);
     }
-    View index_view = {offset, static_cast<uint64_t>(m.index_count) * index_size};
-    uint64_t buffer_length = offset + index_view.length;
-    if (buffer_length > 0xffffffffull - 64 && binary_) {
-        err = path_ + ": the mesh needs " + std::to_string(buffer_length) +
+    const Layout l = make_layout(V, m.index_count, in.short_indices, in.components);
+    if (l.buffer_length > 0xffffffffull - 64 && binary_) {
+        err = path_ + ": the mesh needs " + std::to_string(l.buffer_length) +
               " bytes, more than a .glb can hold (write .gltf instead)";
         return false;
     }
-
     // min/max per attribute component, from the values as written.
-    std::string accessors, buffer_views, attributes;
-    for (size_t k = 0; k < m.attributes.size(); ++k) {
-        const GltfAttribute &a = m.attributes[k];
+    for (const GltfAttribute &a : m.attributes) {
         float lo[4], hi[4];
         for (int c = 0; c < 4; ++c) {
             lo[c] = std::numeric_limits<float>::infinity();
@@ -182,7 +251,7 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         }
         bool finite = true;
         const size_t nc = static_cast<size_t>(a.components);
-        stream_attribute(a, V, [&](const float *p, size_t bytes) {
+        gather_attribute(a, V, [&](const float *p, size_t bytes) {
             finite &= min_max(p, bytes / (sizeof(float) * nc), nc, lo, hi);
             return true;
         });
@@ -190,22 +259,10 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
             err = "non-finite value in attribute " + a.semantic;
             return false;
         }
-        std::string mn, mx;
-        for (int c = 0; c < a.components; ++c) {
-            mn += (c ? "," : "") + json_float(V ? lo[c] : 0.0f);
-            mx += (c ? "," : "") + json_float(V ? hi[c] : 0.0f);
-        }
-        char head[256];
-        std::snprintf(head, sizeof head,
-                      "{\"bufferView\":%zu,\"componentType\":%d,\"count\":%zu,\"type\":\"%s\",",
-                      k, kFloat, V, type_name(a.components));
-        accessors += std::string(k ? "," : "") + head + "\"min\":[" + mn + "],\"max\":[" + mx + "]}";
-        std::snprintf(head, sizeof head,
-                      "{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
-                      static_cast<unsigned long long>(views[k].offset),
-                      static_cast<unsigned long long>(views[k].length), kArrayBuffer);
-        buffer_views += std::string(k ? "," : "") + head;
-        attributes += std::string(k ? "," : "") + json_string(a.semantic) + ":" + std::to_string(k);
+        if (!V)
+            for (int c = 0; c < 4; ++c) lo[c] = hi[c] = 0.0f;
+        in.min.push_back(join_floats(lo, a.components));
+        in.max.push_back(join_floats(hi, a.components));
     }
     uint32_t imin = std::numeric_limits<uint32_t>::max(), imax = 0;
     for (size_t i = 0; i < m.index_count; ++i) {
@@ -217,31 +274,9 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         err = "internal error: index beyond the vertices";
         return false;
     }
-    const size_t ia = m.attributes.size();
-    {
-        char head[320];
-        std::snprintf(head, sizeof head,
-                      "%s{\"bufferView\":%zu,\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\","
-                      "\"min\":[%u],\"max\":[%u]}",
-                      ia ? "," : "", ia, short_indices ? kUShort : kUInt, m.index_count, imin, imax);
-        accessors += head;
-        std::snprintf(head, sizeof head,
-                      "%s{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
-                      ia ? "," : "", static_cast<unsigned long long>(index_view.offset),
-                      static_cast<unsigned long long>(index_view.length), kElementArrayBuffer);
-        buffer_views += head;
-    }
-
-    std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":" + json_string(m.generator);
-    if (!m.asset_extras_json.empty()) json += ",\"extras\":" + m.asset_extras_json;
-    json += "},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"name\":" +
-            json_string(m.name) + "}],\"meshes\":[{\"name\":" + json_string(m.name) +
-            ",\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
-            std::to_string(ia) + ",\"mode\":4}]}],\"accessors\":[" + accessors +
-            "],\"bufferViews\":[" + buffer_views + "],\"buffers\":[{\"byteLength\":" +
-            std::to_string(buffer_length);
-    if (!binary_) json += ",\"uri\":" + json_string(bin_name_);
-    json += "}]}";
+    in.index_min = std::to_string(imin);
+    in.index_max = std::to_string(imax);
+    std::string json = make_json(in);
 
     AtomicFile &data = binary_ ? main_ : bin_;
     bytes_ = 0;
@@ -249,15 +284,16 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         bytes_ += n;
         return f.write(p, n);
     };
-    uint64_t bin_padded = (buffer_length + 3) & ~uint64_t(3);
+    static const unsigned char zeros[4] = {0, 0, 0, 0};
+    const uint64_t bin_padded = (l.buffer_length + 3) & ~uint64_t(3);
     if (binary_) {
         while (json.size() % 4) json += ' ';
-        uint64_t total = 12 + 8 + json.size() + (buffer_length ? 8 + bin_padded : 0);
-        uint32_t header[5] = {0x46546C67u, 2u, static_cast<uint32_t>(total),
-                              static_cast<uint32_t>(json.size()), 0x4E4F534Au};
+        uint64_t total = 12 + 8 + json.size() + (l.buffer_length ? 8 + bin_padded : 0);
+        uint32_t header[5] = {0x46546C67u, 2u, static_cast<uint32_t>(total), static_cast<uint32_t>(json.size()),
+                              0x4E4F534Au};
         put(main_, header, sizeof header);
         put(main_, json.data(), json.size());
-        if (buffer_length) {
+        if (l.buffer_length) {
             uint32_t chunk[2] = {static_cast<uint32_t>(bin_padded), 0x004E4942u};
             put(main_, chunk, sizeof chunk);
         }
@@ -265,27 +301,22 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         json += "\n";
         put(main_, json.data(), json.size());
     }
-    // Binary data, in the layout above.
-    for (const GltfAttribute &a : m.attributes)
-        stream_attribute(a, V, [&](const float *p, size_t bytes) { return put(data, p, bytes); });
-    {
+    // Binary data, in the layout above: indices, padding, attributes.
+    if (in.short_indices) {
         constexpr size_t kChunk = 1 << 15;
-        std::vector<uint16_t> s16;
-        if (short_indices) {
-            s16.resize(kChunk);
-            for (size_t at = 0; at < m.index_count; at += kChunk) {
-                size_t n = std::min(kChunk, m.index_count - at);
-                for (size_t i = 0; i < n; ++i) s16[i] = static_cast<uint16_t>(m.indices[at + i]);
-                put(data, s16.data(), n * 2);
-            }
-        } else {
-            put(data, m.indices, m.index_count * 4);
+        std::vector<uint16_t> s16(kChunk);
+        for (size_t at = 0; at < m.index_count; at += kChunk) {
+            size_t n = std::min(kChunk, m.index_count - at);
+            for (size_t i = 0; i < n; ++i) s16[i] = static_cast<uint16_t>(m.indices[at + i]);
+            put(data, s16.data(), n * 2);
         }
+    } else {
+        put(data, m.indices, m.index_count * 4);
     }
-    if (binary_) {
-        static const unsigned char zeros[4] = {0, 0, 0, 0};
-        put(main_, zeros, static_cast<size_t>(bin_padded - buffer_length));
-    }
+    put(data, zeros, static_cast<size_t>(l.offset.empty() ? 0 : l.offset[0] - l.index_length));
+    for (const GltfAttribute &a : m.attributes)
+        gather_attribute(a, V, [&](const float *p, size_t bytes) { return put(data, p, bytes); });
+    if (binary_) put(main_, zeros, static_cast<size_t>(bin_padded - l.buffer_length));
     // The .bin first: a .gltf never refers to a missing buffer.
     if (!binary_ && !bin_.commit(err)) {
         main_.discard();
@@ -293,6 +324,145 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
     }
     if (!main_.commit(err)) return false;
     return true;
+}
+
+// ---- streaming ----
+
+namespace {
+const char kWidestFloat[] = "-1.1754943508222875e-38";  // as wide as json_float gets
+}
+
+void GltfOutput::stream_begin(const std::string &name, const std::string &generator, const std::string &extras,
+                              const std::vector<std::pair<std::string, int>> &attributes, size_t max_vertices,
+                              size_t max_indices)
+{
+    GltfJsonInput &in = stream_in_;
+    in = GltfJsonInput();
+    in.name = name;
+    in.generator = generator;
+    in.extras = extras;
+    in.bin_uri = binary_ ? "" : bin_name_;
+    for (const auto &a : attributes) {
+        in.semantic.push_back(a.first);
+        in.components.push_back(a.second);
+        std::string w;
+        for (int c = 0; c < a.second; ++c) w += (c ? "," : "") + std::string(kWidestFloat);
+        in.min.push_back(w);
+        in.max.push_back(w);
+        stream_lo_.push_back({std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+                              std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()});
+        stream_hi_.push_back({-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                              -std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()});
+    }
+    // The JSON of the largest counts and widest numbers: the real one, with
+    // smaller counts, fits in it (then padded with spaces, as glTF allows).
+    in.vertex_count = max_vertices;
+    in.index_count = max_indices;
+    in.index_min = in.index_max = std::to_string(std::numeric_limits<uint32_t>::max());
+    stream_json_reserved_ = binary_ ? (make_json(in).size() + 3) & ~size_t(3) : 0;
+    stream_base_ = binary_ ? 12 + 8 + stream_json_reserved_ + 8 : 0;
+    stream_finite_ = true;
+    stream_imin_ = std::numeric_limits<uint32_t>::max();
+    stream_imax_ = 0;
+    in.vertex_count = in.index_count = 0;
+}
+
+bool GltfOutput::stream_indices(uint64_t first, const uint32_t *v, size_t n)
+{
+    uint32_t lo = stream_imin_, hi = stream_imax_;
+    for (size_t i = 0; i < n; ++i) {
+        lo = std::min(lo, v[i]);
+        hi = std::max(hi, v[i]);
+    }
+    stream_imin_ = lo;
+    stream_imax_ = hi;
+    AtomicFile &data = binary_ ? main_ : bin_;
+    return data.write_at(v, n * 4, stream_base_ + 4 * first);
+}
+
+void GltfOutput::stream_counts(size_t vertex_count, size_t index_count)
+{
+    stream_in_.vertex_count = vertex_count;
+    stream_in_.index_count = index_count;
+    stream_layout_offsets_ = make_layout(vertex_count, index_count, false, stream_in_.components).offset;
+}
+
+bool GltfOutput::stream_attribute(size_t k, size_t first, const float *v, size_t n)
+{
+    const size_t nc = static_cast<size_t>(stream_in_.components[k]);
+    float lo[4], hi[4];
+    for (int c = 0; c < 4; ++c) {
+        lo[c] = std::numeric_limits<float>::infinity();
+        hi[c] = -lo[c];
+    }
+    bool finite = min_max(v, n, nc, lo, hi);
+    {
+        std::lock_guard<std::mutex> lock(stream_mutex_);
+        if (!finite) stream_finite_ = false;
+        for (size_t c = 0; c < nc; ++c) {
+            stream_lo_[k][c] = std::min(stream_lo_[k][c], lo[c]);
+            stream_hi_[k][c] = std::max(stream_hi_[k][c], hi[c]);
+        }
+    }
+    AtomicFile &data = binary_ ? main_ : bin_;
+    return data.write_at(v, n * nc * 4, stream_base_ + stream_layout_offsets_[k] + 4 * nc * first);
+}
+
+bool GltfOutput::stream_finish(std::string &err)
+{
+    GltfJsonInput &in = stream_in_;
+    if (!stream_finite_) {
+        err = "non-finite value in an attribute";
+        return false;
+    }
+    for (size_t k = 0; k < in.semantic.size(); ++k) {
+        if (in.vertex_count == 0)
+            for (int c = 0; c < 4; ++c) stream_lo_[k][c] = stream_hi_[k][c] = 0.0f;
+        in.min[k] = join_floats(stream_lo_[k].data(), in.components[k]);
+        in.max[k] = join_floats(stream_hi_[k].data(), in.components[k]);
+    }
+    if (in.index_count == 0) stream_imin_ = stream_imax_ = 0;
+    if (in.index_count && stream_imax_ >= in.vertex_count) {
+        err = "internal error: index beyond the vertices";
+        return false;
+    }
+    in.index_min = std::to_string(stream_imin_);
+    in.index_max = std::to_string(stream_imax_);
+    std::string json = make_json(in);
+    const Layout l = make_layout(in.vertex_count, in.index_count, false, in.components);
+    const uint64_t bin_padded = (l.buffer_length + 3) & ~uint64_t(3);
+    static const unsigned char zeros[4] = {0, 0, 0, 0};
+    AtomicFile &data = binary_ ? main_ : bin_;
+    bool ok = true;
+    // Padding between the indices and the attributes, and at the end.
+    if (!l.offset.empty() && l.offset[0] > l.index_length)
+        ok &= data.write_at(zeros, static_cast<size_t>(l.offset[0] - l.index_length), stream_base_ + l.index_length);
+    if (binary_) {
+        if (json.size() > stream_json_reserved_ || l.buffer_length > 0xffffffffull - 64 - stream_base_) {
+            err = path_ + ": internal error: the glTF JSON outgrew its reservation";
+            return false;
+        }
+        json.resize(stream_json_reserved_, ' ');
+        ok &= data.write_at(zeros, static_cast<size_t>(bin_padded - l.buffer_length), stream_base_ + l.buffer_length);
+        uint64_t total = stream_base_ + bin_padded;
+        uint32_t header[5] = {0x46546C67u, 2u, static_cast<uint32_t>(total), static_cast<uint32_t>(json.size()),
+                              0x4E4F534Au};
+        ok &= main_.write_at(header, sizeof header, 0);
+        ok &= main_.write_at(json.data(), json.size(), sizeof header);
+        uint32_t chunk[2] = {static_cast<uint32_t>(bin_padded), 0x004E4942u};
+        ok &= main_.write_at(chunk, sizeof chunk, sizeof header + json.size());
+        bytes_ = total;
+    } else {
+        json += "\n";
+        ok &= main_.write_at(json.data(), json.size(), 0);
+        bytes_ = json.size() + l.buffer_length;
+    }
+    (void)ok;  // failures are remembered by the files and reported by commit
+    if (!binary_ && !bin_.commit(err)) {
+        main_.discard();
+        return false;
+    }
+    return main_.commit(err);
 }
 
 }  // namespace ccs_cli

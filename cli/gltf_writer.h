@@ -6,9 +6,11 @@
 #ifndef CCS_CLI_GLTF_WRITER_H
 #define CCS_CLI_GLTF_WRITER_H
 
+#include <array>
 #include <cstdint>
-#include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atomic_file.h"
@@ -32,6 +34,17 @@ struct GltfMesh {
     size_t index_count = 0;
 };
 
+// What the JSON of a mesh says (numbers of min/max as JSON text).
+struct GltfJsonInput {
+    std::string name, generator, extras, bin_uri;  // bin_uri empty for .glb
+    size_t vertex_count = 0, index_count = 0;
+    bool short_indices = false;
+    std::vector<std::string> semantic;
+    std::vector<int> components;
+    std::vector<std::string> min, max;  // "a,b,c" per attribute
+    std::string index_min, index_max;
+};
+
 class GltfOutput {
 public:
     // Checks the name (.glb or .gltf) and creates the temporary files, so an
@@ -39,6 +52,28 @@ public:
     bool open(const std::string &path, std::string &err);
     // Writes everything and renames the files into place.
     bool write(const GltfMesh &mesh, std::string &err);
+
+    // Streaming, for one mesh of float attributes and uint32 indices that is
+    // never held in memory whole: stream_begin() with upper bounds of the
+    // counts (they size the JSON's place at the front of a .glb); indices by
+    // position, from one thread, all before stream_counts(); then attribute
+    // values by vertex position, from any number of threads at once;
+    // stream_finish() writes the JSON (min/max gathered on the way) and
+    // renames the files into place. The buffer layout is the one write()
+    // uses: indices first, then each attribute.
+    void stream_begin(const std::string &name, const std::string &generator, const std::string &extras,
+                      const std::vector<std::pair<std::string, int>> &attributes, size_t max_vertices,
+                      size_t max_indices);
+    bool stream_indices(uint64_t first, const uint32_t *v, size_t n);
+    void stream_counts(size_t vertex_count, size_t index_count);
+    bool stream_attribute(size_t k, size_t first, const float *v, size_t n);
+    bool stream_finish(std::string &err);
+    // Why a write failed ("file: write failed: reason"), or empty.
+    std::string write_error() const
+    {
+        std::string e = main_.error();
+        return e.empty() ? bin_.error() : e;
+    }
     // Total bytes written (all files).
     uint64_t bytes_written() const { return bytes_; }
     bool binary() const { return binary_; }
@@ -48,6 +83,15 @@ private:
     std::string path_, bin_name_;
     AtomicFile main_, bin_;
     uint64_t bytes_ = 0;
+    // Streaming state.
+    GltfJsonInput stream_in_;
+    size_t stream_json_reserved_ = 0;
+    uint64_t stream_base_ = 0;  // file offset of the binary data
+    std::vector<uint64_t> stream_layout_offsets_;
+    std::vector<std::array<float, 4>> stream_lo_, stream_hi_;
+    bool stream_finite_ = true;
+    uint32_t stream_imin_ = 0, stream_imax_ = 0;
+    std::mutex stream_mutex_;
 };
 
 // Whether `path` ends in .glb or .gltf (case-insensitive).

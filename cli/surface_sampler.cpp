@@ -68,6 +68,7 @@ namespace {
 struct BatchBuffers {
     std::vector<ccs_sample> S;
     std::vector<double> P, N, D;
+    std::vector<float> Pf, Nf;  // streaming
     std::vector<unsigned char> flags;
     BatchBuffers() : S(kBatch), P(3 * kBatch), N(3 * kBatch), D(15 * kBatch), flags(kBatch) {}
 };
@@ -92,10 +93,18 @@ ccs_status eval_batch(const ccs_surface *surface, size_t at, size_t n, const Sam
     e.sample = -1;
     ccs_status st = ccs_surface_evaluate(surface, b.S.data(), n, &o, &e);
     if (!CCS_SUCCEEDED(st)) return st;
-    float *pos = &out.position[3 * at], *nrm = &out.normal[3 * at];
+    if (req.sink) {
+        b.Pf.resize(3 * kBatch);
+        b.Nf.resize(3 * kBatch);
+    }
+    float *pos = req.sink ? b.Pf.data() : &out.position[3 * at], *nrm = req.sink ? b.Nf.data() : &out.normal[3 * at];
     for (size_t i = 0; i < 3 * n; ++i) {
         pos[i] = static_cast<float>(b.P[i]);
         nrm[i] = static_cast<float>(b.N[i]);
+    }
+    if (req.sink && !req.sink->points(at, n, pos, nrm)) {
+        std::strncpy(e.message, "writing the output failed", sizeof e.message - 1);
+        return ccs_status_invalid_argument;  // reported through e.message
     }
     if (req.curvature)
         for (size_t i = 0; i < n; ++i) {
@@ -118,8 +127,10 @@ bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessM
                      std::string &err)
 {
     const size_t count = out.point_count;
-    out.position.resize(3 * count);
-    out.normal.resize(3 * count);
+    if (!req.sink) {
+        out.position.resize(3 * count);
+        out.normal.resize(3 * count);
+    }
     if (req.curvature) {
         out.mean_curvature.resize(count);
         out.gaussian_curvature.resize(count);
@@ -149,7 +160,9 @@ bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessM
                 std::lock_guard<std::mutex> lock(fail_mutex);
                 if (k < fail_batch) {
                     fail_batch = k;
-                    fail_message = evaluation_error(surface, b.S.data(), st, e);
+                    fail_message = std::strcmp(e.message, "writing the output failed") == 0
+                                       ? std::string(e.message)
+                                       : evaluation_error(surface, b.S.data(), st, e);
                 }
                 failed = true;
                 return;

@@ -13,6 +13,7 @@ namespace ccs_cli {
 
 struct SampleRequest {
     bool curvature = false;
+    TessSink *sink = nullptr;  // positions and normals go here, not to out
     int threads = 0;  // evaluation threads; 0: automatic (see eval_threads)
 };
 

@@ -51,6 +51,7 @@ public:
         : obj_(obj), topo_(topo), opt_(opt), out_(out) {}
 
     void run(const std::vector<InnerRate> &inner);
+    bool stream_ok() const { return stream_ok_; }
 
 private:
     const ccs_obj &obj_;
@@ -68,6 +69,11 @@ private:
     std::vector<uint32_t> local_vertex_;   // per face: local id -> vertex
     std::vector<UV> local_uv_;             // per face: local id -> (u,v)
     std::vector<uint32_t> local_tris_;
+    // Streaming: triangles are gathered here and handed on in chunks.
+    std::vector<uint32_t> chunk_;
+    size_t chunk_first_ = 0;
+    bool stream_ok_ = true;
+    void flush_chunk();
 
     int face_ = 0;  // ptex face being processed
     int base_ = 0;  // its input face
@@ -242,7 +248,12 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
             fv.inner.push_back(add_local(vertex(p, uv), u, v));
         }
     if (!local) {
-        triangulate_face(fv, out_.indices);
+        if (out_.streamed) {
+            triangulate_face(fv, chunk_);
+            if (chunk_.size() >= (size_t(1) << 18)) flush_chunk();
+        } else {
+            triangulate_face(fv, out_.indices);
+        }
         return;
     }
     local_tris_.clear();
@@ -260,21 +271,38 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
     }
 }
 
+void Builder::flush_chunk()
+{
+    if (chunk_.empty()) return;
+    stream_ok_ = stream_ok_ && opt_.sink->indices(chunk_first_, chunk_.data(), chunk_.size());
+    chunk_first_ += chunk_.size();
+    chunk_.clear();
+}
+
 void Builder::run(const std::vector<InnerRate> &inner)
 {
     // Upper bounds (points on shared sides counted once per face; a ring
     // stitched to the inner grid has at most a triangle per segment on either
     // side): reserving touches no memory, and the arrays never move.
-    size_t points_bound = 0, indices_bound = 0;
+    size_t points_bound = 0, indices_bound = 0, points_min = 0;
     for (size_t p = 0; p < topo_.faces.size(); ++p) {
         size_t nu = static_cast<size_t>(std::max(inner[p].nu, 2)), nv = static_cast<size_t>(std::max(inner[p].nv, 2));
         size_t sides = 0;
-        for (int k = 0; k < 4; ++k) sides += static_cast<size_t>(topo_.side_rate(topo_.faces[p].side[k]));
+        int r[4];
+        for (int k = 0; k < 4; ++k) sides += static_cast<size_t>(r[k] = topo_.side_rate(topo_.faces[p].side[k]));
         points_bound += (nu - 1) * (nv - 1) + sides + 4;
         indices_bound += 3 * (2 * nu * nv + sides + 2 * (nu + nv));
+        // Inner grid points are the face's own.
+        if (face_is_grid(r[0], r[1], r[2], r[3], inner[p].nu, inner[p].nv))
+            points_min += static_cast<size_t>(inner[p].nu - 1) * static_cast<size_t>(inner[p].nv - 1);
+        else
+            points_min += (nu - 1) * (nv - 1);
     }
     out_.blocks.reserve(topo_.faces.size());
-    out_.indices.reserve(indices_bound);
+    out_.streamed = opt_.sink && opt_.tex == TexMode::none && !opt_.curvature && !opt_.record_triangle_uv &&
+                    opt_.sink->accept(points_min, points_bound, indices_bound);
+    if (out_.streamed) chunk_.reserve(size_t(1) << 19);
+    else out_.indices.reserve(indices_bound);
     if (opt_.tex != TexMode::none) point_vertex_.reserve(points_bound);
     vertex_point_.assign(static_cast<size_t>(obj_.vertex_count), kNone);
     centre_point_.assign(static_cast<size_t>(obj_.face_count), kNone);
@@ -300,6 +328,14 @@ void Builder::run(const std::vector<InnerRate> &inner)
         }
         process_face(pf, r, nu, nv, fv);
     }
+    if (out_.streamed) {
+        flush_chunk();
+        out_.index_count = chunk_first_;
+        std::vector<uint32_t>().swap(chunk_);
+        opt_.sink->counts(out_.point_count, out_.index_count);
+        return;
+    }
+    out_.index_count = out_.indices.size();
     if (opt_.tex == TexMode::none) {
         out_.vertex_point.resize(out_.point_count);
         for (size_t i = 0; i < out_.vertex_point.size(); ++i)
@@ -411,6 +447,10 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
     c0 = process_cpu_seconds();
     Builder b(obj, topo, opt, out);
     b.run(inner);
+    if (!b.stream_ok()) {
+        err = "writing the output failed";
+        return false;
+    }
     out.seconds_build = since(t0);
     out.cpu_build = process_cpu_seconds() - c0;
     t0 = clock::now();
@@ -419,6 +459,7 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
     SampleRequest req;
     req.curvature = opt.curvature;
     req.threads = opt.threads;
+    if (out.streamed) req.sink = opt.sink;
     if (!evaluate_points(surface, req, out, opt.progress, err)) return false;
     out.seconds_evaluate = since(t0);
     out.cpu_evaluate = process_cpu_seconds() - c0;

@@ -21,6 +21,23 @@ enum class TexMode {
     ptex       // the ptex face's own (u, v)
 };
 
+// Where a streamed tessellation goes instead of TessMesh's position, normal
+// and index arrays (the output is then never held in memory whole).
+class TessSink {
+public:
+    virtual ~TessSink() = default;
+    // Asked once, before anything else, with a lower and upper bound of the
+    // points and an upper bound of the indices: whether to stream.
+    virtual bool accept(size_t min_points, size_t max_points, size_t max_indices) = 0;
+    // Triangle indices [first, first + n), in order, from one thread.
+    virtual bool indices(size_t first, const uint32_t *v, size_t n) = 0;
+    // The final counts, after all indices and before any points.
+    virtual void counts(size_t points, size_t indices) = 0;
+    // Positions and normals (xyz floats) of points [first, first + n); from
+    // several threads at once.
+    virtual bool points(size_t first, size_t n, const float *P, const float *N) = 0;
+};
+
 struct TessOptions {
     int level = 3;             // uniform: each ptex face 2^level x 2^level
     double tolerance = 0.0;    // > 0: adaptive, chord error below this
@@ -28,6 +45,9 @@ struct TessOptions {
     bool curvature = false;    // also mean and Gaussian curvature
     TexMode tex = TexMode::none;
     int threads = 0;           // evaluation threads, 0: automatic
+    // Streams through this sink when it accepts, which is only asked
+    // without curvature, texture coordinates or record_triangle_uv.
+    TessSink *sink = nullptr;
     // Tests: also record each triangle's ptex face and its corners' (u,v)
     // in that face (TessMesh::triangle_face, triangle_uv).
     bool record_triangle_uv = false;
@@ -62,6 +82,9 @@ struct TessMesh {
     std::vector<uint32_t> indices;     // triangles, counter-clockwise
     std::vector<int> triangle_face;    // with record_triangle_uv
     std::vector<double> triangle_uv;   // 6 per triangle, with record_triangle_uv
+    bool streamed = false;             // went to opt.sink: no position,
+                                       // normal, indices, vertex_point
+    size_t index_count = 0;            // also when streamed
     int ptex_faces = 0;
     int rate_capped_sides = 0;         // adaptive: sides held at max_rate
     // Wall and CPU (process user + system, all threads) seconds of the

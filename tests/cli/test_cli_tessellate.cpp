@@ -404,26 +404,41 @@ int main(int argc, char **argv)
     TempDir dir;
     for (const std::string &m : meshes)
         for (const Mode &mode : modes) check_run(m, mode, dir);
-    // A large uniform level: uint32 indices.
+    // A large uniform level: uint32 indices, and the output streamed (no
+    // curvature, no texture coordinates) while the in-process run keeps
+    // its arrays.
     check_run(source_path("examples/cage.obj"), {"level 5 glb", {}, ".glb", 5}, dir);
-    // The evaluation threads do not change a byte of the output.
-    {
+    check_run(source_path("examples/cage.obj"), {"level 5 gltf tuned", {"--scheme", "tuned"}, ".gltf", 5, 0, false, false, true}, dir);
+    check_run(source_path("examples/ev_cage.obj"), {"level 4 glb tuned", {"--scheme", "tuned"}, ".glb", 4, 0, false, false, true}, dir);
+    // The evaluation threads do not change a byte of the output, in memory
+    // (with curvature) or streamed (without: 480 x 15 x 15 inner points
+    // give uint32 indices).
+    for (int streamed = 0; streamed < 2; ++streamed) {
         std::string bytes[3];
         const char *threads[3] = {"1", "2", "5"};
         for (int k = 0; k < 3; ++k) {
             const std::string out = dir / ("threads" + std::to_string(k) + ".glb");
-            RunResult r = run({g_tool, "tessellate", source_path("examples/ev_cage.obj"), "-o", out, "--level", "4",
-                               "--curvature", "--scheme", "tuned", "--threads", threads[k], "--timings"});
+            std::vector<std::string> argv = {g_tool, "tessellate", source_path("examples/ev_cage.obj"), "-o", out,
+                                             "--level", "4", "--scheme", "tuned", "--threads", threads[k], "--timings"};
+            if (!streamed) argv.push_back("--curvature");
+            RunResult r = run(argv);
             CHECK_MSG(r.status == 0 && contains(r.err, "timings") &&
-                          contains(r.err, std::string("evaluation (") + threads[k] + " threads)"),
+                          contains(r.err, std::string("evaluation (") + threads[k] + " threads)") &&
+                          contains(r.err, "(streamed") == (streamed == 1),
                       "--threads %s: exit %d: %s", threads[k], r.status, r.err.c_str());
             bytes[k] = read_file(out);
         }
         CHECK_MSG(!bytes[0].empty() && bytes[0] == bytes[1] && bytes[0] == bytes[2],
                   "outputs differ between thread counts (%zu, %zu, %zu bytes)", bytes[0].size(), bytes[1].size(),
                   bytes[2].size());
-        std::printf("  ev_cage level 4 --curvature: identical output with 1, 2 and 5 threads (%zu bytes)\n",
-                    bytes[0].size());
+        std::printf("  ev_cage level 4%s: identical output with 1, 2 and 5 threads (%zu bytes)\n",
+                    streamed ? " (streamed)" : " --curvature (in memory)", bytes[0].size());
+    }
+    // The big runs above were streamed.
+    {
+        RunResult r = run({g_tool, "tessellate", source_path("examples/cage.obj"), "-o", dir / "s.gltf", "--level", "5",
+                           "--timings"});
+        CHECK_MSG(r.status == 0 && contains(r.err, "(streamed"), "cage level 5: %s", r.err.c_str());
     }
     return TEST_RESULT();
 }

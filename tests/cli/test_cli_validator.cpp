@@ -39,6 +39,9 @@ int main(int argc, char **argv)
         cases.push_back({m.second, dir / (m.first + "_tuned.glb"), {"--level", "2", "--scheme", "tuned", "--curvature"}});
     }
     cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_uint32.glb", {"--level", "5", "--curvature"}});
+    // Streamed (no curvature, no texture coordinates, uint32 indices).
+    cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_stream.glb", {"--level", "5"}});
+    cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_stream.gltf", {"--level", "5", "--scheme", "tuned"}});
     cases.push_back({source_path("examples/ev_cage.obj"), dir / "ev_cage_range.glb",
                      {"--level", "3", "--curvature", "--curvature-range", "0.2:2", "--scheme", "tuned"}});
 
