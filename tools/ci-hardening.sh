@@ -98,6 +98,7 @@ if has valgrind; then
         cli 0 tessellate "$SHARED/meshes/catmark_torus.obj" -o "$out/torus.gltf" --tolerance 0.01 --curvature
         cli 0 tessellate "$SHARED/meshes/catmark_pyramid.obj" -o "$out/pyr.glb" --level 2 --scheme cc --ptex-uv
         cli 0 tessellate "$ROOT/examples/$(ls examples | grep -m1 '\.obj$')" -o "$out/ex.glb" --level 2
+        cli 0 tessellate "$SHARED/meshes/catmark_smoothtris0.obj" -o "$out/tris.glb" --level 1 --scheme tuned
         cli 0 info "$SHARED/meshes/catmark_toroidal_tet.obj"
         cli 0 curvature "$SHARED/meshes/catmark_cube.obj"
         printf '0 0 0\n1 0.5 0.5\n2 1e-300 0\n' > "$out/samples"

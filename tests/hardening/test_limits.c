@@ -50,7 +50,8 @@ static ccs_status build(const fz_mesh *fm, const ccs_scheme *sch, size_t extra, 
 static void eval_everywhere(const char *what, const ccs_surface *s)
 {
     int np = ccs_surface_ptex_face_count(s), bad = 0;
-    for (int f = 0; f < np; ++f) {
+    int step = getenv("CCS_UNDER_VALGRIND") && np > 64 ? 13 : 1;
+    for (int f = 0; f < np; f += step) {
         ccs_sample smp[4 + 2 * NTINY];
         double P[3 * (4 + 2 * NTINY)], N[3 * (4 + 2 * NTINY)], D[5][3 * (4 + 2 * NTINY)];
         int k = 0;
@@ -151,7 +152,9 @@ static void patch_near_corner(void)
     int ns[] = {3, 5, 6, 8, 16, ccs_max_static_valence(), ccs_max_static_valence() + 1, 64, CCS_VALENCE_HARD_CAP};
     ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, 0.5}, {ccs_rule_paper, 0.0}};
     int fails = 0;
-    for (size_t i = 0; i < sizeof ns / sizeof ns[0]; ++i) {
+    size_t count = sizeof ns / sizeof ns[0];
+    if (getenv("CCS_UNDER_VALGRIND")) count -= 2;  /* 64 and the hard cap: tables too slow */
+    for (size_t i = 0; i < count; ++i) {
         int n = ns[i];
         net(n, g);
         for (int k = 0; k < 4; ++k) {
@@ -249,7 +252,7 @@ static void workspace(void)
         CHECK_MSG(needed > 0 && needed <= bound, "bytes_needed %zu, bound %zu", needed, bound);
         free(mem);
     }
-    size_t div = getenv("CCS_UNDER_VALGRIND") ? 2 : 8;
+    size_t div = getenv("CCS_UNDER_VALGRIND") ? 1 : 8;
     for (size_t b = 1; b < needed; b += 1 + b / div) {
         void *mem = malloc(b);
         ccs_surface *s = NULL;
