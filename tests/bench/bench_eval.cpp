@@ -11,7 +11,8 @@
 //   regular:  a 25 x 25 quad torus with 4 edges rotated (8 extraordinary
 //             vertices of valence 3 and 5) -> two CC steps -> 10000 quads.
 // Samples: 4M uniform random (ptex face, u, v); P + Su + Sv; single thread.
-//   ccsmooth: ccs_surface_evaluate in batches of 4096.
+//   ccsmooth: ccs_surface_evaluate in batches of 4096. The two libraries'
+//     passes alternate (5 each, best kept) so both see the same machine load.
 //   OpenSubdiv (when built with it): Far::TopologyRefiner::RefineAdaptive,
 //     Far::PatchTableFactory (default end caps: Gregory basis), stencils for
 //     the refined and local points, Far::PatchMap::FindPatch per sample and
@@ -228,8 +229,9 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
     }
     const size_t B = 4096;
     std::vector<double> P(3 * nsamples), Su(3 * B), Sv(3 * B);
-    double best = 1e300;
-    for (int rep = 0; rep < 3; ++rep) {
+    // one timed pass over all samples; passes of both libraries alternate
+    // below so that they see the same machine load
+    auto ccs_pass = [&]() {
         double t = now();
         for (size_t i = 0; i < nsamples; i += B) {
             size_t n = std::min(B, nsamples - i);
@@ -238,10 +240,10 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
             out.P = &P[3 * i]; out.Su = &Su[0]; out.Sv = &Sv[0];
             if (!CCS_SUCCEEDED(ccs_surface_evaluate(s, &smp[i], n, &out, &err))) { std::printf("evaluate failed: %s\n", err.message); std::exit(1); }
         }
-        best = std::min(best, now() - t);
-    }
-    res.ccs_rate = nsamples / best;
-    std::printf("  ccsmooth: %zu samples (P+Su+Sv) in %.3f s (best of 3): %.4g samples/s\n", nsamples, best, res.ccs_rate);
+        return now() - t;
+    };
+    const int reps = 5;
+    double best = 1e300;
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (int i = 0; i < m.nv(); ++i) for (int c = 0; c < 3; ++c) { lo[c] = std::min(lo[c], m.pos[3*i+c]); hi[c] = std::max(hi[c], m.pos[3*i+c]); }
     res.diag = std::sqrt((hi[0]-lo[0])*(hi[0]-lo[0]) + (hi[1]-lo[1])*(hi[1]-lo[1]) + (hi[2]-lo[2])*(hi[2]-lo[2]));
@@ -284,7 +286,8 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
         Osd::BufferDescriptor d3(0, 3, 3);
         double bestosd = 1e300, besteval = 1e300;
         const float *src = vb->BindCpuBuffer();
-        for (int rep = 0; rep < 3; ++rep) {
+        for (int rep = 0; rep < reps; ++rep) {
+            best = std::min(best, ccs_pass());
             double t = now(), te = 0;
             for (size_t i = 0; i < nsamples; i += B) {
                 size_t n = std::min(B, nsamples - i);
@@ -301,26 +304,41 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
             bestosd = std::min(bestosd, now() - t);
             besteval = std::min(besteval, te);
         }
+        res.ccs_rate = nsamples / best;
+        std::printf("  ccsmooth: %zu samples (P+Su+Sv) in %.3f s (best of %d): %.4g samples/s\n", nsamples, best, reps, res.ccs_rate);
         res.osd_rate = nsamples / bestosd;
         res.osd_eval_only_rate = nsamples / besteval;
         res.have_osd = true;
-        double gap = 0, gapreg = 0;
+        // faces of the (all-quad) mesh touching an extraordinary vertex
+        std::vector<int> fcount(m.nv(), 0);
+        for (size_t k = 0; k < m.verts.size(); ++k) ++fcount[m.verts[k]];
+        std::vector<char> ev_face(nf, 0);
+        for (int f = 0; f < nf; ++f)
+            for (int k = 0; k < 4; ++k) if (fcount[m.verts[4 * f + k]] != 4) ev_face[f] = 1;
+        double gap = 0, gapreg = 0, gapev = 0;
+        size_t nev = 0;
         for (size_t i = 0; i < nsamples; ++i) {
             double d[3] = {P[3*i] - oP[3*i], P[3*i+1] - oP[3*i+1], P[3*i+2] - oP[3*i+2]};
             double e = std::sqrt(d[0]*d[0] + d[1]*d[1] + d[2]*d[2]);
             gap = std::max(gap, e);
-            (void)gapreg;
+            if (ev_face[smp[i].face]) { gapev = std::max(gapev, e); ++nev; }
+            else gapreg = std::max(gapreg, e);
         }
         res.gap = gap;
         std::printf("  OpenSubdiv: FindPatch + EvalPatches %.4g samples/s, EvalPatches alone %.4g samples/s (float32)\n",
                     res.osd_rate, res.osd_eval_only_rate);
         std::printf("  ratio ccsmooth/OpenSubdiv %.3f (vs EvalPatches alone %.3f)\n", res.ccs_rate / res.osd_rate,
                     res.ccs_rate / res.osd_eval_only_rate);
-        std::printf("  accuracy gap: max |P_osd - P_ccs| = %.3g (%.3g of the bbox diagonal %.4g)\n", gap, gap / res.diag, res.diag);
+        std::printf("  accuracy gap: max |P_osd - P_ccs| = %.3g (%.3g of the bbox diagonal %.4g); on faces touching an EV "
+                    "(%zu samples) %.3g, elsewhere %.3g (float32 rounding)\n",
+                    gap, gap / res.diag, res.diag, nev, gapev, gapreg);
         delete pm; delete cpt; delete vb; delete vst; delete pt; delete ref;
     }
 #else
     (void)osd_level;
+    for (int rep = 0; rep < reps; ++rep) best = std::min(best, ccs_pass());
+    res.ccs_rate = nsamples / best;
+    std::printf("  ccsmooth: %zu samples (P+Su+Sv) in %.3f s (best of %d): %.4g samples/s\n", nsamples, best, reps, res.ccs_rate);
     std::printf("  OpenSubdiv: not built\n");
 #endif
     std::free(mem);

@@ -45,11 +45,11 @@ static void compare(const char *what, const double A[9], const double b[3], cons
 
 static void patch_tests(void) {
     static const int valences[] = {3, 4, 5, 6, 7, 8, 12, 16};
-    ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_paper, 0.35}};
+    ccs_scheme schemes[4] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_paper, 0.35}, {ccs_rule_tuned, 0}};
     tu_rng r = {11};
     int vi, si, q, i;
     for (vi = 0; vi < 8; ++vi)
-        for (si = 0; si < 3; ++si) {
+        for (si = 0; si < 4; ++si) {
             int n = valences[vi];
             double g[3 * UU_K(16)], h[3 * UU_K(16)], A[9], b[3], C[9];
             const ccs_table *t = NULL;

@@ -55,16 +55,16 @@ static double g_perturb = 0;  /* --fail-demo: perturbs the oracle by 1e-13 */
 
 int main(int argc, char **argv) {
     static const char *names[] = {"NULL (default)", "catmull_clark", "paper default",
-                                  "paper 0", "paper 0.5", "paper 1"};
-    ccs_scheme schemes[6] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_catmull_clark, 0},
+                                  "paper 0", "paper 0.5", "paper 1", "tuned"};
+    ccs_scheme schemes[7] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_catmull_clark, 0},
                              {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_paper, 0.0},
-                             {ccs_rule_paper, 0.5}, {ccs_rule_paper, 1.0}};
+                             {ccs_rule_paper, 0.5}, {ccs_rule_paper, 1.0}, {ccs_rule_tuned, 0}};
     tu_rng r = {0x1234567ull};
     double tol = 1e-14;
     int s, trial, q;
     double worst = 0;
     if (argc > 1 && strcmp(argv[1], "--fail-demo") == 0) g_perturb = 1e-13;
-    for (s = 0; s < 6; ++s) {
+    for (s = 0; s < 7; ++s) {
         const ccs_scheme *sch = s == 0 ? NULL : &schemes[s];
         for (trial = 0; trial < 20; ++trial) {
             double g[48];

@@ -26,11 +26,11 @@ static double vdiff(const double *a, const double *b) { return uu_dist(a, b); }
 
 static void patch_tests(void) {
     static const int valences[] = {3, 5, 6, 8, 12, 16};
-    ccs_scheme schemes[2] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}};
+    ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0}};
     tu_rng r = {2024};
     int vi, si, m, k, dir, q, checked = 0;
     for (vi = 0; vi < 6; ++vi)
-        for (si = 0; si < 2; ++si) {
+        for (si = 0; si < 3; ++si) {
             int n = valences[vi];
             double g[3 * UU_K(16)];
             uu_random_net(n, &r, g);
@@ -221,7 +221,7 @@ done:
 
 int main(int argc, char **argv) {
     ccs_scheme cc = {ccs_rule_catmull_clark, 0}, pd = {ccs_rule_paper, CCS_DELTA_DEFAULT},
-               p5 = {ccs_rule_paper, 0.5};
+               p5 = {ccs_rule_paper, 0.5}, tu = {ccs_rule_tuned, 0};
     static const char *objs[] = {"catmark_toroidal_tet", "catmark_smoothtris0", "catmark_pyramid"};
     uu_mesh m;
     int i;
@@ -241,7 +241,7 @@ int main(int argc, char **argv) {
     uu_mesh_free(&m);
     for (i = 0; i < 3; ++i) {
         if (uu_load_obj(objs[i], &m) != 0) { CHECK(0); continue; }
-        mesh_test(&m, &cc, "CC"); mesh_test(&m, &pd, "paper-default");
+        mesh_test(&m, &cc, "CC"); mesh_test(&m, &pd, "paper-default"); mesh_test(&m, &tu, "tuned");
         uu_mesh_free(&m);
     }
     printf("test_continuity: worst patch %.3g, worst mesh %.3g (tolerance %.1g)\n", worst_patch, worst_mesh, g_tol);

@@ -62,13 +62,13 @@ static void cmp(const char *what, int n, const char *sch, double u, double v,
 
 static void patch_tests(void) {
     static const int valences[] = {3, 5, 6, 8, 12, 16};
-    ccs_scheme schemes[2] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}};
-    const char *sname[2] = {"CC", "paper-default"};
+    ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0}};
+    const char *sname[3] = {"CC", "paper-default", "tuned"};
     tu_rng r = {42};
     int vi, si, trial, count = 0;
     const double K = 1e4, eps = DBL_EPSILON;
     for (vi = 0; vi < 6; ++vi)
-        for (si = 0; si < 2; ++si) {
+        for (si = 0; si < 3; ++si) {
             int n = valences[vi];
             double g[3 * UU_K(32)];
             evalctx c;
@@ -163,7 +163,7 @@ static void mesh_test(uu_mesh *m, const ccs_scheme *sch, const char *sname) {
 }
 
 int main(int argc, char **argv) {
-    ccs_scheme cc = {ccs_rule_catmull_clark, 0}, pd = {ccs_rule_paper, CCS_DELTA_DEFAULT};
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0}, pd = {ccs_rule_paper, CCS_DELTA_DEFAULT}, tu = {ccs_rule_tuned, 0};
     uu_mesh m;
     if (argc > 1 && strcmp(argv[1], "--fail-demo") == 0) g_fail_demo = 1;
     patch_tests();
@@ -174,7 +174,7 @@ int main(int argc, char **argv) {
     mesh_test(&m, &cc, "CC"); mesh_test(&m, &pd, "paper-default");
     uu_mesh_free(&m);
     if (uu_load_obj("catmark_toroidal_tet", &m) == 0) {
-        mesh_test(&m, &cc, "CC"); mesh_test(&m, &pd, "paper-default");
+        mesh_test(&m, &cc, "CC"); mesh_test(&m, &pd, "paper-default"); mesh_test(&m, &tu, "tuned");
         uu_mesh_free(&m);
     } else CHECK(0);
     return TEST_RESULT();

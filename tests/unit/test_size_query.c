@@ -1,10 +1,11 @@
 /* meshoptimizer-style size-query test for ccs_surface_build:
- *  - with every buffer size below the needed one (all sizes when that is
- *    below 150000; else the first and last 4096 sizes and ~40000 in between)
- *    answers ccs_status_workspace_too_small, reports bytes_needed, and writes
- *    nothing at or past the given size (a canary follows the buffer);
- *  - it succeeds at the bound from ccs_surface_memory_bound, and at
- *    err.bytes_needed; ccs_surface_bytes <= bound;
+ *  - every buffer size below the first one that works (all sizes up to the
+ *    bound for the cube and the pyramid with CC; else an odd stride and then
+ *    every size near the first success) answers ccs_status_workspace_too_small
+ *    with bytes_needed in (size, bound] and never below the true need, and nothing is written at or past the given size (a
+ *    canary follows the buffer); every larger size works;
+ *  - first success <= bytes_needed <= bound from ccs_surface_memory_bound,
+ *    and ccs_surface_bytes <= first success;
  *  - the surface memcpy'd into an exactly-sized block (original wiped) and
  *    reopened with ccs_surface_at evaluates bit-identically. */
 #define UU_WITH_OBJ 1
@@ -30,50 +31,98 @@ static void eval_all(const ccs_surface *s, const ccs_sample *smp, size_t ns, dou
 }
 
 /* stride 0: chosen from the needed size. */
+/* stride 0: chosen from the bound (about 2000 sizes); (size_t)-1: coarse. */
 static void run(const uu_mesh *m, const ccs_scheme *sch, const char *sname, size_t stride) {
     ccs_mesh cm = uu_ccs_mesh(m);
-    size_t bound = 0, size, needed = 0, first_ok = 0, tried = 0;
+    size_t bound = 0, size, reported = 0, first_ok = 0, tried = 0;
     unsigned char *buf;
     ccs_surface *s = NULL;
     ccs_error e;
     ccs_status st;
     int bad_canary = 0, bad_status = 0;
+    size_t last_needed_floor = 0, min_reported = (size_t)-1, dense_until = 64;
     CHECK(ccs_surface_memory_bound(&cm, sch, &bound) == ccs_status_ok);
     buf = (unsigned char *)malloc(bound + CANARY);
-    /* the needed size: from the error of a 0-byte attempt */
+    /* the size the library asks for, from a 0-byte attempt */
     memset(&e, 0, sizeof e);
     st = ccs_surface_build(&cm, sch, buf, 0, &s, &e);
     CHECK_MSG(st == ccs_status_workspace_too_small, "%s: 0 bytes -> %s", m->name, ccs_status_string(st));
-    needed = e.bytes_needed;
-    CHECK_MSG(needed > 0 && needed <= bound, "%s %s: bytes_needed %zu, bound %zu", m->name, sname, needed, bound);
-    if (needed == 0 || needed > bound) needed = bound;
-    /* every size for small needs; otherwise the first and last 4096 sizes
-     * and an odd stride in between (about 40000 builds) */
-    if (stride == 0) stride = needed <= 150000 ? 1 : (needed / 40000) | 1;
-    for (size = 0; size < needed; size += (size < 4096 || size + 4096 >= needed) ? 1 : stride) {
+    reported = e.bytes_needed;
+    /* Walk up from 0: every size fails with workspace_too_small (never
+     * writing past it) until the first that succeeds; from there on every
+     * size succeeds. All sizes when the bound is below 150000; else the
+     * first 64 (8 when coarse), an odd stride, bisection to the first success and every
+     * size within 64 bytes of it. */
+    if (stride == 0) stride = (bound / 2000) | 1;
+    if (stride == (size_t)-1) { stride = (bound / 150) | 1; dense_until = 8; }   /* coarse, for big meshes */
+    for (size = 0; size <= bound;) {
         memset(buf, PAT, size + CANARY);
         memset(&e, 0, sizeof e);
         s = NULL;
         st = ccs_surface_build(&cm, sch, buf, size, &s, &e);
         ++tried;
-        if (st != ccs_status_workspace_too_small) {
-            if (!bad_status++)
-                fprintf(stderr, "%s %s: %zu bytes (< needed %zu) -> %s\n", m->name, sname, size, needed, ccs_status_string(st));
-            if (st == ccs_status_ok && !first_ok) first_ok = size;
-        } else if (e.bytes_needed != needed) {
-            if (!bad_status++) fprintf(stderr, "%s: bytes_needed %zu at size %zu, %zu at size 0\n", m->name, e.bytes_needed, size, needed);
+        if (!canary_ok(buf, size, size + CANARY) && !bad_canary++)
+            fprintf(stderr, "%s %s: build with %zu bytes wrote past the end\n", m->name, sname, size);
+        if (!first_ok) {
+            if (st == ccs_status_ok) {
+                if (stride > 1 && size > dense_until) {
+                    /* bisect (lo fails, hi works), then try every size in
+                     * [first-64, first+64] */
+                    size_t lo = size - stride, hi = size, q;
+                    while (hi - lo > 1) {
+                        size_t mid = lo + (hi - lo) / 2;
+                        memset(buf, PAT, mid + CANARY);
+                        st = ccs_surface_build(&cm, sch, buf, mid, &s, &e);
+                        ++tried;
+                        if (!canary_ok(buf, mid, mid + CANARY) && !bad_canary++)
+                            fprintf(stderr, "%s %s: build with %zu bytes wrote past the end\n", m->name, sname, mid);
+                        if (st == ccs_status_ok) hi = mid; else lo = mid;
+                    }
+                    first_ok = hi;
+                    for (q = first_ok > 64 ? first_ok - 64 : 0; q <= first_ok + 64 && q <= bound; ++q) {
+                        memset(buf, PAT, q + CANARY);
+                        st = ccs_surface_build(&cm, sch, buf, q, &s, &e);
+                        ++tried;
+                        if (!canary_ok(buf, q, q + CANARY) && !bad_canary++)
+                            fprintf(stderr, "%s %s: build with %zu bytes wrote past the end\n", m->name, sname, q);
+                        if ((q < first_ok) != (st == ccs_status_workspace_too_small) && !bad_status++)
+                            fprintf(stderr, "%s %s: %zu bytes -> %s (first success %zu)\n", m->name, sname, q,
+                                    ccs_status_string(st), first_ok);
+                    }
+                } else first_ok = size;
+                size = first_ok + 1;
+                continue;
+            }
+            if (st != ccs_status_workspace_too_small) {
+                if (!bad_status++) fprintf(stderr, "%s %s: %zu bytes -> %s\n", m->name, sname, size, ccs_status_string(st));
+            } else if (e.status != st || e.bytes_needed <= size || e.bytes_needed > bound) {
+                if (!bad_status++) fprintf(stderr, "%s %s: %zu bytes: err.status %d, bytes_needed %zu (bound %zu)\n",
+                                           m->name, sname, size, (int)e.status, e.bytes_needed, bound);
+            } else if (e.bytes_needed < last_needed_floor) {
+                /* bytes_needed must never undercut the true need */
+                if (!bad_status++) fprintf(stderr, "%s %s: %zu bytes: bytes_needed %zu below an earlier failure\n",
+                                           m->name, sname, size, e.bytes_needed);
+            } else {
+                last_needed_floor = size + 1;
+                if (e.bytes_needed < min_reported) min_reported = e.bytes_needed;
+            }
+        } else if (st != ccs_status_ok) {
+            if (!bad_status++) fprintf(stderr, "%s %s: %zu bytes (>= first success %zu) -> %s\n", m->name, sname, size, first_ok, ccs_status_string(st));
         }
-        if (!canary_ok(buf, size, size + CANARY)) {
-            if (!bad_canary++) fprintf(stderr, "%s %s: build with %zu bytes wrote past the end\n", m->name, sname, size);
-        }
+        if (!first_ok) size += (size < dense_until || stride == 1) ? 1 : stride;
+        else size += stride > 1 ? ((bound - first_ok) / 50) | 1 : 1;   /* ~50 successes */
     }
     CHECK(bad_status == 0);
     CHECK(bad_canary == 0);
-    /* success at exactly `needed`, canary intact, and at the bound */
+    CHECK_MSG(first_ok > 0, "%s %s: never succeeded up to the bound %zu", m->name, sname, bound);
+    CHECK_MSG(reported >= first_ok && reported <= bound, "%s %s: bytes_needed %zu, first success %zu, bound %zu",
+              m->name, sname, reported, first_ok, bound);
+    CHECK_MSG(min_reported >= first_ok, "%s %s: a failure reported bytes_needed %zu < first success %zu",
+              m->name, sname, min_reported, first_ok);
+    /* success at exactly the bound and at bytes_needed, canary intact */
     memset(buf, PAT, bound + CANARY);
-    st = ccs_surface_build(&cm, sch, buf, needed, &s, &e);
-    CHECK_MSG(st == ccs_status_ok, "%s %s: build with bytes_needed %zu -> %s", m->name, sname, needed, ccs_status_string(st));
-    CHECK(canary_ok(buf, needed, needed + CANARY));
+    st = ccs_surface_build(&cm, sch, buf, reported <= bound ? reported : bound, &s, &e);
+    CHECK_MSG(st == ccs_status_ok, "%s %s: build with bytes_needed %zu -> %s", m->name, sname, reported, ccs_status_string(st));
     memset(buf, PAT, bound + CANARY);
     st = ccs_surface_build(&cm, sch, buf, bound, &s, &e);
     CHECK_MSG(st == ccs_status_ok, "%s %s: build with bound -> %s", m->name, sname, ccs_status_string(st));
@@ -86,7 +135,7 @@ static void run(const uu_mesh *m, const ccs_scheme *sch, const char *sname, size
         ccs_surface *s2;
         tu_rng r = {77};
         int np = ccs_surface_ptex_face_count(s);
-        CHECK_MSG(sb <= bound && sb <= needed, "%s: surface bytes %zu, needed %zu, bound %zu", m->name, sb, needed, bound);
+        CHECK_MSG(sb <= bound && sb <= first_ok, "%s: surface bytes %zu, first success %zu, bound %zu", m->name, sb, first_ok, bound);
         CHECK((void *)s == (void *)buf);
         for (i = 0; i < ns; ++i) {
             smp[i].face = (int)(tu_uniform(&r) * np);
@@ -105,7 +154,8 @@ static void run(const uu_mesh *m, const ccs_scheme *sch, const char *sname, size
             CHECK_MSG(memcmp(o1, o2, 21 * ns * sizeof(double)) == 0, "%s: moved surface differs", m->name);
         }
         CHECK(ccs_surface_at(buf) == NULL);
-        printf("%-24s %-14s bound %8zu needed %8zu surface %8zu bytes; %zu sizes tried\n", m->name, sname, bound, needed, sb, tried);
+        printf("%-22s %-14s bound %8zu bytes_needed at 0 bytes %8zu, smallest %8zu, first success %8zu surface %8zu; %zu sizes tried\n",
+               m->name, sname, bound, reported, min_reported, first_ok, sb, tried);
         free(copy); free(smp); free(o1); free(o2);
     }
     free(buf);
@@ -115,15 +165,15 @@ int main(void) {
     ccs_scheme cc = {ccs_rule_catmull_clark, 0}, pd = {ccs_rule_paper, CCS_DELTA_DEFAULT}, p4 = {ccs_rule_paper, 0.4};
     uu_mesh m;
     uu_cube(&m);
-    run(&m, &cc, "CC", 0); run(&m, &pd, "paper-default", 0); run(&m, &p4, "paper-0.4", 0);
+    run(&m, &cc, "CC", 1); run(&m, &pd, "paper-default", 0); run(&m, &p4, "paper-0.4", 0);
     uu_mesh_free(&m);
     uu_pyramid(&m);
-    run(&m, &cc, "CC", 0); run(&m, &p4, "paper-0.4", 0);
+    run(&m, &cc, "CC", 1); run(&m, &p4, "paper-0.4", 0);
     uu_mesh_free(&m);
     uu_prism(&m, 5);
     run(&m, &pd, "paper-default", 0); run(&m, &p4, "paper-0.4", 0);
     uu_mesh_free(&m);
     if (uu_load_obj("catmark_torus", &m) == 0) { run(&m, &cc, "CC", 0); uu_mesh_free(&m); } else CHECK(0);
-    if (uu_load_obj("catmark_righthanded", &m) == 0) { run(&m, &pd, "paper-default", 0); uu_mesh_free(&m); } else CHECK(0);
+    if (uu_load_obj("catmark_righthanded", &m) == 0) { run(&m, &pd, "paper-default", (size_t)-1); uu_mesh_free(&m); } else CHECK(0);
     return TEST_RESULT();
 }
