@@ -175,8 +175,6 @@ static void run_case(const evaluator *e, double delta, const char *label, tu_rng
 
 int main(int argc, char **argv) {
     static const int static_n[] = {3, 5, 6, 7, 8, 12, 16, 32};
-    /* n = 128 only for CC and the default delta: many (n >= 31, delta) pairs
-     * answer ccs_status_table_failed (see the report; e.g. n = 128, 0.75) */
     static const int table_n[] = {3, 5, 8, 12, 33, 50, 128};
     static const double deltas[] = {0.0, 0.25, 0.5, 0.75, 1.0};
     tu_rng r = {99};
@@ -196,7 +194,7 @@ int main(int argc, char **argv) {
         size_t bytes = ccs_table_bytes(n);
         void *mem = malloc(bytes);
         CHECK(bytes > 0);
-        for (d = -2; d < (n == 128 ? 0 : 5); ++d) {
+        for (d = -2; d < 5; ++d) {
             ccs_scheme s;
             const ccs_table *t = NULL;
             evaluator e;
