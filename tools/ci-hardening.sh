@@ -17,7 +17,8 @@
 #
 # Environment: STAGES (default "asan valgrind tsan fuzz"), FUZZ_SECONDS
 # (per target, default 240 with FUZZ_JOBS=2 -> 8 minutes), FUZZ_JOBS,
-# VALGRIND_SKIP (test names), JOBS (ninja -j, default: nproc).
+# VALGRIND_SKIP (test names), JOBS (ninja -j, default: nproc), BUILD (the
+# plain build dir the valgrind stage uses, default build).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -26,6 +27,7 @@ FUZZ_SECONDS=${FUZZ_SECONDS:-240}
 FUZZ_JOBS=${FUZZ_JOBS:-2}
 JOBS=${JOBS:-$(nproc)}
 SHARED=${SHARED:-$ROOT/../shared}
+BUILD=${BUILD:-build}
 # Too slow under memcheck for the CI budget: long numeric sweeps (minutes
 # natively or 10+ minutes under memcheck: test_threads runs 2 x 20 rounds
 # x 20 000 samples), node + the glTF validator, OpenCL (PoCL's JIT). All of
@@ -71,22 +73,22 @@ fi
 
 # ---- 2. valgrind -----------------------------------------------------------
 if has valgrind; then
-    stage "valgrind (meson test -C build --setup valgrind)"
-    ninja -C build -j"$JOBS" >/dev/null || fail valgrind-build
+    stage "valgrind (meson test -C $BUILD --setup valgrind)"
+    ninja -C "$BUILD" -j"$JOBS" >/dev/null || fail valgrind-build
     tests=()
     while read -r t; do
         name=${t##* - }; name=${name#*:}; name=${name%% *}
         case " $VALGRIND_SKIP " in *" $name "*) continue;; esac
         tests+=("$name")
-    done < <(meson test -C build --list 2>/dev/null | grep ' - ')
+    done < <(meson test -C "$BUILD" --list 2>/dev/null | grep ' - ')
     echo "valgrind: ${#tests[@]} tests; skipped: $VALGRIND_SKIP"
-    meson test -C build --no-rebuild --setup valgrind --timeout-multiplier 10 --print-errorlogs "${tests[@]}" || fail valgrind
-    if [ -x build/cli/ccsmooth ]; then
+    meson test -C "$BUILD" --no-rebuild --setup valgrind --timeout-multiplier 10 --print-errorlogs "${tests[@]}" || fail valgrind
+    if [ -x "$BUILD"/cli/ccsmooth ]; then
         VG="valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible --quiet"
         out=$(mktemp -d)
         cli() {  # expected-rc, args...
             local want=$1; shift
-            $VG build/cli/ccsmooth "$@" >"$out/stdout" 2>"$out/stderr" </dev/null
+            $VG "$BUILD"/cli/ccsmooth "$@" >"$out/stdout" 2>"$out/stderr" </dev/null
             local rc=$?
             if [ "$rc" -eq 99 ] || { [ "$want" = 0 ] && [ "$rc" -ne 0 ]; } || { [ "$want" != 0 ] && [ "$rc" -eq 0 ]; }; then
                 echo "valgrind cli: ccsmooth $* -> rc $rc"; cat "$out/stderr"; fail valgrind-cli
@@ -102,7 +104,7 @@ if has valgrind; then
         cli 0 info "$SHARED/meshes/catmark_toroidal_tet.obj"
         cli 0 curvature "$SHARED/meshes/catmark_cube.obj"
         printf '0 0 0\n1 0.5 0.5\n2 1e-300 0\n' > "$out/samples"
-        $VG build/cli/ccsmooth eval "$SHARED/meshes/catmark_cube.obj" <"$out/samples" >"$out/eval" 2>"$out/stderr"
+        $VG "$BUILD"/cli/ccsmooth eval "$SHARED/meshes/catmark_cube.obj" <"$out/samples" >"$out/eval" 2>"$out/stderr"
         rc=$?; echo "valgrind cli: ccsmooth eval catmark_cube.obj -> rc $rc"; [ "$rc" -eq 0 ] || { cat "$out/stderr"; fail valgrind-cli; }
         # Error paths: must fail cleanly (non-zero, no memcheck error or leak).
         cli 1 tessellate "$ROOT/tests/data/bad/nonmanifold_edge.obj" -o "$out/x.glb"
@@ -111,7 +113,7 @@ if has valgrind; then
         cli 1 tessellate "$out/missing.obj" -o "$out/x.glb"
         rm -rf "$out"
     else
-        echo "valgrind cli: build/cli/ccsmooth not built (no tinygltf/C++), skipped"
+        echo "valgrind cli: $BUILD/cli/ccsmooth not built (no tinygltf/C++), skipped"
     fi
 fi
 

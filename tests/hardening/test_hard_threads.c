@@ -27,6 +27,7 @@ typedef struct job {
     const ccs_table *table;
     const double *net;    /* valence PN */
     double *pout;         /* 18 * ns */
+    int max_lookup;       /* valences for the lookups (ccs_default_delta: ~1.5 ms each) */
     double lookups;
     int status;
 } job;
@@ -48,7 +49,7 @@ static void run_job(job *j)
             j->status = 1;
     }
     double acc = 0;
-    for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
+    for (int n = 3; n <= j->max_lookup; ++n) {
         ccs_scheme sch = {ccs_rule_paper, CCS_DELTA_DEFAULT};
         acc += ccs_default_delta(n) + (ccs_static_table(&sch, n) != NULL) + (ccs_static_table(NULL, n) != NULL);
     }
@@ -71,6 +72,7 @@ int main(void)
     memset(&ref, 0, sizeof ref);
     ref.ns = ns;
     ref.rounds = rounds;
+    ref.max_lookup = under_valgrind ? 12 : CCS_VALENCE_HARD_CAP;
     for (int k = 0; k < NSURF; ++k) {
         fz_mesh fm;
         fz_make_mesh(&fm, kinds[k]);
