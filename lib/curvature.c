@@ -76,9 +76,10 @@ ccs_status ccs_patch_curvature(const ccs_scheme *scheme, int valence, const doub
                                double u, double v, double *out_K, double *out_H)
 {
     if (!ctrl || !out_K || !out_H) return ccs_status_invalid_argument;
+    const ccs_table *t = valence == 4 ? NULL : ccs_static_table(scheme, valence);
+    ccs_status st;
     ccs_rule_params p;
-    ccs_status st = ccs__rule_params(scheme, valence, &p);
-    if (st != ccs_status_ok) return st;
+    if (!t && (st = ccs__rule_params(scheme, valence, &p)) != ccs_status_ok) return st;
     if (!(u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0)) return ccs_status_uv_out_of_range;
     if (valence == 4) {
         double o[18];
@@ -87,7 +88,6 @@ ccs_status ccs_patch_curvature(const ccs_scheme *scheme, int valence, const doub
         fundamental(o, out_K, out_H);
         return ccs_status_ok;
     }
-    const ccs_table *t = ccs_static_table(scheme, valence);
     if (!t) return ccs_status_no_static_table;
     return curvature(t, valence, ctrl, u, v, out_K, out_H);
 }

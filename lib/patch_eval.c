@@ -63,13 +63,12 @@ static ccs_status patch_eval(const ccs_table *t, int n, const double *ctrl,
 /* The table for (scheme, n), or the error explaining why there is none. */
 static ccs_status find_table(const ccs_scheme *scheme, int n, const ccs_table **t)
 {
+    *t = NULL;
+    if (n >= 3 && n != 4 && (*t = ccs_static_table(scheme, n)) != NULL) return ccs_status_ok;
     ccs_rule_params p;
     ccs_status st = ccs__rule_params(scheme, n, &p);
     if (st != ccs_status_ok) return st;
-    *t = NULL;
-    if (n == 4) return ccs_status_ok;
-    *t = ccs_static_table(scheme, n);
-    return *t ? ccs_status_ok : ccs_status_no_static_table;
+    return n == 4 ? ccs_status_ok : ccs_status_no_static_table;
 }
 
 ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,

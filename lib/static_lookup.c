@@ -12,12 +12,16 @@ const ccs_table *ccs__static_lookup(int rule, int n)
 
 const ccs_table *ccs_static_table(const ccs_scheme *scheme, int valence)
 {
+    if (valence == 4) return NULL;
+    /* The default delta*(n) is the static table's own: no search needed
+     * (ccs__rule_params would run one on every call). */
+    if (!scheme || (scheme->rule == ccs_rule_paper && scheme->delta == CCS_DELTA_DEFAULT))
+        return ccs__static_lookup(ccs_rule_paper, valence);
     ccs_rule_params p;
-    if (ccs__rule_params(scheme, valence, &p) != ccs_status_ok || valence == 4) return NULL;
+    if (ccs__rule_params(scheme, valence, &p) != ccs_status_ok) return NULL;
     const ccs_table *t = ccs__static_lookup(p.rule, valence);
     if (!t) return NULL;
-    int wants_default = !scheme || (scheme->rule == ccs_rule_paper && scheme->delta == CCS_DELTA_DEFAULT);
-    if (p.rule == ccs_rule_paper && !wants_default && p.delta != t->delta) return NULL;
+    if (p.rule == ccs_rule_paper && p.delta != t->delta) return NULL;
     return t;
 }
 

@@ -56,7 +56,10 @@ static ccs_status read_counts(const ccs_mesh *m, counts *c)
 static size_t table_total(int n) { return ALIGN8(sizeof(ccs_table)) + 8 * CCS_TABLE_DOUBLES(CCS_NET_SIZE(n)); }
 
 /* Whether valence n of this scheme has a static table. */
-static int has_static(const ccs_scheme *scheme, int n) { return ccs_static_table(scheme, n) != NULL; }
+static int has_static(const ccs_scheme *scheme, int n)
+{
+    return n <= CCS_MAX_STATIC_VALENCE && ccs_static_table(scheme, n) != NULL;
+}
 
 static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
 {
