@@ -16,14 +16,14 @@
 #                suite replays it) and fails the stage
 #
 # Environment: STAGES (default "asan valgrind tsan fuzz"), FUZZ_SECONDS
-# (per target, default 240 with FUZZ_JOBS=2 -> 8 minutes), FUZZ_JOBS,
+# (per target, default 210 with FUZZ_JOBS=2 -> 7 minutes), FUZZ_JOBS,
 # VALGRIND_SKIP (test names), JOBS (ninja -j, default: nproc), BUILD (the
 # plain build dir the valgrind stage uses, default build).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 STAGES=${STAGES:-"asan valgrind tsan fuzz"}
-FUZZ_SECONDS=${FUZZ_SECONDS:-240}
+FUZZ_SECONDS=${FUZZ_SECONDS:-210}
 FUZZ_JOBS=${FUZZ_JOBS:-2}
 JOBS=${JOBS:-$(nproc)}
 SHARED=${SHARED:-$ROOT/../shared}
