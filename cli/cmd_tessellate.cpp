@@ -51,7 +51,8 @@ const char kHelp[] =
     "                      along ptex face borders)\n"
     "  --threads N         evaluation threads (default: the number of CPUs, at\n"
     "                      most 8; the output does not depend on it)\n"
-    "  --timings           also print the wall time of each phase on stderr\n"
+    "  --timings           also print the wall and CPU time of each phase on\n"
+    "                      stderr\n"
     "  --quiet             no progress and no summary on stderr\n"
     "  -h, --help          this help\n"
     "\n"
@@ -78,18 +79,18 @@ class StreamSink : public TessSink {
 public:
     StreamSink(GltfOutput &out, const std::string &name, const std::string &generator, const std::string &extras)
         : out_(out), name_(name), generator_(generator), extras_(extras) {}
-    bool accept(size_t min_points, size_t max_points, size_t max_indices) override
+    bool accept(size_t points, size_t indices) override
     {
-        // uint16 indices, or a buffer that might not fit a .glb: the
-        // in-memory path decides and says so.
-        if (min_points <= 65535) return false;
-        if (out_.binary() && (static_cast<double>(max_points) * 24 + static_cast<double>(max_indices) * 4) > 4.0e9)
+        // uint16 indices, or a buffer too big for a .glb: the in-memory
+        // path decides and says so.
+        if (points <= 65535) return false;
+        if (out_.binary() && (static_cast<double>(points) * 24 + static_cast<double>(indices) * 4) > 4.0e9)
             return false;
-        out_.stream_begin(name_, generator_, extras_, {{"POSITION", 3}, {"NORMAL", 3}}, max_points, max_indices);
+        out_.stream_begin(name_, generator_, extras_, {{"POSITION", 3}, {"NORMAL", 3}}, points, indices);
+        out_.stream_counts(points, indices);
         return true;
     }
     bool indices(size_t first, const uint32_t *v, size_t n) override { return out_.stream_indices(first, v, n); }
-    void counts(size_t points, size_t indices) override { out_.stream_counts(points, indices); }
     bool points(size_t first, size_t n, const float *P, const float *N) override
     {
         return out_.stream_attribute(0, first, P, n) && out_.stream_attribute(1, first, N, n);
@@ -294,9 +295,11 @@ int run_tessellate(int argc, char **argv)
         const double t_end = progress.seconds(), c_end = process_cpu_seconds();
         std::fprintf(stderr,
                      "ccsmooth: timings, wall / cpu seconds: read and build surface %.3f / %.3f, topology and "
-                     "rates %.3f / %.3f, points and triangles %.3f / %.3f, evaluation (%d threads) %.3f / %.3f, "
-                     "attributes and write %.3f / %.3f, total %.3f / %.3f%s\n",
-                     t_surface, c_surface, tm.seconds_rates, tm.cpu_rates, tm.seconds_build, tm.cpu_build,
+                     "rates %.3f / %.3f, points and triangles (%d evaluation threads alongside) %.3f / %.3f, "
+                     "rest of the evaluation (%d threads) %.3f / %.3f, attributes and write %.3f / %.3f, "
+                     "total %.3f / %.3f%s\n",
+                     t_surface, c_surface, tm.seconds_rates, tm.cpu_rates,
+                     eval_threads(opt.threads, tm.point_count) - 1, tm.seconds_build, tm.cpu_build,
                      eval_threads(opt.threads, tm.point_count), tm.seconds_evaluate, tm.cpu_evaluate,
                      t_end - t_write0 + (t_write0 - t_surface - tm.seconds_rates - tm.seconds_build -
                                          tm.seconds_evaluate),

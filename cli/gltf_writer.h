@@ -1,8 +1,10 @@
 // glTF 2.0 writer for one indexed triangle mesh: .glb (one file) or .gltf
-// plus .bin, chosen by the output name. Attributes are streamed from the
-// caller's arrays (gathered through an optional remap), so the writer holds
-// no copy of the buffer; every write is checked and the files are renamed
-// into place only when complete.
+// plus .bin, chosen by the output name. Either from the caller's arrays
+// (write(): attributes gathered through an optional remap, so the writer
+// holds no copy of the buffer) or streamed piece by piece by position as
+// the mesh is made (stream_*()). The buffer holds the indices, then each
+// attribute. Every write is checked and the files are renamed into place
+// only when complete.
 #ifndef CCS_CLI_GLTF_WRITER_H
 #define CCS_CLI_GLTF_WRITER_H
 

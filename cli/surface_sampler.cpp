@@ -76,7 +76,6 @@ struct BatchBuffers {
 ccs_status eval_batch(const ccs_surface *surface, size_t at, size_t n, const SampleRequest &req, TessMesh &out,
                       BatchBuffers &b, std::vector<size_t> &corners, ccs_error &e)
 {
-    out.expand_samples(at, n, b.S.data());
     ccs_outputs o;
     std::memset(&o, 0, sizeof o);
     o.P = b.P.data();
@@ -122,67 +121,115 @@ ccs_status eval_batch(const ccs_surface *surface, size_t at, size_t n, const Sam
 
 }  // namespace
 
+PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
+                               const std::function<void(const char *, long long, long long)> &progress)
+    : surface_(surface), req_(req), out_(out), total_(total), progress_(progress)
+{
+    if (!req.sink) {
+        out.position.resize(3 * total);
+        out.normal.resize(3 * total);
+    }
+    if (req.curvature) {
+        out.mean_curvature.resize(total);
+        out.gaussian_curvature.resize(total);
+    }
+    batches_ = (total + kBatch - 1) / kBatch;
+    threads_ = eval_threads(req.threads, total);
+    fail_batch_ = batches_;
+    corners_.resize(static_cast<size_t>(threads_));
+}
+
+PointEvaluator::~PointEvaluator()
+{
+    if (!pool_.empty()) {
+        failed_ = true;
+        publish(total_, out_.blocks.size());
+        for (std::thread &th : pool_) th.join();
+    }
+}
+
+void PointEvaluator::start()
+{
+    try {
+        for (int t = 1; t < threads_; ++t) pool_.emplace_back(&PointEvaluator::work, this, t, false);
+    } catch (const std::system_error &) {
+        // No more threads: the ones started and the caller do the work.
+    }
+}
+
+void PointEvaluator::publish(size_t points_ready, size_t blocks_ready)
+{
+    {
+        std::lock_guard<std::mutex> lock(ready_mutex_);
+        blocks_ready_ = blocks_ready;
+        ready_.store(points_ready, std::memory_order_release);
+    }
+    ready_cv_.notify_all();
+}
+
+void PointEvaluator::work(int t, bool report)
+{
+    BatchBuffers b;
+    ccs_error e;
+    const long long total_faces = ccs_surface_ptex_face_count(surface_);
+    for (;;) {
+        if (failed_.load(std::memory_order_relaxed)) return;
+        size_t k = next_.fetch_add(1);
+        if (k >= batches_) return;
+        size_t at = k * kBatch, n = std::min(kBatch, total_ - at);
+        // Wait for the builder to have made these points.
+        size_t nblocks;
+        {
+            std::unique_lock<std::mutex> lock(ready_mutex_);
+            ready_cv_.wait(lock, [&] { return ready_.load(std::memory_order_acquire) >= at + n || failed_; });
+            nblocks = blocks_ready_;
+        }
+        if (failed_) return;
+        out_.expand_samples(at, n, b.S.data(), nblocks);
+        ccs_status st = eval_batch(surface_, at, n, req_, out_, b, corners_[static_cast<size_t>(t)], e);
+        if (!CCS_SUCCEEDED(st)) {
+            std::lock_guard<std::mutex> lock(fail_mutex_);
+            if (k < fail_batch_) {
+                fail_batch_ = k;
+                fail_message_ = std::strcmp(e.message, "writing the output failed") == 0
+                                    ? std::string(e.message)
+                                    : evaluation_error(surface_, b.S.data(), st, e);
+            }
+            failed_ = true;
+            ready_cv_.notify_all();
+            return;
+        }
+        if (report && progress_) progress_("evaluating", b.S[n - 1].face + 1, total_faces);
+    }
+}
+
+bool PointEvaluator::finish(std::string &err)
+{
+    publish(total_, out_.blocks.size());
+    work(0, true);
+    for (std::thread &th : pool_) th.join();
+    pool_.clear();
+    if (failed_) {
+        err = fail_message_.empty() ? "evaluation stopped" : fail_message_;
+        return false;
+    }
+    return fix_corners(err);
+}
+
 bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessMesh &out,
                      const std::function<void(const char *, long long, long long)> &progress,
                      std::string &err)
 {
-    const size_t count = out.point_count;
-    if (!req.sink) {
-        out.position.resize(3 * count);
-        out.normal.resize(3 * count);
-    }
-    if (req.curvature) {
-        out.mean_curvature.resize(count);
-        out.gaussian_curvature.resize(count);
-    }
-    const long long total_faces = ccs_surface_ptex_face_count(surface);
-    const size_t batches = (count + kBatch - 1) / kBatch;
-    const int T = eval_threads(req.threads, count);
+    PointEvaluator ev(surface, req, out, out.point_count, progress);
+    ev.start();
+    return ev.finish(err);
+}
 
-    // Batches are handed out in order through an atomic counter; the
-    // calling thread works too and reports progress.
-    std::atomic<size_t> next(0);
-    std::atomic<bool> failed(false);
-    std::mutex fail_mutex;
-    size_t fail_batch = batches;
-    std::string fail_message;
-    std::vector<std::vector<size_t>> corners(static_cast<size_t>(T));
-    auto work = [&](int t, bool report) {
-        BatchBuffers b;
-        ccs_error e;
-        for (;;) {
-            if (failed.load(std::memory_order_relaxed)) return;
-            size_t k = next.fetch_add(1);
-            if (k >= batches) return;
-            size_t at = k * kBatch, n = std::min(kBatch, count - at);
-            ccs_status st = eval_batch(surface, at, n, req, out, b, corners[static_cast<size_t>(t)], e);
-            if (!CCS_SUCCEEDED(st)) {
-                std::lock_guard<std::mutex> lock(fail_mutex);
-                if (k < fail_batch) {
-                    fail_batch = k;
-                    fail_message = std::strcmp(e.message, "writing the output failed") == 0
-                                       ? std::string(e.message)
-                                       : evaluation_error(surface, b.S.data(), st, e);
-                }
-                failed = true;
-                return;
-            }
-            if (report && progress) progress("evaluating", b.S[n - 1].face + 1, total_faces);
-        }
-    };
-    std::vector<std::thread> pool;
-    try {
-        for (int t = 1; t < T; ++t) pool.emplace_back(work, t, false);
-    } catch (const std::system_error &) {
-        // No more threads: the ones started and this one do the work.
-    }
-    work(0, true);
-    for (std::thread &th : pool) th.join();
-    if (failed) {
-        err = fail_message;
-        return false;
-    }
-
+bool PointEvaluator::fix_corners(std::string &err)
+{
+    TessMesh &out = out_;
+    const ccs_surface *surface = surface_;
+    const std::vector<std::vector<size_t>> &corners = corners_;
     // Curvature is not defined at an extraordinary vertex: take it just
     // inside the owning face.
     std::vector<size_t> all;

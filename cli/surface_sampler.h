@@ -2,8 +2,12 @@
 #ifndef CCS_CLI_SURFACE_SAMPLER_H
 #define CCS_CLI_SURFACE_SAMPLER_H
 
+#include <atomic>
+#include <condition_variable>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ccsmooth.h"
@@ -36,6 +40,45 @@ bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessM
                      std::string &err);
 
 constexpr double kCornerOffset = 1.0 / 1024;
+
+// The same, overlapped with the making of the points: construct with the
+// final number of points (arrays are sized then), start() the helper
+// threads, publish() from the building thread as points (and their blocks)
+// become complete (TessMesh::blocks and explicit_uv must not reallocate
+// meanwhile), then finish() in the building thread, which joins the work.
+class PointEvaluator {
+public:
+    PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
+                   const std::function<void(const char *, long long, long long)> &progress);
+    ~PointEvaluator();
+    PointEvaluator(const PointEvaluator &) = delete;
+    PointEvaluator &operator=(const PointEvaluator &) = delete;
+    void start();
+    void publish(size_t points_ready, size_t blocks_ready);
+    bool finish(std::string &err);
+    int threads() const { return threads_; }
+
+private:
+    void work(int t, bool report);
+    bool fix_corners(std::string &err);
+
+    const ccs_surface *surface_;
+    SampleRequest req_;
+    TessMesh &out_;
+    size_t total_, batches_ = 0;
+    std::function<void(const char *, long long, long long)> progress_;
+    int threads_ = 1;
+    std::vector<std::thread> pool_;
+    std::atomic<size_t> next_{0}, ready_{0};
+    size_t blocks_ready_ = 0;
+    std::mutex ready_mutex_;
+    std::condition_variable ready_cv_;
+    std::atomic<bool> failed_{false};
+    std::mutex fail_mutex_;
+    size_t fail_batch_ = 0;
+    std::string fail_message_;
+    std::vector<std::vector<size_t>> corners_;
+};
 
 // "ptex face 12 (input face 3): uv_out_of_range: ..." from an evaluation
 // error.

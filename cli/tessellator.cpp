@@ -49,6 +49,10 @@ class Builder {
 public:
     Builder(const ccs_obj &obj, const PtexTopology &topo, const TessOptions &opt, TessMesh &out)
         : obj_(obj), topo_(topo), opt_(opt), out_(out) {}
+    // Exact numbers of points and indices the run will make.
+    void count(const std::vector<InnerRate> &inner, size_t *points, size_t *indices) const;
+    // Where complete points are announced while building (may be null).
+    PointEvaluator *evaluator = nullptr;
 
     void run(const std::vector<InnerRate> &inner);
     bool stream_ok() const { return stream_ok_; }
@@ -69,6 +73,7 @@ private:
     std::vector<uint32_t> local_vertex_;   // per face: local id -> vertex
     std::vector<UV> local_uv_;             // per face: local id -> (u,v)
     std::vector<uint32_t> local_tris_;
+    size_t published_ = 0;
     // Streaming: triangles are gathered here and handed on in chunks.
     std::vector<uint32_t> chunk_;
     size_t chunk_first_ = 0;
@@ -271,6 +276,42 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
     }
 }
 
+void Builder::count(const std::vector<InnerRate> &inner, size_t *points, size_t *indices) const
+{
+    // Points: every input vertex in a face, every n-gon centre, the inner
+    // samples of every curve, every face's inner grid.
+    std::vector<char> used(static_cast<size_t>(obj_.vertex_count), 0);
+    size_t p = 0, t = 0;
+    for (int f = 0, at = 0; f < obj_.face_count; at += obj_.face_sizes[f], ++f) {
+        for (int k = 0; k < obj_.face_sizes[f]; ++k) {
+            char &u = used[static_cast<size_t>(obj_.face_vertices[at + k])];
+            p += u == 0;
+            u = 1;
+        }
+        p += obj_.face_sizes[f] != 4;
+    }
+    for (const Curve &c : topo_.curves) p += static_cast<size_t>(c.rate - 1);
+    // Triangles: a grid has two per cell; otherwise the inner cells and a
+    // zipper per side (r outer and n - 2 inner segments, a triangle each).
+    for (size_t q = 0; q < topo_.faces.size(); ++q) {
+        int r[4];
+        for (int k = 0; k < 4; ++k) r[k] = topo_.side_rate(topo_.faces[q].side[k]);
+        size_t nu = static_cast<size_t>(inner[q].nu), nv = static_cast<size_t>(inner[q].nv);
+        if (face_is_grid(r[0], r[1], r[2], r[3], inner[q].nu, inner[q].nv)) {
+            p += (nu - 1) * (nv - 1);
+            t += 2 * nu * nv;
+            continue;
+        }
+        nu = std::max<size_t>(nu, 2);
+        nv = std::max<size_t>(nv, 2);
+        p += (nu - 1) * (nv - 1);
+        t += 2 * (nu - 2) * (nv - 2);
+        t += static_cast<size_t>(r[0] + r[2]) + 2 * (nu - 2) + static_cast<size_t>(r[1] + r[3]) + 2 * (nv - 2);
+    }
+    *points = p;
+    *indices = 3 * t;
+}
+
 void Builder::flush_chunk()
 {
     if (chunk_.empty()) return;
@@ -298,9 +339,17 @@ void Builder::run(const std::vector<InnerRate> &inner)
         else
             points_min += (nu - 1) * (nv - 1);
     }
+    (void)points_min;
+    // Evaluation threads read blocks and explicit_uv while they grow: they
+    // must never move (one block per ptex face; a face's explicit points lie
+    // on its four sides).
     out_.blocks.reserve(topo_.faces.size());
-    out_.streamed = opt_.sink && opt_.tex == TexMode::none && !opt_.curvature && !opt_.record_triangle_uv &&
-                    opt_.sink->accept(points_min, points_bound, indices_bound);
+    {
+        size_t explicit_bound = 0;
+        for (size_t p = 0; p < topo_.faces.size(); ++p)
+            for (int k = 0; k < 4; ++k) explicit_bound += static_cast<size_t>(topo_.side_rate(topo_.faces[p].side[k])) + 1;
+        out_.explicit_uv.reserve(2 * explicit_bound);
+    }
     if (out_.streamed) chunk_.reserve(size_t(1) << 19);
     else out_.indices.reserve(indices_bound);
     if (opt_.tex != TexMode::none) point_vertex_.reserve(points_bound);
@@ -327,12 +376,15 @@ void Builder::run(const std::vector<InnerRate> &inner)
             nv = std::max(nv, 2);
         }
         process_face(pf, r, nu, nv, fv);
+        if (evaluator && out_.point_count >= published_ + 4096) {
+            published_ = out_.point_count;
+            evaluator->publish(out_.point_count, out_.blocks.size());
+        }
     }
     if (out_.streamed) {
         flush_chunk();
         out_.index_count = chunk_first_;
         std::vector<uint32_t>().swap(chunk_);
-        opt_.sink->counts(out_.point_count, out_.index_count);
         return;
     }
     out_.index_count = out_.indices.size();
@@ -354,21 +406,28 @@ ccs_sample TessMesh::sample(size_t i) const
 
 void TessMesh::expand_samples(size_t first, size_t count, ccs_sample *out) const
 {
+    expand_samples(first, count, out, blocks.size());
+}
+
+void TessMesh::expand_samples(size_t first, size_t count, ccs_sample *out, size_t nblocks) const
+{
     if (count == 0) return;
     // The block holding `first`: the last one starting at or before it.
+    const PointBlock *bl = blocks.data();
+    const double *xuv = explicit_uv.data();
     size_t b = static_cast<size_t>(
-        std::upper_bound(blocks.begin(), blocks.end(), first,
+        std::upper_bound(bl, bl + nblocks, first,
                          [](size_t x, const PointBlock &blk) { return x < blk.first; }) -
-        blocks.begin()) - 1;
-    size_t k = first - blocks[b].first;
+        bl) - 1;
+    size_t k = first - bl[b].first;
     for (size_t done = 0; done < count;) {
-        const PointBlock &blk = blocks[b];
+        const PointBlock &blk = bl[b];
         const size_t inner = static_cast<size_t>(blk.nu - 1) * static_cast<size_t>(blk.nv - 1);
         const size_t size = blk.explicit_count + inner;
         for (; k < blk.explicit_count && done < count; ++k, ++done) {
             out[done].face = blk.face;
-            out[done].u = explicit_uv[2 * (blk.explicit_first + k)];
-            out[done].v = explicit_uv[2 * (blk.explicit_first + k) + 1];
+            out[done].u = xuv[2 * (blk.explicit_first + k)];
+            out[done].v = xuv[2 * (blk.explicit_first + k) + 1];
         }
         if (k < size && done < count) {
             const size_t g = k - blk.explicit_count, w = static_cast<size_t>(blk.nu - 1);
@@ -429,14 +488,14 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
         if (!assign_uniform_rates(topo, opt.level, inner, err)) return false;
     }
     // Size check before allocating: points and indices must fit uint32.
-    double points = 0, tris = 0;
+    double approx_points = 0, tris = 0;
     for (size_t p = 0; p < topo.faces.size(); ++p) {
         double nu = std::max(inner[p].nu, 2), nv = std::max(inner[p].nv, 2);
-        points += (nu + 1) * (nv + 1);
+        approx_points += (nu + 1) * (nv + 1);
         tris += 2 * nu * nv + 4 * (nu + nv);
     }
-    if (points > 4.0e9 || tris * 3 > 4.0e9) {
-        err = "the tessellation would have about " + std::to_string(static_cast<long long>(points)) +
+    if (approx_points > 4.0e9 || tris * 3 > 4.0e9) {
+        err = "the tessellation would have about " + std::to_string(static_cast<long long>(approx_points)) +
               " vertices, too many for 32-bit indices (lower --level or raise --tolerance)";
         return false;
     }
@@ -446,21 +505,34 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
     t0 = clock::now();
     c0 = process_cpu_seconds();
     Builder b(obj, topo, opt, out);
-    b.run(inner);
-    if (!b.stream_ok()) {
-        err = "writing the output failed";
-        return false;
-    }
-    out.seconds_build = since(t0);
-    out.cpu_build = process_cpu_seconds() - c0;
-    t0 = clock::now();
-    c0 = process_cpu_seconds();
-
+    size_t points = 0, indices = 0;
+    b.count(inner, &points, &indices);
+    out.streamed = opt.sink && opt.tex == TexMode::none && !opt.curvature && !opt.record_triangle_uv &&
+                   opt.sink->accept(points, indices);
     SampleRequest req;
     req.curvature = opt.curvature;
     req.threads = opt.threads;
     if (out.streamed) req.sink = opt.sink;
-    if (!evaluate_points(surface, req, out, opt.progress, err)) return false;
+    // The points are evaluated while they are made.
+    PointEvaluator ev(surface, req, out, points, opt.progress);
+    b.evaluator = &ev;
+    ev.start();
+    b.run(inner);
+    out.seconds_build = since(t0);
+    out.cpu_build = process_cpu_seconds() - c0;
+    if (out.point_count != points || out.index_count != indices) {
+        err = "internal error: made " + std::to_string(out.point_count) + " points and " +
+              std::to_string(out.index_count) + " indices, counted " + std::to_string(points) + " and " +
+              std::to_string(indices);
+        return false;
+    }
+    if (!b.stream_ok()) {
+        err = "writing the output failed";
+        return false;
+    }
+    t0 = clock::now();
+    c0 = process_cpu_seconds();
+    if (!ev.finish(err)) return false;
     out.seconds_evaluate = since(t0);
     out.cpu_evaluate = process_cpu_seconds() - c0;
     return true;

@@ -6,6 +6,7 @@
 #define CCS_CLI_TESSELLATOR_H
 
 #include <cstdint>
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,15 +27,14 @@ enum class TexMode {
 class TessSink {
 public:
     virtual ~TessSink() = default;
-    // Asked once, before anything else, with a lower and upper bound of the
-    // points and an upper bound of the indices: whether to stream.
-    virtual bool accept(size_t min_points, size_t max_points, size_t max_indices) = 0;
-    // Triangle indices [first, first + n), in order, from one thread.
+    // Asked once, before anything else, with the numbers of points and
+    // indices there will be: whether to stream.
+    virtual bool accept(size_t points, size_t indices) = 0;
+    // Triangle indices [first, first + n), in order, from the building
+    // thread.
     virtual bool indices(size_t first, const uint32_t *v, size_t n) = 0;
-    // The final counts, after all indices and before any points.
-    virtual void counts(size_t points, size_t indices) = 0;
     // Positions and normals (xyz floats) of points [first, first + n); from
-    // several threads at once.
+    // several threads at once, also while indices are still coming.
     virtual bool points(size_t first, size_t n, const float *P, const float *N) = 0;
 };
 
@@ -98,6 +98,9 @@ struct TessMesh {
     // first+count-1 into out; all of them.
     ccs_sample sample(size_t i) const;
     void expand_samples(size_t first, size_t count, ccs_sample *out) const;
+    // The same reading only the first nblocks blocks (while more are being
+    // made).
+    void expand_samples(size_t first, size_t count, ccs_sample *out, size_t nblocks) const;
     std::vector<ccs_sample> samples() const;
 };
 
