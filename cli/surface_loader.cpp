@@ -78,16 +78,11 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
 
     ccs_error e;
     std::memset(&e, 0, sizeof e);
-    // Sizing. ccs_surface_memory_bound() answers from the counts alone, but
-    // for schemes resolved per valence (the paper's default delta*(n)) it
-    // currently resolves every valence up to the hard cap, which costs
-    // ~0.15 s. Plain Catmull-Clark's bound is cheap and, for every scheme
-    // with static tables at the same valences (cc, paper at delta*, tuned),
-    // the same number; when it is too small the build says how many bytes
-    // this mesh needs (bytes_needed) and is run again with that.
-    const ccs_scheme cc = {ccs_rule_catmull_clark, 1.0};
+    // Sizing: the bound from the counts; should the build still find it too
+    // small it says how many bytes this mesh needs (bytes_needed), and is
+    // run once more with that.
     size_t bound = 0;
-    ccs_status st = ccs_surface_memory_bound(&mesh, &cc, &bound);
+    ccs_status st = ccs_surface_memory_bound(&mesh, scheme.get(), &bound);
     if (!CCS_SUCCEEDED(st)) {
         if (status_out) *status_out = st;
         err = path_ + ": " + ccs_status_string(st) + ": cannot size the surface";
