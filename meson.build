@@ -32,8 +32,9 @@ if have_cpp and not get_option('opensubdiv').disabled()
   endif
 endif
 
-subdir('cli')
+# The OpenCL library first: the CLI's eval can use it.
 subdir('opencl')
+subdir('cli')
 if get_option('tests')
   subdir('tests')
 endif

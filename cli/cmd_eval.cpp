@@ -9,12 +9,17 @@
 #include "surface_loader.h"
 #include "surface_sampler.h"
 
+#ifdef CCS_HAVE_OPENCL
+#include "ccsmooth_cl.h"
+#endif
+
 namespace ccs_cli {
 
 namespace {
 
 const char kHelp[] =
-    "Usage: ccsmooth eval MESH.obj [--scheme cc|paper|tuned] [--delta D] < samples\n"
+    "Usage: ccsmooth eval MESH.obj [--scheme cc|paper|tuned] [--delta D]\n"
+    "                     [--backend cpu|cl] [--cl-device SEL] < samples\n"
     "\n"
     "Reads lines 'face u v' from stdin (face: ptex face index, u and v in [0,1];\n"
     "blank lines and lines starting with # are skipped) and writes one line per\n"
@@ -23,7 +28,13 @@ const char kHelp[] =
     "Errors are reported as '<stdin>:LINE: reason' with a non-zero exit status.\n"
     "\n"
     "Options:\n"
-    CCS_CLI_SCHEME_HELP;
+    CCS_CLI_SCHEME_HELP
+    "  --backend cpu|cl  cpu: the exact f64 evaluator (default); cl: the OpenCL\n"
+    "                    batch evaluator (float32 on the device); the device that\n"
+    "                    ran is printed on stderr\n"
+    "  --cl-device SEL   OpenCL device: gpu, cpu, an index, P:D or a name\n"
+    "                    substring (default: $CCSMOOTH_CL_DEVICE, else first GPU,\n"
+    "                    else first CPU)\n";
 
 constexpr size_t kBatch = 1024;
 
@@ -54,12 +65,22 @@ int run_eval(int argc, char **argv)
     const std::string cmd = "eval";
     std::string input;
     SchemeChoice scheme;
-    bool rule_given = false, delta_given = false;
+    bool rule_given = false, delta_given = false, use_cl = false;
+    std::string cl_device;
     for (int i = 0; i < argc; ++i) {
         std::string a = argv[i], err;
         if (a == "-h" || a == "--help") {
             std::fputs(kHelp, stdout);
             return kExitOk;
+        }
+        if (a == "--backend" || a == "--cl-device") {
+            if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
+            std::string val = argv[++i];
+            if (a == "--cl-device") { cl_device = val; continue; }
+            if (val == "cl") use_cl = true;
+            else if (val == "cpu") use_cl = false;
+            else return usage_error(cmd, "--backend must be cpu or cl, not '" + val + "'");
+            continue;
         }
         int s = parse_scheme_option(argc, argv, &i, scheme, &delta_given, err);
         if (s < 0) return usage_error(cmd, err);
@@ -82,6 +103,35 @@ int run_eval(int argc, char **argv)
     }
     const ccs_surface *surface = mesh.surface();
     const int faces = ccs_surface_ptex_face_count(surface);
+#ifdef CCS_HAVE_OPENCL
+    struct ClState {
+        ccs_cl_context *ctx = nullptr;
+        ccs_cl_surface *surf = nullptr;
+        ~ClState() { if (surf) ccs_cl_surface_release(surf); if (ctx) ccs_cl_context_destroy(ctx); }
+    } cl;
+    if (use_cl) {
+        ccs_cl_options opts;
+        std::memset(&opts, 0, sizeof opts);
+        if (!cl_device.empty()) opts.device = cl_device.c_str();
+        static ccs_cl_error ce;
+        ccs_cl_status cs = ccs_cl_context_create(&opts, &cl.ctx, &ce);
+        if (cs == ccs_cl_status_ok) cs = ccs_cl_surface_upload(cl.ctx, surface, &cl.surf, &ce);
+        if (cs != ccs_cl_status_ok) {
+            std::fprintf(stderr, "ccsmooth: OpenCL: %s: %s\n", ccs_cl_status_string(cs), ce.message);
+            if (ce.build_log[0]) std::fprintf(stderr, "%s\n", ce.build_log);
+            return kExitFailure;
+        }
+        std::fprintf(stderr, "ccsmooth: backend cl (%s)\n", ccs_cl_device_name(cl.ctx));
+    } else {
+        std::fprintf(stderr, "ccsmooth: backend cpu\n");
+    }
+#else
+    if (use_cl) {
+        std::fprintf(stderr, "ccsmooth: --backend cl: this ccsmooth was built without OpenCL\n");
+        return kExitFailure;
+    }
+    (void)cl_device;
+#endif
 
     std::vector<ccs_sample> samples;
     std::vector<long long> lines;
@@ -98,6 +148,24 @@ int run_eval(int argc, char **argv)
         ccs_error e;
         std::memset(&e, 0, sizeof e);
         e.sample = -1;
+#ifdef CCS_HAVE_OPENCL
+        if (use_cl) {
+            ccs_cl_outputs co;
+            std::memset(&co, 0, sizeof co);
+            co.precision = ccs_cl_f64;
+            co.P = P.data();
+            co.Su = Su.data();
+            co.Sv = Sv.data();
+            static ccs_cl_error ce;
+            ccs_cl_status cs = ccs_cl_evaluate(cl.surf, samples.data(), samples.size(), &co, nullptr, &ce);
+            if (cs != ccs_cl_status_ok) {
+                std::fprintf(stderr, "<stdin>:%lld: OpenCL: %s: %s\n", lines.front(), ccs_cl_status_string(cs),
+                             ce.message);
+                return false;
+            }
+        } else
+#endif
+        {
         ccs_status st = ccs_surface_evaluate(surface, samples.data(), samples.size(), &o, &e);
         if (!CCS_SUCCEEDED(st)) {
             long long line = e.sample >= 0 && static_cast<size_t>(e.sample) < lines.size()
@@ -105,6 +173,7 @@ int run_eval(int argc, char **argv)
             std::fprintf(stderr, "<stdin>:%lld: %s\n", line,
                          evaluation_error(surface, samples.data(), st, e).c_str());
             return false;
+        }
         }
         for (size_t i = 0; i < samples.size(); ++i) {
             const double *p = &P[3 * i], *a = &Su[3 * i], *b = &Sv[3 * i];

@@ -10,6 +10,12 @@ if have_cpp and not cli_opt.disabled()
   build_cli = true
   cli_cpp_args = cxx.get_supported_arguments('-Wshadow', '-Wno-unused-parameter')
   cli_thread_dep = dependency('threads')
+  # `eval --backend cl` when the OpenCL batch evaluator is built.
+  cli_cl_deps = []
+  if build_opencl
+    cli_cpp_args += ['-DCCS_HAVE_OPENCL=1']
+    cli_cl_deps = [ccsmooth_cl_dep]
+  endif
 
   # Everything but main(), also linked by tests/cli and the benchmark.
   cli_core_lib = static_library('ccs_cli_core',
@@ -32,12 +38,12 @@ if have_cpp and not cli_opt.disabled()
     include_directories: inc,
     cpp_args: cli_cpp_args,
     link_with: obj_reader_lib,
-    dependencies: [ccsmooth_dep, cli_thread_dep],
+    dependencies: [ccsmooth_dep, cli_thread_dep] + cli_cl_deps,
     override_options: ['cpp_std=c++17'])
   cli_core_dep = declare_dependency(
     link_with: [cli_core_lib, obj_reader_lib],
     include_directories: [inc, include_directories('.')],
-    dependencies: [ccsmooth_dep, cli_thread_dep])
+    dependencies: [ccsmooth_dep, cli_thread_dep] + cli_cl_deps)
 
   ccsmooth_exe = executable('ccsmooth', 'main.cpp',
     cpp_args: cli_cpp_args,

@@ -8,3 +8,10 @@ if build_opencl
     dependencies: [ccsmooth_cl_dep, libm])
   test('cl_eval', test_cl_eval, suite: 'opencl', timeout: 900)
 endif
+
+if build_opencl and build_cli
+  test('cli_backend', executable('test_cli_backend', 'test_cli_backend.c',
+         c_args: test_c_args, include_directories: test_inc,
+         dependencies: [ccsmooth_cl_dep, libm]),
+       args: [ccsmooth_exe], suite: 'opencl', timeout: 300)
+endif
