@@ -125,17 +125,20 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
     if (!(want & CCS_WANT_D2)) {
         ccsk_basis1(s, Ns, Ds);
         ccsk_basis1(t, Nt, Dt);
-        for (int x = 0; x < 3; ++x) {
-            ccsk_real P = CCSK_K(0.0), Su = CCSK_K(0.0), Sv = CCSK_K(0.0);
-            for (int b = 0; b < 4; ++b) {
-                const ccsk_real *p = pts + 12 * b + x;
-                ccsk_real r0 = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
-                ccsk_real r1 = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
-                P += Nt[b] * r0;
-                Su += Nt[b] * r1;
-                Sv += Dt[b] * r0;
+        /* Rows first with xyz innermost (contiguous, so the compiler can
+         * pair components), then the columns. */
+        ccsk_real r0[4][3], r1[4][3];
+        for (int b = 0; b < 4; ++b) {
+            const ccsk_real *p = pts + 12 * b;
+            for (int x = 0; x < 3; ++x) {
+                r0[b][x] = Ns[0] * p[x] + Ns[1] * p[3 + x] + Ns[2] * p[6 + x] + Ns[3] * p[9 + x];
+                r1[b][x] = Ds[0] * p[x] + Ds[1] * p[3 + x] + Ds[2] * p[6 + x] + Ds[3] * p[9 + x];
             }
-            out[x] = P; out[3 + x] = Su; out[6 + x] = Sv;
+        }
+        for (int x = 0; x < 3; ++x) {
+            out[x] = Nt[0] * r0[0][x] + Nt[1] * r0[1][x] + Nt[2] * r0[2][x] + Nt[3] * r0[3][x];
+            out[3 + x] = Nt[0] * r1[0][x] + Nt[1] * r1[1][x] + Nt[2] * r1[2][x] + Nt[3] * r1[3][x];
+            out[6 + x] = Dt[0] * r0[0][x] + Dt[1] * r0[1][x] + Dt[2] * r0[2][x] + Dt[3] * r0[3][x];
             out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
         }
         return;
