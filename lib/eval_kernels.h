@@ -165,6 +165,32 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
     }
 }
 
+#ifndef __OPENCL_VERSION__
+/* ccsk_bspline16 for P + Su + Sv on the 16 points base + 3 idx[k] of a
+ * 45-point net, read in place (no gather copy). */
+CCSK_FN void ccsk_bspline16_at(const ccsk_real *base, CCSK_C const signed char *idx, ccsk_real s, ccsk_real t,
+                               ccsk_real *out)
+{
+    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], r0[4][3], r1[4][3];
+    ccsk_basis1(s, Ns, Ds);
+    ccsk_basis1(t, Nt, Dt);
+    for (int b = 0; b < 4; ++b) {
+        const ccsk_real *p0 = base + 3 * idx[4 * b], *p1 = base + 3 * idx[4 * b + 1];
+        const ccsk_real *p2 = base + 3 * idx[4 * b + 2], *p3 = base + 3 * idx[4 * b + 3];
+        for (int x = 0; x < 3; ++x) {
+            r0[b][x] = Ns[0] * p0[x] + Ns[1] * p1[x] + Ns[2] * p2[x] + Ns[3] * p3[x];
+            r1[b][x] = Ds[0] * p0[x] + Ds[1] * p1[x] + Ds[2] * p2[x] + Ds[3] * p3[x];
+        }
+    }
+    for (int x = 0; x < 3; ++x) {
+        out[x] = Nt[0] * r0[0][x] + Nt[1] * r0[1][x] + Nt[2] * r0[2][x] + Nt[3] * r0[3][x];
+        out[3 + x] = Nt[0] * r1[0][x] + Nt[1] * r1[1][x] + Nt[2] * r1[2][x] + Nt[3] * r1[3][x];
+        out[6 + x] = Dt[0] * r0[0][x] + Dt[1] * r0[1][x] + Dt[2] * r0[2][x] + Dt[3] * r0[3][x];
+        out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
+    }
+}
+#endif
+
 /* x * 2^e for 0 <= e < 64 (exact): cheaper than ldexp's library call. */
 CCSK_FN ccsk_real ccsk_pow2(int e) { return (ccsk_real)(1ull << e); }
 
@@ -202,25 +228,33 @@ CCSK_FN ccsk_real ccsk_ipow(ccsk_real b, unsigned e)
     return r;
 }
 
-CCSK_FN void ccsk_scale_out(ccsk_real *out, ccsk_real d1, ccsk_real d2)
+CCSK_FN void ccsk_scale_out(ccsk_real *out, ccsk_real d1, ccsk_real d2, int want)
 {
     for (int k = 3; k < 9; ++k) out[k] *= d1;
-    for (int k = 9; k < 18; ++k) out[k] *= d2;
+    if (want & CCS_WANT_D2)
+        for (int k = 9; k < 18; ++k) out[k] *= d2;
 }
 
-/* Subpatch cell of a 45-point net (level m = 1 or 2): out[18] in patch
+/* Subpatch cell of a 45-point net (a stored level m = 1..3): out[18] in patch
  * (u,v) scaling, nrm = Su x Sv unnormalised (or NULL). */
 CCSK_FN void ccsk_ev_net45(CCSK_G const ccsk_real *net45, int m, int cu, int cv, ccsk_real s,
                            ccsk_real t, int want, ccsk_real *out, ccsk_real *nrm)
 {
-    ccsk_real pts[48];
     CCSK_C const signed char *idx = CCSK_CELL_POINTS[cv][cu];
-    for (int k = 0; k < 16; ++k)
-        for (int x = 0; x < 3; ++x) pts[3 * k + x] = net45[3 * idx[k] + x];
-    ccsk_bspline16(pts, s, t, want, out);
+#ifndef __OPENCL_VERSION__
+    if (!(want & CCS_WANT_D2)) {
+        ccsk_bspline16_at(net45, idx, s, t, out);
+    } else
+#endif
+    {
+        ccsk_real pts[48];
+        for (int k = 0; k < 16; ++k)
+            for (int x = 0; x < 3; ++x) pts[3 * k + x] = net45[3 * idx[k] + x];
+        ccsk_bspline16(pts, s, t, want, out);
+    }
     if (nrm) ccsk_cross3(out + 3, out + 6, nrm);
     ccsk_real d1 = ccsk_pow2(m + 1);
-    ccsk_scale_out(out, d1, d1 * d1);
+    ccsk_scale_out(out, d1, d1 * d1, want);
 }
 
 /* Level m >= 2 of an EV patch from its coefficient points c[K][3] (not
@@ -250,11 +284,11 @@ CCSK_FN void ccsk_ev_deep(int K, ccsk_real L, CCSK_G const ccsk_real *lambda, CC
     if (nrm) ccsk_cross3(out + 3, out + 6, nrm);
     ccsk_real lp = ccsk_ipow(L, e);
     for (int x = 0; x < 3; ++x) out[x] = c[x] + lp * out[x];
-    ccsk_scale_out(out, CCSK_K(8.0) * ccsk_ipow(CCSK_K(2.0) * L, e), CCSK_K(64.0) * ccsk_ipow(CCSK_K(4.0) * L, e));
+    ccsk_scale_out(out, CCSK_K(8.0) * ccsk_ipow(CCSK_K(2.0) * L, e), CCSK_K(64.0) * ccsk_ipow(CCSK_K(4.0) * L, e), want);
     /* Within ~1e-250 of the vertex the true second derivatives, about
      * (4 lambda1)^m, leave the floating-point range: saturate them (and
      * keep exact zeros) rather than return inf or inf * 0 = NaN. */
-    for (int k = 9; k < 18; ++k)
+    for (int k = 9; k < 18 && (want & CCS_WANT_D2); ++k)
         if (!isfinite(out[k])) out[k] = isnan(out[k]) ? CCSK_K(0.0) : copysign(FLT_OR_DBL_MAX, out[k]);
 }
 
@@ -382,8 +416,9 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         int cu, cv;
         ccsk_real ss, tt;
         int m = ccsk_locate(ps, pt_t, &cu, &cv, &ss, &tt);
-        if (m <= 2) {
-            ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : CCS_EV_NET2), m, cu, cv, ss, tt, want, o, nrm);
+        if (m <= 3) {
+            ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3), m, cu, cv, ss, tt,
+                          want, o, nrm);
         } else {
 #ifdef __OPENCL_VERSION__
             ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, pv->coef, m, cu, cv, ss, tt, want, o, nrm);
@@ -398,9 +433,8 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         if (pv->rot) ccsk_from_patch(pv->rot, o);
     }
     if (d) {
-        ccsk_real d1 = (ccsk_real)side, d2 = d1 * d1;
-        for (int k = 3; k < 9; ++k) o[k] *= d1;
-        for (int k = 9; k < 18; ++k) o[k] *= d2;
+        ccsk_real d1 = (ccsk_real)side;
+        ccsk_scale_out(o, d1, d1 * d1, want);
     }
     if (want & CCS_WANT_N) ccsk_normalize3(nrm);
     return 0u;

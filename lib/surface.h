@@ -20,11 +20,15 @@ typedef struct ccs_patch {
     size_t ring;   /* EV: offset in doubles of its vertex's ring record */
 } ccs_patch;
 
-/* EV patch data: net45 of level 1, net45 of level 2, the 7 I points. */
+/* EV patch data: the 45-point nets of levels 1, 2 and 3 (63/64 of the
+ * patch) and the 7 I points. */
 #define CCS_EV_NET1 0
 #define CCS_EV_NET2 (3 * CCS_NET45)
 #define CCS_EV_I (6 * CCS_NET45)
-#define CCS_EV_DOUBLES (6 * CCS_NET45 + 21)
+#define CCS_EV_NET3 (6 * CCS_NET45 + 21)
+#define CCS_EV_DOUBLES (9 * CCS_NET45 + 21)
+/* Deepest level served by a stored net. */
+#define CCS_EV_CACHED_LEVELS 3
 /* Ring record: limit point, limit normal, V, E_0..E_{n-1}, F_0..F_{n-1}. */
 #define CCS_RING_DOUBLES(n) (6 + 3 * (2 * (n) + 1))
 

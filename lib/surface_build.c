@@ -353,15 +353,19 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         const double *td = ccs__table_data(t);
         const double *phi45 = td + K + (size_t)K * K, *w1 = phi45 + 45u * K;
         ccs__coefficients(t, G, C);
+        const double *lambda = td;
         for (int r = 0; r < CCS_NET45; ++r)
             for (int x = 0; x < 3; ++x) {
-                double s1 = 0.0, s2 = 0.0;
+                /* net(m) = Phi45 Lambda^(m-2) c for m = 2, 3; W1 G for m = 1. */
+                double s1 = 0.0, s2 = 0.0, s3 = 0.0;
                 for (int j = 0; j < K; ++j) {
                     s1 += w1[(size_t)r * K + j] * G[3 * j + x];
                     s2 += phi45[(size_t)r * K + j] * C[3 * j + x];
+                    s3 += phi45[(size_t)r * K + j] * lambda[j] * C[3 * j + x];
                 }
                 e[CCS_EV_NET1 + 3 * r + x] = s1;
                 e[CCS_EV_NET2 + 3 * r + x] = s2;
+                e[CCS_EV_NET3 + 3 * r + x] = s3;
             }
         memcpy(e + CCS_EV_I, G + 3 * (2 * n + 1), sizeof(double) * 21);
         at += CCS_EV_DOUBLES;

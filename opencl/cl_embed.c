@@ -25,7 +25,7 @@ static void puts_(const char *s)
 
 int main(int argc, char **argv)
 {
-    char line[256];
+    char line[1024];
     if (argc < 3) { fprintf(stderr, "usage: %s out.c files...\n", argv[0]); return 2; }
     out = fopen(argv[1], "w");
     if (!out) { perror(argv[1]); return 1; }
@@ -33,9 +33,9 @@ int main(int argc, char **argv)
                  "extern const char ccs__cl_source[];\nconst char ccs__cl_source[] = {\n");
     snprintf(line, sizeof line,
              "#define CCS_NET45 %d\n#define CCS_WANT_P %d\n#define CCS_WANT_D1 %d\n#define CCS_WANT_D2 %d\n#define CCS_WANT_N %d\n"
-             "#define CCS_EV_NET1 %d\n#define CCS_EV_NET2 %d\n#define CCS_EV_I %d\n"
+             "#define CCS_EV_NET1 %d\n#define CCS_EV_NET2 %d\n#define CCS_EV_NET3 %d\n#define CCS_EV_I %d\n"
              "#define CCS_NET_SIZE(n) (2 * (n) + 8)\n#define CCS_VALENCE_HARD_CAP %d\n",
-             CCS_NET45, CCS_WANT_P, CCS_WANT_D1, CCS_WANT_D2, CCS_WANT_N, CCS_EV_NET1, CCS_EV_NET2, CCS_EV_I,
+             CCS_NET45, CCS_WANT_P, CCS_WANT_D1, CCS_WANT_D2, CCS_WANT_N, CCS_EV_NET1, CCS_EV_NET2, CCS_EV_NET3, CCS_EV_I,
              CCS_VALENCE_HARD_CAP);
     puts_(line);
     snprintf(line, sizeof line, "#define CCS_MAX_STATIC_VALENCE %d\n", CCS_MAX_STATIC_VALENCE);
