@@ -20,6 +20,9 @@
 # VALGRIND_SKIP (test names), VALGRIND_SKIP_SUITES, JOBS (ninja -j, default: nproc), BUILD (the
 # plain build dir the valgrind stage uses, default build).
 set -uo pipefail
+# Parsed whole before it runs ({ ... exit; }), so editing this file during a
+# run cannot change the run.
+{
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 STAGES=${STAGES:-"asan valgrind tsan fuzz"}
@@ -201,3 +204,5 @@ fi
 stage "done in $(( $(date +%s) - T0 )) s"
 if [ -n "$FAILED" ]; then echo "hardening FAILED:$FAILED"; exit 1; fi
 echo "hardening passed"
+exit 0
+}
