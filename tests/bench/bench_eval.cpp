@@ -1,4 +1,4 @@
-// Evaluation benchmark: ccsmooth (plain CC and the default paper scheme)
+// Evaluation benchmark: ccsmooth (plain CC, the default paper scheme, tuned)
 // against OpenSubdiv's adaptive patch evaluation.
 //
 // Meshes (generated here, closed, all quads, extraordinary vertices isolated
@@ -355,12 +355,16 @@ int main(int argc, char **argv) {
     rotate_edge(reg0, 20 * 25 + 3, 21 * 25 + 3);
     rotate_edge(reg0, 7 * 25 + 20, 7 * 25 + 21);
     Mesh regular = cc_step(cc_step(reg0));
-    ccs_scheme cc = {ccs_rule_catmull_clark, 0};
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0}, tuned = {ccs_rule_tuned, 0};
     std::printf("bench_eval: %zu samples, OpenSubdiv isolation level %d\n", ns, osd_level);
     Result r1 = bench("regular", regular, ns, osd_level, &cc, "CC");
     bench("regular", regular, ns, osd_level, NULL, "paper default");
     bench("ev-dense", dense, ns, osd_level, &cc, "CC");
     Result r2 = bench("ev-dense", dense, ns, osd_level, NULL, "paper default");
+    /* The tuned rule runs through the same evaluator: its row should match
+     * the paper row (issue 5: within 5 %). */
+    Result r3 = bench("ev-dense", dense, ns, osd_level, &tuned, "tuned");
+    std::printf("tuned/paper rate on the ev-dense mesh: %.3f\n", r3.ccs_rate / r2.ccs_rate);
     (void)r1;
     if (r2.have_osd)
         std::printf("ratio_vs_opensubdiv=%.4g samples_per_s=%.4g\n", r2.ccs_rate / r2.osd_rate, r2.ccs_rate);
