@@ -53,9 +53,11 @@
 #define CCSK_FN static inline
 #ifdef __OPENCL_VERSION__
 #  define FLT_OR_DBL_MAX MAXFLOAT
+#  define CCSK_TINY 1e-19f
 #else
 #  include <float.h>
 #  define FLT_OR_DBL_MAX DBL_MAX
+#  define CCSK_TINY 1e-150
 #endif
 
 typedef CCSK_REAL ccsk_real;
@@ -217,13 +219,20 @@ CCSK_FN int ccsk_locate(ccsk_real u, ccsk_real v, int *cu, int *cv, ccsk_real *s
     return m;
 }
 
+/* b^e by squaring. Once |b| < 1e-150 (|b| <= 1 here, e.g. a rounded zero
+ * eigenvalue like -5e-17) the rest of the power is below 1e-300 and is
+ * dropped: squaring on would only crawl through denormals, which cost
+ * ~100 cycles each. */
 CCSK_FN ccsk_real ccsk_ipow(ccsk_real b, unsigned e)
 {
     ccsk_real r = CCSK_K(1.0);
     while (e) {
         if (e & 1u) r *= b;
         e >>= 1;
-        if (e) b *= b;
+        if (e) {
+            if (fabs(b) < CCSK_TINY) return CCSK_K(0.0);
+            b *= b;
+        }
     }
     return r;
 }
