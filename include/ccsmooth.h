@@ -92,7 +92,8 @@ typedef enum ccs_status {
     ccs_status_non_manifold_edge = 15,  /* edge used by more than two faces */
     ccs_status_inconsistent_orientation = 16, /* edge used twice in one direction */
     ccs_status_non_manifold_vertex = 17,  /* faces at a vertex form >1 fan */
-    ccs_status_boundary_not_supported = 18,  /* edge used by one face only */
+    ccs_status_boundary_not_supported = 18,  /* no longer returned (open
+                                                meshes are supported) */
     ccs_status_non_finite_coordinate = 19,  /* NaN or Inf in a position */
     ccs_status_mesh_too_large = 20,   /* counts overflow the index types */
     ccs_status_count_                 /* number of codes, not a status */
@@ -232,6 +233,23 @@ CCS_API ccs_status ccs_patch_curvature_table(const ccs_table *table,
 /* Mesh level.                                                              */
 
 /* A control mesh described by caller arrays (read during build only). */
+/* Boundary interpolation of open meshes, as OpenSubdiv's
+ * Sdc::Options::VtxBoundaryInterpolation (EDGE_AND_CORNER, EDGE_ONLY).
+ * Boundary edge point = midpoint, boundary vertex point =
+ * (E_prev + 6 V + E_next) / 8, corner = V: the limit boundary is the cubic
+ * B-spline of the boundary polygon. */
+typedef enum ccs_boundary {
+    ccs_boundary_edge_and_corner = 0,  /* default: a boundary vertex of one
+                                          face is a corner (interpolated) */
+    ccs_boundary_edge_only = 1         /* it is smooth like the others */
+} ccs_boundary;
+
+/* Largest number of faces around a boundary vertex or a corner vertex
+ * (their patches are evaluated by exact local subdivision with a
+ * fixed-size stack buffer). Above it the build answers
+ * ccs_status_valence_too_high. */
+#define CCS_FAN_CAP 32
+
 typedef struct ccs_mesh {
     int vertex_count;
     const double *positions;   /* xyz of vertex i at positions + i*stride */
@@ -239,6 +257,10 @@ typedef struct ccs_mesh {
     int face_count;
     const int *face_sizes;     /* face_count entries, each >= 3 */
     const int *face_vertices;  /* sum(face_sizes) 0-based indices, CCW */
+    /* Fields added for open meshes; zero-initialised means the defaults. */
+    int boundary;              /* ccs_boundary */
+    int corner_count;          /* infinitely sharp vertices (OpenSubdiv's */
+    const int *corner_vertices;/* vertex sharpness >= 10): V' = V */
 } ccs_mesh;
 
 /* Where and why a mesh was rejected. -1 in a field means "not applicable". */
@@ -263,9 +285,17 @@ CCS_API ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh,
 
 /* Validates the mesh and builds the surface into `memory` (8-byte aligned);
  * the surface starts at `memory` itself (offset 0).
- * The mesh must be a closed, consistently oriented 2-manifold (vertices in
- * no face are allowed and ignored) with every used vertex of valence >= 3
- * (ccs_status_invalid_valence names a valence-2 vertex).
+ * The mesh must be a consistently oriented 2-manifold, closed or with
+ * boundaries (vertices in no face are allowed and ignored; the faces at a
+ * vertex form one fan), with every used interior vertex of valence >= 3
+ * (ccs_status_invalid_valence names a valence-2 one) and at most
+ * CCS_FAN_CAP faces at a boundary or corner vertex. The scheme's rule
+ * applies at interior extraordinary vertices; boundary and corner vertices
+ * use the plain rules of mesh->boundary. Patches at boundary vertices of
+ * other than two faces, at corners of more than one face and at interior
+ * corners are evaluated by exact local subdivision (bicubic B-splines of
+ * the sub-patches), regular boundary and corner patches as B-splines with
+ * the extrapolated phantom points (2 B - I).
  * Too little memory gives ccs_status_workspace_too_small with
  * err->bytes_needed: the exact figure when `bytes` is at least
  * ccs_surface_analysis_bytes() (the topology could be read), else the
