@@ -67,7 +67,7 @@ static int face_with_edge(const ccs_obj &obj, int a, int b)
 bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
                        ccs_status *status_out)
 {
-    ccs_mesh mesh;
+    ccs_mesh mesh = {};
     std::memset(&mesh, 0, sizeof mesh);
     mesh.vertex_count = obj_.vertex_count;
     mesh.positions = obj_.positions;

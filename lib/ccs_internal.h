@@ -192,9 +192,17 @@ typedef struct ccs_hemesh {
     int *face_of;        /* H */
     int *twin;           /* H */
     int *valence;        /* V: outgoing half-edges (0: unused vertex) */
-    int *out_he;         /* V: one outgoing half-edge, -1 when unused */
+    int *out_he;         /* V: one outgoing half-edge, -1 when unused; at a
+                            boundary vertex the one on the boundary (the
+                            start of its fan) */
+    unsigned char *vflags; /* V: CCS_VF_* */
     ccs_ptexinfo *pinfo; /* F */
 } ccs_hemesh;
+
+/* Vertex flags. twin[h] is -1 on a boundary half-edge. */
+#define CCS_VF_BOUNDARY 1u
+#define CCS_VF_CORNER 2u  /* V' = V: tagged, or a one-face boundary vertex
+                             under ccs_boundary_edge_and_corner */
 
 static inline int ccs__next(const ccs_hemesh *m, int h)
 {

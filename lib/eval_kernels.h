@@ -345,9 +345,13 @@ CCSK_FN void ccsk_from_patch(int k, ccsk_real *o)
     }
 }
 
+#include "fan_kernels.h"
+
 /* One patch of a built surface, decoded from its record (surface.h). */
 typedef struct ccsk_patchv {
-    int valence;   /* 4: regular, data = its 4x4 grid */
+    int valence;   /* 4: regular, data = its 4x4 grid; -k: a fan patch of
+                      k faces, ring = its fan record (fan_kernels.h) */
+    int flags;     /* fan: CCSK_FAN_OPEN | CCSK_FAN_CORNER */
     int rot;       /* EV at cell corner rot */
     int sector;    /* EV: E_1 is the ring's E_sector */
     CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES (nets, I) */
@@ -424,8 +428,11 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         }
         int cu, cv;
         ccsk_real ss, tt;
-        int m = ccsk_locate(ps, pt_t, &cu, &cv, &ss, &tt);
-        if (m <= 3) {
+        int m = pv->valence < 0 ? 0 : ccsk_locate(ps, pt_t, &cu, &cv, &ss, &tt);
+        if (m == 0) {
+            ccsk_real work[2 * 3 * CCSK_FAN_NET(CCS_FAN_CAP)];
+            ccsk_fan_eval(pv->ring, -pv->valence, pv->flags, pv->sector, ps, pt_t, want, work, o, nrm);
+        } else if (m <= 3) {
             ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3), m, cu, cv, ss, tt,
                           want, o, nrm);
         } else {

@@ -1,7 +1,8 @@
-/* One plain Catmull–Clark step of a whole closed mesh (any polygons), used
- * to isolate extraordinary vertices before patches are formed (SPEC §1
- * "In a whole mesh"). New vertices: vertex points, then edge points, then
- * face points. Child k of a face with corners v_0..v_{N-1} is the quad
+/* One plain Catmull–Clark step of a whole mesh (any polygons, closed or
+ * open), used to isolate extraordinary vertices before patches are formed
+ * (SPEC §1 "In a whole mesh"); boundaries follow OpenSubdiv's rules (edge
+ * midpoints, (E + 6V + E)/8, corners fixed). New vertices: vertex points,
+ * then edge points, then face points. Child k of a face with corners v_0..v_{N-1} is the quad
  * (v_k, edge(k,k+1), centre, edge(k-1,k)), so it keeps the parent's
  * orientation and its first vertex is the parent's corner k; the ptex
  * bookkeeping follows from that. */
@@ -12,8 +13,8 @@
 size_t ccs__refine_bytes(size_t V, size_t E, size_t F, size_t H)
 {
     size_t V1 = V + E + F, F1 = H, H1 = 4 * H;
-    return 8 * 3 * V1 + 4 * (F1 + 1) + 4 * H1 * 3 + 4 * V1 * 2 + sizeof(ccs_ptexinfo) * F1
-         + 4 * H /* edge ids */ + 8 * 8;
+    return 8 * 3 * V1 + 4 * (F1 + 1) + 4 * H1 * 3 + 4 * V1 * 2 + V1 + sizeof(ccs_ptexinfo) * F1
+         + 4 * H /* edge ids */ + 9 * 8;
 }
 
 ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out)
@@ -22,8 +23,10 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     int *edge_of = ccs__back(a, sizeof(int) * (size_t)H);
     if (a->failed) return ccs_status_workspace_too_small;
     int E = 0;
-    for (int h = 0; h < H; ++h)
-        if (in->twin[h] > h) { edge_of[h] = E; edge_of[in->twin[h]] = E; ++E; }
+    for (int h = 0; h < H; ++h) {
+        if (in->twin[h] < 0) edge_of[h] = E++;
+        else if (in->twin[h] > h) { edge_of[h] = E; edge_of[in->twin[h]] = E; ++E; }
+    }
     int V1 = V + E + F, F1 = H, H1 = 4 * H;
     out->V = V1; out->F = F1; out->H = H1;
     out->pos = ccs__back(a, sizeof(double) * 3 * (size_t)V1);
@@ -33,6 +36,7 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     out->twin = ccs__back(a, sizeof(int) * (size_t)H1);
     out->valence = ccs__back(a, sizeof(int) * (size_t)V1);
     out->out_he = ccs__back(a, sizeof(int) * (size_t)V1);
+    out->vflags = ccs__back(a, (size_t)V1);
     out->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F1);
     if (a->failed) return ccs_status_workspace_too_small;
     out->vert = vert;
@@ -47,29 +51,51 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
             for (int x = 0; x < 3; ++x) c[x] += P[3 * (size_t)in->vert[s + k] + x];
         for (int x = 0; x < 3; ++x) FP[3 * (size_t)f + x] = c[x] / n;
     }
-    /* Edge points: (A + B + Fa + Fb) / 4 with the new face points. */
+    /* Edge points: (A + B + Fa + Fb) / 4 with the new face points; the
+     * midpoint on the boundary. */
     for (int h = 0; h < H; ++h) {
         int t = in->twin[h];
-        if (t < h) continue;
-        const double *pa = P + 3 * (size_t)in->vert[h], *pb = P + 3 * (size_t)in->vert[t];
-        const double *fa = FP + 3 * (size_t)in->face_of[h], *fb = FP + 3 * (size_t)in->face_of[t];
-        for (int x = 0; x < 3; ++x) EP[3 * (size_t)edge_of[h] + x] = 0.25 * (pa[x] + pb[x] + fa[x] + fb[x]);
+        const double *pa = P + 3 * (size_t)in->vert[h], *pb = P + 3 * (size_t)ccs__dest(in, h);
+        double *e = EP + 3 * (size_t)edge_of[h];
+        if (t < 0) {
+            for (int x = 0; x < 3; ++x) e[x] = 0.5 * (pa[x] + pb[x]);
+        } else if (t > h) {
+            const double *fa = FP + 3 * (size_t)in->face_of[h], *fb = FP + 3 * (size_t)in->face_of[t];
+            for (int x = 0; x < 3; ++x) e[x] = 0.25 * (pa[x] + pb[x] + fa[x] + fb[x]);
+        }
     }
-    /* Vertex points: ((n-2) V + sum E / n + sum F' / n) / n, F' new. */
+    /* Interior vertex points: ((n-2) V + sum E / n + sum F' / n) / n, F'
+     * new; boundary ones (E_prev + 6 V + E_next) / 8; corners stay. */
     memset(Q, 0, sizeof(double) * 3 * (size_t)V);
     for (int h = 0; h < H; ++h) {
         int v = in->vert[h];
+        if (in->vflags[v]) continue;
         double w = 1.0 / ((double)in->valence[v] * in->valence[v]);
         const double *pe = P + 3 * (size_t)ccs__dest(in, h), *pf = FP + 3 * (size_t)in->face_of[h];
         for (int x = 0; x < 3; ++x) Q[3 * (size_t)v + x] += w * (pe[x] + pf[x]);
     }
     for (int v = 0; v < V; ++v) {
         int n = in->valence[v];
-        double w = n ? (n - 2.0) / n : 1.0;
-        for (int x = 0; x < 3; ++x) Q[3 * (size_t)v + x] += w * P[3 * (size_t)v + x];
+        double *q = Q + 3 * (size_t)v;
+        const double *p = P + 3 * (size_t)v;
+        if (in->vflags[v] & CCS_VF_CORNER) {
+            for (int x = 0; x < 3; ++x) q[x] = p[x];
+        } else if (in->vflags[v] & CCS_VF_BOUNDARY) {
+            /* Fan from the outgoing boundary half-edge to the incoming one. */
+            int h0 = in->out_he[v], h = h0;
+            while (in->twin[ccs__prev(in, h)] >= 0) h = in->twin[ccs__prev(in, h)];
+            const double *en = P + 3 * (size_t)ccs__dest(in, h0), *ep = P + 3 * (size_t)in->vert[ccs__prev(in, h)];
+            for (int x = 0; x < 3; ++x) q[x] = 0.125 * (en[x] + 6.0 * p[x] + ep[x]);
+        } else {
+            double w = n ? (n - 2.0) / n : 1.0;
+            for (int x = 0; x < 3; ++x) q[x] += w * p[x];
+        }
     }
 
-    for (int v = 0; v < V1; ++v) { out->valence[v] = 0; out->out_he[v] = -1; }
+    for (int v = 0; v < V1; ++v) { out->valence[v] = 0; out->out_he[v] = -1; out->vflags[v] = 0; }
+    for (int v = 0; v < V; ++v) out->vflags[v] = in->vflags[v];
+    for (int h = 0; h < H; ++h)
+        if (in->twin[h] < 0) out->vflags[V + edge_of[h]] = CCS_VF_BOUNDARY;
     for (int f = 0; f < F; ++f) {
         int s = in->face_start[f], n = in->face_start[f + 1] - s;
         ccs_ptexinfo pi = in->pinfo[f];
@@ -94,10 +120,15 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
              * face's child after the twin's corner; across edge k-1:
              * (edge k-1 -> v_k) pairs with the twin face's child at the
              * twin's corner. */
-            int t = in->twin[hk], g = in->face_of[t], gs = in->face_start[g], gn = in->face_start[g + 1] - gs;
-            out->twin[b + 0] = 4 * (gs + (t - gs + 1) % gn) + 3;
-            int t2 = in->twin[hp], g2 = in->face_of[t2], g2s = in->face_start[g2];
-            out->twin[b + 3] = 4 * (g2s + (t2 - g2s)) + 0;
+            int t = in->twin[hk];
+            if (t >= 0) {
+                int g = in->face_of[t], gs = in->face_start[g], gn = in->face_start[g + 1] - gs;
+                out->twin[b + 0] = 4 * (gs + (t - gs + 1) % gn) + 3;
+            } else {
+                out->twin[b + 0] = -1;
+            }
+            int t2 = in->twin[hp];
+            out->twin[b + 3] = t2 >= 0 ? 4 * t2 + 0 : -1;
             ccs_ptexinfo c;
             if (pi.ptex < 0) {
                 /* Sub-face k of an n-gon: its own ptex face, origin at corner k. */
@@ -115,5 +146,8 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
         }
     }
     out->face_start[F1] = H1;
+    /* Boundary vertices start their fan at the outgoing boundary half-edge. */
+    for (int h = 0; h < H1; ++h)
+        if (out->twin[h] < 0) out->out_he[vert[h]] = h;
     return ccs_status_ok;
 }

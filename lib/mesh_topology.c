@@ -1,6 +1,7 @@
 /* Input validation and the level-0 half-edge mesh: every check of the
  * public header's error list, each naming the element. Twins are found
- * through an open-addressing hash of directed edges held in scratch. */
+ * through an open-addressing hash of directed edges held in scratch; a
+ * half-edge without one is on the boundary (twin -1). */
 #include "ccs_internal.h"
 
 #include <math.h>
@@ -35,8 +36,8 @@ size_t ccs__level0_bytes(size_t V, size_t F, size_t H)
 {
     /* pos, face_start, face_of, twin, valence, out_he, pinfo, hash; each
      * rounded up to 8 bytes by the arena. */
-    return 8 * (3 * V) + 4 * (F + 1) + 4 * H + 4 * H + 4 * V + 4 * V
-         + sizeof(ccs_ptexinfo) * F + 4 * hash_size(H) + 8 * 8;
+    return 8 * (3 * V) + 4 * (F + 1) + 4 * H + 4 * H + 4 * V + 4 * V + V
+         + sizeof(ccs_ptexinfo) * F + 4 * hash_size(H) + 9 * 8;
 }
 
 static size_t edge_hash(int a, int b, size_t mask)
@@ -99,6 +100,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     m->twin = ccs__back(a, sizeof(int) * (size_t)H);
     m->valence = ccs__back(a, sizeof(int) * (size_t)V);
     m->out_he = ccs__back(a, sizeof(int) * (size_t)V);
+    m->vflags = ccs__back(a, (size_t)V);
     m->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F);
     size_t T = hash_size((size_t)H), mask = T - 1;
     int *table = ccs__back(a, sizeof(int) * T);
@@ -110,6 +112,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
         memcpy(m->pos + 3 * (size_t)v, p, sizeof(double) * 3);
         m->valence[v] = 0;
         m->out_he[v] = -1;
+        m->vflags[v] = 0;
     }
     int h = 0;
     for (int f = 0; f < F; ++f) {
@@ -155,26 +158,55 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
                            "edge (%d,%d) is used twice in the same direction (face %d): faces are not consistently oriented", o, d, f);
             return ccs_status_inconsistent_orientation;
         }
-        if (opp == 0) {
-            ccs__set_error(err, ccs_status_boundary_not_supported, f, -1, o, d,
-                           "edge (%d,%d) of face %d is a boundary edge: only closed meshes are supported", o, d, f);
-            return ccs_status_boundary_not_supported;
-        }
         m->twin[e] = tw;
+        if (tw < 0) {
+            /* A boundary vertex's fan starts at its outgoing boundary
+             * half-edge; two of them mean two fans. */
+            if (m->vflags[o] & CCS_VF_BOUNDARY) {
+                ccs__set_error(err, ccs_status_non_manifold_vertex, f, o, -1, -1,
+                               "vertex %d is non-manifold: it lies on two separate boundaries (its faces form more than one fan)", o);
+                return ccs_status_non_manifold_vertex;
+            }
+            m->vflags[o] |= CCS_VF_BOUNDARY;
+            m->out_he[o] = e;
+        }
     }
-    /* Vertices: the faces around each must form one fan. */
+    /* Vertices: the faces around each must form one fan, a cycle inside
+     * and an open fan from the boundary half-edge on the boundary. */
     for (int v = 0; v < V; ++v) {
         if (m->out_he[v] < 0) continue;
         int h0 = m->out_he[v], x = h0, steps = 0;
         do {
             x = m->twin[ccs__prev(m, x)];
             ++steps;
-        } while (x != h0 && steps <= m->valence[v]);
+        } while (x != h0 && x >= 0 && steps <= m->valence[v]);
         if (steps != m->valence[v]) {
             ccs__set_error(err, ccs_status_non_manifold_vertex, m->face_of[h0], v, -1, -1,
                            "vertex %d is non-manifold: its faces form more than one fan", v);
             return ccs_status_non_manifold_vertex;
         }
+        if ((m->vflags[v] & CCS_VF_BOUNDARY) && m->valence[v] > CCS_FAN_CAP) {
+            ccs__set_error(err, ccs_status_valence_too_high, m->face_of[h0], v, -1, -1,
+                           "boundary vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
+            return ccs_status_valence_too_high;
+        }
+        if ((m->vflags[v] & CCS_VF_BOUNDARY) && m->valence[v] == 1 && mesh->boundary == ccs_boundary_edge_and_corner)
+            m->vflags[v] |= CCS_VF_CORNER;
+    }
+    /* Tagged corners (infinitely sharp vertices). */
+    for (int i = 0; i < mesh->corner_count; ++i) {
+        int v = mesh->corner_vertices[i];
+        if (v < 0 || v >= V) {
+            ccs__set_error(err, ccs_status_index_out_of_range, -1, v, -1, -1,
+                           "corner %d names vertex %d, outside [0,%d)", i, v, V);
+            return ccs_status_index_out_of_range;
+        }
+        if (m->valence[v] > CCS_FAN_CAP) {
+            ccs__set_error(err, ccs_status_valence_too_high, -1, v, -1, -1,
+                           "corner vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
+            return ccs_status_valence_too_high;
+        }
+        m->vflags[v] |= CCS_VF_CORNER;
     }
     return ccs_status_ok;
 }

@@ -1,10 +1,13 @@
 /* Surface build: validation, isolation by plain Catmull–Clark steps
  * (SPEC §1 "In a whole mesh"), and the per-patch data the evaluator reads:
- * regular patches keep their 4x4 B-spline grid; extraordinary patches keep
- * their level-1 and level-2 45-point nets (which serve 15/16 of their
- * area), their I points and a shared record of their vertex's 1-ring, from
- * which deeper levels get c = Proj G. All memory is the caller's. */
+ * regular patches keep their 4x4 B-spline grid (with phantom points on a
+ * boundary); extraordinary patches keep their level-1..3 45-point nets,
+ * their I points and a shared record of their vertex's 1-ring, from which
+ * deeper levels get c = Proj G; patches at boundary and corner vertices
+ * share their vertex's fan record (fan_kernels.h). All memory is the
+ * caller's. */
 #include "surface.h"
+#include "eval_kernels.h"
 
 #include <limits.h>
 #include <string.h>
@@ -37,6 +40,9 @@ static ccs_status read_counts(const ccs_mesh *m, counts *c)
     if ((m->face_count && (!m->face_sizes || !m->face_vertices)) || (m->vertex_count && !m->positions))
         return ccs_status_invalid_argument;
     if (m->position_stride && m->position_stride < 3 * sizeof(double)) return ccs_status_invalid_argument;
+    if ((m->boundary != ccs_boundary_edge_and_corner && m->boundary != ccs_boundary_edge_only) ||
+        m->corner_count < 0 || (m->corner_count && !m->corner_vertices))
+        return ccs_status_invalid_argument;
     c->V = (size_t)m->vertex_count; c->F = (size_t)m->face_count;
     c->H = c->P = c->maxface = 0;
     c->all_quads = 1;
@@ -67,8 +73,9 @@ static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
     size_t V = c->V, F = c->F, H = c->H, sum = 0;
     sum += ccs__level0_bytes(V, F, H);
     for (int l = 0; l < L; ++l) {
-        sum += ccs__refine_bytes(V, H / 2, F, H);
-        V = V + H / 2 + F; F = H; H = 4 * H;
+        /* At most H edges (all of them on the boundary). */
+        sum += ccs__refine_bytes(V, H, F, H);
+        V = V + H + F; F = H; H = 4 * H;
     }
     /* Largest possible valence: a vertex or a face centre. */
     size_t nmax = c->maxface > c->H ? c->maxface : c->H;
@@ -88,6 +95,7 @@ static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
     sum += sizeof(ccs_patch) * F_L;
     sum += 8 * (48 * (F_L - evp) + (size_t)CCS_EV_DOUBLES * evp);
     sum += 8 * (6 * V + 3 * (2 * 2 * c->H + V)); /* ring records */
+    sum += 8 * (CCSK_FAN_DOUBLES(0) * c->V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * c->H); /* fans */
     /* Run-time tables: distinct valences n_i with sum n_i <= 2 H0. */
     size_t budget = 2 * c->H;
     for (int n = (int)nmax; n >= 3 && budget >= (size_t)n; --n) {
@@ -110,39 +118,76 @@ ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *sche
     return ccs_status_ok;
 }
 
+/* Kinds of vertices at the patch level. */
+enum { VK_REGULAR, VK_EV, VK_FAN };
+
+/* Regular: interior valence 4, boundary of two faces, corner of one face;
+ * EV: other interior smooth vertices (eigen patches of the scheme's rule);
+ * fan: other boundary vertices and corners (exact local subdivision). */
+static int vertex_kind(const ccs_hemesh *m, int v)
+{
+    unsigned f = m->vflags[v];
+    int n = m->valence[v];
+    if (f & CCS_VF_CORNER) return (f & CCS_VF_BOUNDARY) && n == 1 ? VK_REGULAR : VK_FAN;
+    if (f & CCS_VF_BOUNDARY) return n == 2 ? VK_REGULAR : VK_FAN;
+    return n == 4 ? VK_REGULAR : VK_EV;
+}
+
+static int interior_regular(const ccs_hemesh *m, int v) { return !m->vflags[v] && m->valence[v] == 4; }
+
+/* Boundary half-edges of a mesh. */
+static size_t boundary_half_edges(const ccs_hemesh *m)
+{
+    size_t b = 0;
+    for (int h = 0; h < m->H; ++h) b += m->twin[h] < 0;
+    return b;
+}
+
+/* Scratch doubles of build_fan for a fan of k faces. */
+static size_t fan_scratch(int k) { return 2 * 3 * (size_t)CCSK_FAN_NET(k); }
+
 /* Exact bytes of the whole build (front and back of the arena) once the
  * level-0 mesh is known, mirroring the allocations below: level sizes
- * follow from the counts (every edge has two half-edges), and the
- * extraordinary vertices at the patch level are the level-0 ones plus, after
- * a step, the centres of non-quads, with valences unchanged. */
+ * follow from the counts (an edge has two half-edges, or one on the
+ * boundary, whose half-edges double each step), and the special vertices
+ * at the patch level are the level-0 ones plus, after a step, the centres
+ * of non-quads, with valences unchanged. */
 static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, const ccs_scheme *scheme)
 {
 #define A8(x) ALIGN8((size_t)(x))
-    size_t V = (size_t)m0->V, F = (size_t)m0->F, H = (size_t)m0->H;
+    size_t V = (size_t)m0->V, F = (size_t)m0->F, H = (size_t)m0->H, B = boundary_half_edges(m0);
     size_t P = 0, front = 0, back = 0;
     for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (size_t)mesh->face_sizes[f];
     front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
-    back += A8(24 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(sizeof(ccs_ptexinfo) * F);
+    back += A8(24 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(V) + A8(sizeof(ccs_ptexinfo) * F);
     size_t T = 16;
     while (T < 2 * H) T <<= 1;
     back += A8(4 * T);
     for (int l = 0; l < L; ++l) {
-        size_t V1 = V + H / 2 + F, F1 = H, H1 = 4 * H;
-        back += A8(4 * H) + A8(24 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1)
+        size_t V1 = V + (H + B) / 2 + F, F1 = H, H1 = 4 * H;
+        back += A8(4 * H) + A8(24 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1) + A8(V1)
               + A8(sizeof(ccs_ptexinfo) * F1);
-        V = V1; F = F1; H = H1;
+        V = V1; F = F1; H = H1; B = 2 * B;
     }
     front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
     back += A8(sizeof(size_t) * V);
-    /* Extraordinary vertices at the patch level. */
-    size_t evp = 0, ndata = 0, table_scratch = 0;
-    int maxn = 4;
+    /* Special vertices at the patch level. */
+    size_t evp = 0, fanp = 0, ndata = 0, table_scratch = 0;
+    int maxn = 4, maxk = 0;
     char used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int pass = 0; pass < 2; ++pass) {
         int count = pass == 0 ? m0->V : (L ? mesh->face_count : 0);
         for (int i = 0; i < count; ++i) {
             int n = pass == 0 ? m0->valence[i] : mesh->face_sizes[i];
-            if (n == 4 || n == 0 || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
+            if (n == 0) continue;
+            int kind = pass == 0 ? vertex_kind(m0, i) : (n == 4 ? VK_REGULAR : VK_EV);
+            if (kind == VK_FAN) {
+                fanp += (size_t)n;
+                ndata += CCSK_FAN_DOUBLES(n);
+                if (n > maxk) maxk = n;
+                continue;
+            }
+            if (kind != VK_EV || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
             evp += (size_t)n;
             ndata += CCS_RING_DOUBLES(n);
             if (n > maxn) maxn = n;
@@ -156,30 +201,77 @@ static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, con
             }
         }
     }
-    ndata += 48 * (F - evp) + (size_t)CCS_EV_DOUBLES * evp;
+    ndata += 48 * (F - evp - fanp) + (size_t)CCS_EV_DOUBLES * evp;
     front += A8(8 * ndata);
-    size_t gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn));
+    size_t gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8 * fan_scratch(maxk)) : 0);
     return front + back + (table_scratch > gather ? table_scratch : gather);
 #undef A8
 }
 
-/* Isolation level: 0 when all quads with at most one EV each; 1 when one
- * step suffices (a level-1 face holds corner v_k and the centre of a face
- * of size N; both extraordinary only if N != 4 and valence(v_k) != 4). */
+/* Patch kinds of a quad. */
+enum { PK_REGULAR, PK_EV, PK_FAN, PK_NOT_ISOLATED };
+
+/* Kind of the patch of quad g, with the corner q of its special vertex.
+ * An EV needs a 1-ring of interior regular vertices (its 2n+8 net then
+ * subdivides by the eigen-analysed matrix); a fan vertex needs each
+ * sector's (1,1) interior regular and its edge neighbours regular, on the
+ * boundary exactly when their edge is (the fan net then subdivides by the
+ * plain rules, and the sub-cells are B-splines). */
+static int patch_kind(const ccs_hemesh *m, int g, int *corner)
+{
+    int q = -1, kind = VK_REGULAR;
+    for (int k = 0; k < 4; ++k) {
+        int vk = vertex_kind(m, m->vert[4 * g + k]);
+        if (vk == VK_REGULAR) continue;
+        if (q >= 0) return PK_NOT_ISOLATED;
+        q = k; kind = vk;
+    }
+    *corner = q;
+    if (q < 0) return PK_REGULAR;
+    int v = m->vert[4 * g + q], h = m->out_he[v], n = m->valence[v];
+    for (int j = 0; j < n && h >= 0; ++j) {
+        int e = ccs__dest(m, h), d = ccs__dest(m, ccs__next(m, h)), p = m->vert[ccs__prev(m, h)];
+        if (!interior_regular(m, d)) return PK_NOT_ISOLATED;
+        if (kind == VK_EV) {
+            if (!interior_regular(m, e)) return PK_NOT_ISOLATED;
+        } else {
+            int ends[2] = {e, p}, bnd[2] = {m->twin[h] < 0, m->twin[ccs__prev(m, h)] < 0};
+            for (int x = 0; x < 2; ++x) {
+                int y = ends[x];
+                if (vertex_kind(m, y) != VK_REGULAR || (m->vflags[y] & CCS_VF_CORNER)) return PK_NOT_ISOLATED;
+                if (!!(m->vflags[y] & CCS_VF_BOUNDARY) != bnd[x]) return PK_NOT_ISOLATED;
+            }
+        }
+        h = m->twin[ccs__prev(m, h)];
+    }
+    return kind == VK_EV ? PK_EV : PK_FAN;
+}
+
+/* Isolation level (SPEC §1 "In a whole mesh"): 0 when the level-0 quads
+ * already form patches; 2 when a non-quad has a corner that is special or
+ * on the boundary (the centre and that corner share a level-1 face, or the
+ * centre's level-1 ring touches the boundary); else 1 (after one step every
+ * special vertex is surrounded by edge points and face centres). */
 static int isolation_level(const ccs_hemesh *m)
 {
-    int L = 0;
+    int all_quads = 1;
     for (int f = 0; f < m->F; ++f) {
-        int s = m->face_start[f], n = m->face_start[f + 1] - s, ev = 0;
-        for (int k = 0; k < n; ++k) ev += m->valence[m->vert[s + k]] != 4;
-        if (n != 4 && ev) return 2;
-        if (n != 4 || ev > 1) L = 1;
+        int s = m->face_start[f], n = m->face_start[f + 1] - s;
+        if (n == 4) continue;
+        all_quads = 0;
+        for (int k = 0; k < n; ++k)
+            if (!interior_regular(m, m->vert[s + k])) return 2;
     }
-    return L;
+    if (!all_quads) return 1;
+    for (int g = 0; g < m->F; ++g) {
+        int q;
+        if (patch_kind(m, g, &q) == PK_NOT_ISOLATED) return 1;
+    }
+    return 0;
 }
 
 /* The 2n+8 vertices of the patch whose EV is the origin of h0 (SPEC §2
- * order); valence 4 gives the regular 4x4 grid. */
+ * order). */
 static void gather_net(const ccs_hemesh *m, int h0, int n, int *ids)
 {
     int h = h0;
@@ -205,8 +297,133 @@ static void gather_net(const ccs_hemesh *m, int h0, int n, int *ids)
 #undef STEP
 }
 
-/* SPEC §2 order of a valence-4 net -> 4x4 grid index (row-major in v). */
-static const unsigned char regular_grid[16] = {5, 6, 9, 4, 1, 10, 8, 0, 2, 3, 7, 11, 15, 14, 13, 12};
+/* Vertices of the 3x3 block around the origin c of half-edge h (of a quad)
+ * in h's frame, x along h and y along the reverse of prev(h): blk[y][x],
+ * c at [1][1], -1 where a face is missing (boundary). */
+static void corner_block(const ccs_hemesh *m, int h, int blk[3][3])
+{
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) blk[y][x] = -1;
+    blk[1][1] = m->vert[h];
+    blk[1][2] = ccs__dest(m, h);
+    blk[2][2] = ccs__dest(m, ccs__next(m, h));
+    blk[2][1] = m->vert[ccs__prev(m, h)];
+    int t1 = m->twin[ccs__prev(m, h)];  /* c -> (1,2), face [0,1] x [1,2] */
+    if (t1 >= 0) {
+        blk[2][0] = ccs__dest(m, ccs__next(m, t1));
+        blk[1][0] = ccs__dest(m, ccs__next(m, ccs__next(m, t1)));
+        int t2 = m->twin[ccs__prev(m, t1)];  /* c -> (0,1), face [0,1]^2 */
+        if (t2 >= 0) {
+            blk[0][0] = ccs__dest(m, ccs__next(m, t2));
+            blk[0][1] = ccs__dest(m, ccs__next(m, ccs__next(m, t2)));
+        }
+    }
+    int t3 = m->twin[h];  /* (2,1) -> c, face [1,2] x [0,1] */
+    if (t3 >= 0) {
+        int u = ccs__next(m, t3);  /* c -> (1,0) */
+        blk[0][1] = ccs__dest(m, u);
+        blk[0][2] = ccs__dest(m, ccs__next(m, u));
+        int w = m->twin[u];        /* (1,0) -> c, face [0,1]^2 */
+        if (w >= 0) {
+            blk[1][0] = ccs__dest(m, ccs__next(m, w));
+            blk[0][0] = ccs__dest(m, ccs__next(m, ccs__next(m, w)));
+        }
+    }
+}
+
+/* The 4x4 B-spline grid (row-major in v, ptex-oriented from h0) of a quad
+ * with four regular corners: each corner's 3x3 block, missing points
+ * extrapolated across the boundary (2 P - Q, first across y = 0 then
+ * across x = 0, which also gives a corner's diagonal phantom). */
+static void gather_regular(const ccs_hemesh *m, int h0, double *grid)
+{
+    static const int cx[4] = {1, 2, 2, 1}, cy[4] = {1, 1, 2, 2};
+    static const int xd[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    int h = h0;
+    for (int r = 0; r < 4; ++r, h = ccs__next(m, h)) {
+        int blk[3][3];
+        double p[3][3][3];
+        corner_block(m, h, blk);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 3; ++x)
+                if (blk[y][x] >= 0) memcpy(p[y][x], m->pos + 3 * (size_t)blk[y][x], sizeof(double) * 3);
+        if (blk[0][1] < 0)
+            for (int x = 0; x < 3; ++x)
+                if (x > 0 || blk[1][0] >= 0)
+                    for (int c = 0; c < 3; ++c) p[0][x][c] = 2.0 * p[1][x][c] - p[2][x][c];
+        if (blk[1][0] < 0)
+            for (int y = 0; y < 3; ++y)
+                for (int c = 0; c < 3; ++c) p[y][0][c] = 2.0 * p[y][1][c] - p[y][2][c];
+        /* Block (x, y) -> grid C_r + (x-1) xdir_r + (y-1) ydir_r, ydir_r = xdir_{r+1}. */
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 3; ++x) {
+                int gx = cx[r] + (x - 1) * xd[r][0] + (y - 1) * xd[(r + 1) & 3][0];
+                int gy = cy[r] + (x - 1) * xd[r][1] + (y - 1) * xd[(r + 1) & 3][1];
+                memcpy(grid + 3 * (4 * gy + gx), p[y][x], sizeof(double) * 3);
+            }
+    }
+}
+
+/* Average unit normal of a fan net's sectors at their (1,1) points one
+ * level down. */
+static void fan_normal(const double *net, int k, int flags, double *nsum)
+{
+    nsum[0] = nsum[1] = nsum[2] = 0.0;
+    for (int i = 0; i < k; ++i) {
+        double pts[48], o[18], nrm[3];
+        ccsk_fan_cell(net, k, flags, i, 1, 1, pts);
+        ccsk_bspline16(pts, 0.0, 0.0, CCS_WANT_P | CCS_WANT_D1, o);
+        ccs__cross3(o + 3, o + 6, nrm);
+        ccs__normalize3(nrm);
+        for (int x = 0; x < 3; ++x) nsum[x] += nrm[x];
+    }
+    ccs__normalize3(nsum);
+}
+
+/* Fan record of vertex v (fan_kernels.h): its level-0 net from each
+ * sector's (1,1) block, the limit point, the nets of the stored levels
+ * relative to it, and the normal at v. */
+static void build_fan(const ccs_hemesh *m, int v, double *rec, double *work)
+{
+    int k = m->valence[v], flags = (m->vflags[v] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) |
+                                   (m->vflags[v] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
+    int N = 3 * CCSK_FAN_NET(k);
+    double *net = rec + 6;
+    int h = m->out_he[v];
+    for (int i = 0; i < k; ++i) {
+        int blk[3][3];
+        /* (1,1)'s half-edge towards (0,1): x = -a, y = -b about (1,1). */
+        corner_block(m, ccs__next(m, ccs__next(m, h)), blk);
+        for (int a = 0; a <= 2; ++a)
+            for (int b = 0; b <= 2; ++b) {
+                int id = blk[2 - b][2 - a];
+                double *o = net + 3 * ccsk_fan_index(k, i, a, b);
+                if (id >= 0) memcpy(o, m->pos + 3 * (size_t)id, sizeof(double) * 3);
+            }
+        if (i + 1 < k) h = m->twin[ccs__prev(m, h)];
+    }
+    if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
+        memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
+    double *L = rec;
+    for (int x = 0; x < 3; ++x)
+        L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
+             : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
+    for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
+    for (int l = 1; l < CCSK_FAN_LEVELS; ++l) ccsk_fan_step(net + (size_t)(l - 1) * N, k, flags, net + (size_t)l * N);
+    /* Normal: the sectors' average 2^-40 away, where the relative net
+     * still has full precision. At some boundary vertices the normals of
+     * the surface approach their limit only like d^0.1 at distance d, so a
+     * closed-form limit would not be what any tessellation shows. */
+    double *a = work, *b = work + N, nsum[3];
+    memcpy(a, net + (size_t)(CCSK_FAN_LEVELS - 1) * N, sizeof(double) * N);
+    for (int l = CCSK_FAN_LEVELS - 1; l < 40; ++l) {
+        ccsk_fan_step(a, k, flags, b);
+        double *t = a; a = b; b = t;
+    }
+    fan_normal(a, k, flags, nsum);
+    ccs__normalize3(nsum);
+    memcpy(rec + 3, nsum, sizeof nsum);
+}
 
 static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_arena *a,
                         ccs_surface **out, ccs_error *err)
@@ -223,6 +440,12 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
 
     ccs_hemesh lv[3];
     if ((st = ccs__mesh_level0(mesh, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
+    for (int v = 0; v < lv[0].V; ++v)
+        if (!lv[0].vflags[v] && lv[0].valence[v] > 0 && lv[0].valence[v] < 3) {
+            ccs__set_error(err, ccs_status_invalid_valence, -1, v, -1, -1,
+                           "vertex %d has valence %d: valences below 3 are not supported", v, lv[0].valence[v]);
+            return ccs_status_invalid_valence;
+        }
     int L = isolation_level(&lv[0]);
     size_t need = exact_bytes(mesh, &lv[0], L, scheme);
     if (need > a->cap) {
@@ -255,22 +478,34 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
 
     /* Sizes of the data array; valences and their tables. */
     size_t ndata = 0;
-    int maxn = 4;
+    int maxn = 4, maxk = 0;
     const size_t unseen = (size_t)-1, counted = (size_t)-2;
     for (int v = 0; v < m->V; ++v) ring_of[v] = unseen;
     for (int g = 0; g < m->F; ++g) {
-        int ev = -1;
-        for (int q = 0; q < 4; ++q)
-            if (m->valence[m->vert[4 * g + q]] != 4) ev = m->vert[4 * g + q];
-        if (ev < 0) { ndata += 48; continue; }
-        int n = m->valence[ev];
-        if (n < 3) {
-            ccs__set_error(err, ccs_status_invalid_valence, -1, ev < mesh->vertex_count ? ev : -1, -1, -1,
+        int q, kind = patch_kind(m, g, &q);
+        if (kind == PK_REGULAR) { ndata += 48; continue; }
+        int ev = q >= 0 ? m->vert[4 * g + q] : -1;
+        for (int k = 0; k < 4 && ev < 0; ++k)
+            if (vertex_kind(m, m->vert[4 * g + k]) != VK_REGULAR) ev = m->vert[4 * g + k];
+        int n = m->valence[ev], ev0 = ev < mesh->vertex_count ? ev : -1;
+        if (kind != PK_FAN && !(m->vflags[ev]) && n < 3) {
+            ccs__set_error(err, ccs_status_invalid_valence, -1, ev0, -1, -1,
                            "vertex %d has valence %d: valences below 3 are not supported", ev, n);
             return ccs_status_invalid_valence;
         }
+        if (kind == PK_NOT_ISOLATED) {
+            /* The isolation level guarantees patches; reaching this is a bug. */
+            ccs__set_error(err, ccs_status_invalid_argument, -1, ev0, -1, -1,
+                           "internal error: vertex %d is not isolated after %d steps", ev, L);
+            return ccs_status_invalid_argument;
+        }
+        if (kind == PK_FAN) {
+            if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCSK_FAN_DOUBLES(n); }
+            if (n > maxk) maxk = n;
+            continue;
+        }
         if (n > CCS_VALENCE_HARD_CAP) {
-            ccs__set_error(err, ccs_status_valence_too_high, -1, ev < mesh->vertex_count ? ev : -1, -1, -1,
+            ccs__set_error(err, ccs_status_valence_too_high, -1, ev0, -1, -1,
                            "a vertex or face of valence %d exceeds the limit %d", n, CCS_VALENCE_HARD_CAP);
             return ccs_status_valence_too_high;
         }
@@ -299,8 +534,10 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         }
     }
     double *data = ccs__front(a, sizeof(double) * ndata);
+    /* Gather scratch: 2n+8 ids and two nets; two fan nets. */
     int *ids = ccs__back(a, sizeof(int) * CCS_NET_SIZE(maxn));
     double *G = ccs__back(a, sizeof(double) * 6 * CCS_NET_SIZE(maxn));
+    double *fanwork = maxk ? ccs__back(a, sizeof(double) * fan_scratch(maxk)) : NULL;
     if (a->failed) return ccs_status_workspace_too_small;
     double *C = G + 3 * CCS_NET_SIZE(maxn);
 
@@ -309,45 +546,53 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         ccs_ptexinfo pi = m->pinfo[g];
         int d = ptex_depth[pi.ptex];
         ccs_patch *pt = patches + ptex_patch[pi.ptex] + ((int)pi.cj << d) + pi.ci;
-        int q = -1;
-        for (int k = 0; k < 4; ++k)
-            if (m->valence[m->vert[4 * g + k]] != 4) q = k;
+        int q, kind = patch_kind(m, g, &q);
         pt->data = at;
         pt->pad = 0;
-        if (q < 0) {
+        if (kind == PK_REGULAR) {
             /* Regular: the grid from the cell's (0,0) corner, ptex-oriented. */
-            gather_net(m, 4 * g + ((4 - pi.r) & 3), 4, ids);
-            for (int k = 0; k < 16; ++k)
-                memcpy(data + at + 3 * regular_grid[k], m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
+            gather_regular(m, 4 * g + ((4 - pi.r) & 3), data + at);
             pt->valence = 4; pt->rot = 0; pt->sector = 0; pt->ring = 0;
             at += 48;
             continue;
         }
-        int h0 = 4 * g + q, ev = m->vert[h0], n = m->valence[ev], K = CCS_NET_SIZE(n);
+        int h0 = 4 * g + q, ev = m->vert[h0], n = m->valence[ev];
+        pt->rot = (q + pi.r) & 3;
+        /* The sector is the patch's position in its vertex's fan or ring,
+         * counted from out_he (the boundary half-edge of an open fan). */
+        int h = m->out_he[ev], sec = 0;
+        while (h != h0 && sec < n) { h = m->twin[ccs__prev(m, h)]; ++sec; }
+        pt->sector = sec;
+        if (kind == PK_FAN) {
+            if (ring_of[ev] == counted) {
+                ring_of[ev] = at;
+                build_fan(m, ev, data + at, fanwork);
+                at += CCSK_FAN_DOUBLES(n);
+            }
+            pt->valence = -n;
+            pt->pad = (m->vflags[ev] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) | (m->vflags[ev] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
+            pt->data = pt->ring = ring_of[ev];
+            continue;
+        }
+        int K = CCS_NET_SIZE(n);
         const ccs_table *t = ccs__surface_table(s, n);
         gather_net(m, h0, n, ids);
         for (int k = 0; k < K; ++k) memcpy(G + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
         pt->valence = n;
-        pt->rot = (q + pi.r) & 3;
-        /* The vertex's ring record starts at the first patch seen; the
-         * sector is this patch's position around it. */
+        /* The vertex's ring record starts at the first patch seen, in the
+         * order of its ring from out_he. */
         if (ring_of[ev] == counted) {
             ring_of[ev] = at;
             double *r = data + at;
+            int hs = m->out_he[ev];
+            gather_net(m, hs, n, ids);
+            for (int k = 0; k < 2 * n + 1; ++k) memcpy(r + 6 + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
+            gather_net(m, h0, n, ids);
             ccs__coefficients(t, G, C);
             ccs__ev_corner(C, r, r + 3);
-            memcpy(r + 6, G, sizeof(double) * 3 * (2 * (size_t)n + 1));
-            pt->ring = at;
-            pt->sector = 0;
             at += CCS_RING_DOUBLES(n);
-            /* Remember h0 of sector 0 in the out_he slot (no longer needed). */
-            ((ccs_hemesh *)m)->out_he[ev] = h0;
-        } else {
-            pt->ring = ring_of[ev];
-            int h = m->out_he[ev], sec = 0;
-            while (h != h0 && sec < n) { h = m->twin[ccs__prev(m, h)]; ++sec; }
-            pt->sector = sec;
         }
+        pt->ring = ring_of[ev];
         pt->data = at;
         double *e = data + at;
         const double *td = ccs__table_data(t);

@@ -3,6 +3,7 @@
  * (K and H do not depend on the parametrisation, so the patch rotation and
  * the ptex scaling drop out). */
 #include "surface.h"
+#include "eval_kernels.h"
 
 #include <math.h>
 #include <string.h>
@@ -50,6 +51,14 @@ static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *
     default: ps = 1.0 - b; pt_t = a; break;
     }
     if (ps == 0.0 && pt_t == 0.0) { *K = *H = NAN; return; }
+    if (pt->valence < 0) {
+        /* Fan patch: plain B-spline sub-cells, the usual formulas. */
+        double work[2 * 3 * CCSK_FAN_NET(CCS_FAN_CAP)], o[18];
+        ccsk_fan_eval(data + pt->ring, -pt->valence, pt->pad, pt->sector, ps, pt_t,
+                      CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, work, o, NULL);
+        fundamental_b(o, K, H);
+        return;
+    }
     int n = pt->valence;
     double G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
     const double *r = data + pt->ring + 6, *I = data + pt->data + CCS_EV_I;

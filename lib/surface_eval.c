@@ -21,9 +21,9 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     const double *data = CCS_CAT(s, s->off_data, double);
     ccsk_patchv pv;
     ccsk_tablev tv;
-    pv.valence = pt->valence; pv.rot = pt->rot; pv.sector = pt->sector;
+    pv.valence = pt->valence; pv.flags = pt->pad; pv.rot = pt->rot; pv.sector = pt->sector;
     pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
-    if (pt->valence != 4) {
+    if (pt->valence != 4 && pt->valence > 0) {
         const ccs_table *t = ccs__surface_table(s, pt->valence);
         const double *td = ccs__table_data(t);
         tv.K = t->K; tv.L = t->lambda_max;

@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static FILE *out;
 static unsigned long col;
@@ -23,6 +24,41 @@ static void puts_(const char *s)
     while (*s) put((unsigned char)*s++);
 }
 
+/* Copies a file, replacing each `#include "x_kernels.h"` line by that
+ * file (from the same folder): OpenCL compiles one text. */
+static int embed(const char *path, int depth)
+{
+    char line[1024], name[2048];
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    FILE *in = fopen(path, "rb");
+    if (!in) { perror(path); return 1; }
+    puts_("#line 1 \"");
+    puts_(base);
+    puts_("\"\n");
+    int lineno = 0;
+    while (fgets(line, sizeof line, in)) {
+        ++lineno;
+        const char *q = strstr(line, "_kernels.h\"");
+        if (depth < 4 && strncmp(line, "#include \"", 10) == 0 && q) {
+            size_t dir = (size_t)(base - path), len = (size_t)(q - line - 10) + 10;
+            if (dir + len >= 1024) { fclose(in); return 1; }
+            memcpy(name, path, dir);
+            memcpy(name + dir, line + 10, len);
+            name[dir + len] = 0;
+            if (embed(name, depth + 1)) { fclose(in); return 1; }
+            snprintf(name, sizeof name, "#line %d \"", lineno + 1);
+            puts_(name);
+            puts_(base);
+            puts_("\"\n");
+            continue;
+        }
+        puts_(line);
+    }
+    fclose(in);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     char line[1024];
@@ -34,9 +70,9 @@ int main(int argc, char **argv)
     snprintf(line, sizeof line,
              "#define CCS_NET45 %d\n#define CCS_WANT_P %d\n#define CCS_WANT_D1 %d\n#define CCS_WANT_D2 %d\n#define CCS_WANT_N %d\n"
              "#define CCS_EV_NET1 %d\n#define CCS_EV_NET2 %d\n#define CCS_EV_NET3 %d\n#define CCS_EV_I %d\n"
-             "#define CCS_NET_SIZE(n) (2 * (n) + 8)\n#define CCS_VALENCE_HARD_CAP %d\n",
+             "#define CCS_NET_SIZE(n) (2 * (n) + 8)\n#define CCS_VALENCE_HARD_CAP %d\n#define CCS_FAN_CAP %d\n",
              CCS_NET45, CCS_WANT_P, CCS_WANT_D1, CCS_WANT_D2, CCS_WANT_N, CCS_EV_NET1, CCS_EV_NET2, CCS_EV_NET3, CCS_EV_I,
-             CCS_VALENCE_HARD_CAP);
+             CCS_VALENCE_HARD_CAP, CCS_FAN_CAP);
     puts_(line);
     snprintf(line, sizeof line, "#define CCS_MAX_STATIC_VALENCE %d\n", CCS_MAX_STATIC_VALENCE);
     puts_(line);
@@ -48,15 +84,8 @@ int main(int argc, char **argv)
                 puts_(line);
             }
     puts_("};\n");
-    for (int f = 2; f < argc; ++f) {
-        FILE *in = fopen(argv[f], "rb");
-        if (!in) { perror(argv[f]); return 1; }
-        snprintf(line, sizeof line, "#line 1 \"%s\"\n", f == 2 ? "eval_kernels.h" : "ccs_eval.cl");
-        puts_(line);
-        int c;
-        while ((c = fgetc(in)) != EOF) put(c);
-        fclose(in);
-    }
+    for (int f = 2; f < argc; ++f)
+        if (embed(argv[f], 0)) return 1;
     fprintf(out, "0};\n");
     return fclose(out) ? 1 : 0;
 }

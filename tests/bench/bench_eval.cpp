@@ -78,7 +78,7 @@ struct Result { double ccs_rate, osd_rate, osd_eval_only_rate, gap, diag; bool h
 static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_level, const ccs_scheme *scheme, const char *sname) {
     Result res = {0, 0, 0, 0, 0, false};
     int nf = (int)m.sizes.size();
-    ccs_mesh cm;
+    ccs_mesh cm = {};
     cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
     cm.face_count = nf; cm.face_sizes = &m.sizes[0]; cm.face_vertices = &m.verts[0];
     size_t bound = 0;

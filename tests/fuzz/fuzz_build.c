@@ -49,7 +49,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
     }
 
-    ccs_mesh m;
+    ccs_mesh m = {0};
     m.vertex_count = nv;
     m.positions = pos;
     m.position_stride = stride;

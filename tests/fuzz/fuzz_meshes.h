@@ -98,7 +98,7 @@ static inline void fz_make_mesh(fz_mesh *m, int which)
 
 static inline ccs_mesh fz_ccs_mesh(const fz_mesh *m)
 {
-    ccs_mesh c;
+    ccs_mesh c = {0};
     c.vertex_count = m->nv; c.positions = m->pos; c.position_stride = 0;
     c.face_count = m->nf; c.face_sizes = m->sizes; c.face_vertices = m->idx;
     return c;

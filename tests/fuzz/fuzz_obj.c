@@ -68,7 +68,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FUZZ_ASSERT(memchr(o.ignored_tags, '\0', sizeof o.ignored_tags) != NULL, "ignored_tags");
 
     if (o.face_count > 0) {
-        ccs_mesh m;
+        ccs_mesh m = {0};
         m.vertex_count = o.vertex_count;
         m.positions = o.positions;
         m.position_stride = 0;

@@ -82,7 +82,7 @@ static void run_case(const char *dir, expect *x)
         ccs_obj_free(&o);
         return;
     }
-    ccs_mesh m;
+    ccs_mesh m = {0};
     m.vertex_count = o.vertex_count; m.positions = o.positions; m.position_stride = 0;
     m.face_count = o.face_count; m.face_sizes = o.face_sizes; m.face_vertices = o.face_vertices;
     size_t bound = 0;

@@ -266,7 +266,7 @@ static void workspace(void)
 static void size_query_overflow(void)
 {
     static const double dummy[3] = {0, 0, 0};
-    ccs_mesh m;
+    ccs_mesh m = {0};
     size_t bytes = 12345;
     memset(&m, 0, sizeof m);
     m.positions = dummy;

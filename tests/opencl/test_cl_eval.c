@@ -125,7 +125,7 @@ static int load(const char *file, mesh *m)
 
 static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
 {
-    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts};
+    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts, 0, 0, NULL};
     size_t bytes;
     ccs_error err;
     if (ccs_surface_memory_bound(&cm, sch, &bytes) != ccs_status_ok) return NULL;

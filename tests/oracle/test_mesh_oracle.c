@@ -463,7 +463,7 @@ static void run_mesh(const char *name, int nv, double *pos, int nf, int *sizes, 
     int iso = -1, k, i, c;
     double lo[3], hi[3], size, deltas[BF_MAX_VALENCE + 1];
     bf_mesh base, lvl0;
-    ccs_mesh cm;
+    ccs_mesh cm = {0};
     tu_rng rng;
     enum { CAP = 60000 };
     sample_ref *smp;

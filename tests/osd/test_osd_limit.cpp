@@ -151,7 +151,7 @@ static void cross3(const double *a, const double *b, double *c) {
 // Returns true when the mesh was compared (false: skipped).
 static bool check_mesh(const std::string &name, const ccs_obj &o, int level) {
     // ccsmooth surface
-    ccs_mesh m;
+    ccs_mesh m = {};
     m.vertex_count = o.vertex_count; m.positions = o.positions; m.position_stride = 0;
     m.face_count = o.face_count; m.face_sizes = o.face_sizes; m.face_vertices = o.face_vertices;
     ccs_scheme cc = {ccs_rule_catmull_clark, 0};
@@ -235,6 +235,18 @@ static bool check_mesh(const std::string &name, const ccs_obj &o, int level) {
     return true;
 }
 
+// Whether some edge has one face (directed edges without their reverse).
+static bool has_boundary(const ccs_obj &o) {
+    std::vector<std::pair<int, int> > e;
+    for (int f = 0, h = 0; f < o.face_count; h += o.face_sizes[f++])
+        for (int k = 0; k < o.face_sizes[f]; ++k)
+            e.push_back(std::make_pair(o.face_vertices[h + k], o.face_vertices[h + (k + 1) % o.face_sizes[f]]));
+    std::sort(e.begin(), e.end());
+    for (size_t i = 0; i < e.size(); ++i)
+        if (!std::binary_search(e.begin(), e.end(), std::make_pair(e[i].second, e[i].first))) return true;
+    return false;
+}
+
 int main(int argc, char **argv) {
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) { pos_tol = 1e-17; nrm_tol = 1e-18; }
     std::string dir = std::string(CCS_SHARED_DIR) + "/meshes";
@@ -265,7 +277,7 @@ int main(int argc, char **argv) {
             if (f) std::fclose(f);
             ok_tags = text.find("smoothtriangles 0/0/1 catmark") != std::string::npos;
         }
-        if (!ok_tags) { ccs_obj_free(&o); continue; }
+        if (!ok_tags || has_boundary(o)) { ccs_obj_free(&o); continue; }  // open meshes: test_osd_boundary
         int total = 0;
         for (int f = 0; f < o.face_count; ++f) total += o.face_sizes[f];
         int before = failures;

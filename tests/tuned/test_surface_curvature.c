@@ -27,7 +27,7 @@ static void run(const char *path, const ccs_scheme *sc)
     ccs_obj obj;
     char msg[256];
     if (ccs_obj_load(path, &obj, msg, sizeof msg)) { fprintf(stderr, "%s\n", msg); ++tu_failures; return; }
-    ccs_mesh m = {obj.vertex_count, obj.positions, 0, obj.face_count, obj.face_sizes, obj.face_vertices};
+    ccs_mesh m = {obj.vertex_count, obj.positions, 0, obj.face_count, obj.face_sizes, obj.face_vertices, 0, 0, NULL};
     size_t bytes;
     ccs_surface *s;
     ccs_error err;

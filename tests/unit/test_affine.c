@@ -100,7 +100,7 @@ static void mesh_test(uu_mesh *m, const ccs_scheme *sch, const char *sname) {
     uu_mesh tm;
     void *m1, *m2;
     ccs_surface *s1, *s2;
-    ccs_mesh cm;
+    ccs_mesh cm = {0};
     size_t bound;
     ccs_error err;
     int i, np;

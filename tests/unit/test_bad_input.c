@@ -148,13 +148,28 @@ static void mesh_cases(void) {
     CHECK(e.edge_v0 >= 4 && e.edge_v0 <= 7 && e.edge_v1 >= 4 && e.edge_v1 <= 7);
     uu_mesh_free(&m);
 
-    /* boundary: cube without face 1 (4,5,6,7) */
+    /* boundary: cube without face 1 (4,5,6,7) is an open mesh: it builds */
     uu_cube(&m);
     memmove(m.verts + 4, m.verts + 8, 16 * sizeof(int));
     m.nf = 5; m.nidx = 20;
-    e = expect_build("open cube", &m, &cc, ccs_status_boundary_not_supported);
-    CHECK(e.edge_v0 >= 4 && e.edge_v0 <= 7 && e.edge_v1 >= 4 && e.edge_v1 <= 7 && e.edge_v0 != e.edge_v1);
+    expect_build("open cube", &m, &cc, ccs_status_ok);
     uu_mesh_free(&m);
+    /* two quads sharing only vertex 0: two boundary fans at one vertex */
+    {
+        static const double bp[7 * 3] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 0, 0, -1, -1, 0, 0, -1, 0};
+        static const int bs[2] = {4, 4}, bv[8] = {0, 1, 2, 3, 0, 4, 5, 6};
+        ccs_mesh bm = {7, bp, 0, 2, bs, bv, 0, 0, NULL};
+        size_t bound = 0;
+        ccs_surface *bsurf;
+        void *mem;
+        CHECK(ccs_surface_memory_bound(&bm, &cc, &bound) == ccs_status_ok);
+        mem = malloc(bound);
+        memset(&e, 0, sizeof e);
+        CHECK(ccs_surface_build(&bm, &cc, mem, bound, &bsurf, &e) == ccs_status_non_manifold_vertex);
+        CHECK(e.vertex == 0);
+        printf("  %-40s -> %-28s %s\n", "bow-tie vertex", ccs_status_string(e.status), e.message);
+        free(mem);
+    }
 
     /* non-finite coordinates */
     uu_cube(&m);
@@ -308,11 +323,13 @@ static void mesh_cases(void) {
 
     /* OpenSubdiv's non-manifold shapes: rejected, never crash */
     {
-        static const char *names[] = {"catmark_nonman_bareverts", "catmark_nonman_edge100",
+        /* (catmark_nonman_bareverts is a manifold open grid plus vertices
+         * in no face, which are ignored: it builds.) */
+        static const char *names[] = {"catmark_nonman_edge100",
             "catmark_nonman_quadpole360", "catmark_nonman_quadpole8", "catmark_nonman_verts",
             "catmark_val2_nonman"};
-        for (i = 0; i < 6; ++i) {
-            ccs_mesh cm;
+        for (i = 0; i < 5; ++i) {
+            ccs_mesh cm = {0};
             size_t bound = 0;
             ccs_status st;
             ccs_surface *s = NULL;

@@ -125,7 +125,7 @@ static inline void uu_mesh_free(uu_mesh *m) {
 }
 
 static inline ccs_mesh uu_ccs_mesh(const uu_mesh *m) {
-    ccs_mesh c;
+    ccs_mesh c = {0};
     c.vertex_count = m->nv;
     c.positions = m->pos;
     c.position_stride = 0;

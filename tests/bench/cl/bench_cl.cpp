@@ -58,7 +58,7 @@ struct Result { double cl_e2e, cl_kernel, cl_e2e64, cpu, osd; };
 static Result bench(ccs_cl_context *ctx, const char *label, const Mesh &m, size_t ns, int osd_level) {
     Result res = {0, 0, 0, 0, 0};
     int nf = (int)m.sizes.size();
-    ccs_mesh cm;
+    ccs_mesh cm = {};
     cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
     cm.face_count = nf; cm.face_sizes = &m.sizes[0]; cm.face_vertices = &m.verts[0];
     size_t bound = 0;
