@@ -5,8 +5,10 @@
  *
  * Device layout (uploaded by cl_host.c from a built surface, surface.h):
  *   ptex[p]     = (first patch, depth) of ptex face p
- *   patches[i]  = (valence | rot << 8 | sector << 16, data, ring, coef):
- *                 offsets in reals into `data`; coef: EV patches' c = Proj G
+ *   patches[i]  = (valence | rot << 9 | fan flags << 11 | fan << 13 |
+ *                 sector << 14, data, ring, coef): offsets in reals into
+ *                 `data`; coef: EV patches' c = Proj G; a fan patch's ring
+ *                 is its vertex's fan record and its valence the faces k
  *   data        = the surface's data array in float, then the coefficients
  *   tables      = per used valence n at taboff[n]: lambda_max, lambda[K],
  *                 Phi[45 x K]; taboff[n] < 0 where unused
@@ -40,9 +42,11 @@ __kernel void ccs_eval(__global const int2 *ptex,
     int4 rec = patches[pi.x + (cj << d) + ci];
     ccsk_patchv pv;
     ccsk_tablev tv;
-    pv.valence = rec.x & 255;
-    pv.rot = (rec.x >> 8) & 255;
-    pv.sector = rec.x >> 16;
+    pv.valence = rec.x & 511;
+    pv.rot = (rec.x >> 9) & 3;
+    pv.flags = (rec.x >> 11) & 3;
+    pv.sector = rec.x >> 14;
+    int fan = (rec.x >> 13) & 1;
     pv.data = data + rec.y;
     pv.ring = data + rec.z;
     pv.coef = data + rec.w;
@@ -51,7 +55,9 @@ __kernel void ccs_eval(__global const int2 *ptex,
     tv.lambda = tables;
     tv.phi = tables;
     tv.proj = tables;
-    if (pv.valence != 4) {
+    if (fan) {
+        pv.valence = -pv.valence;
+    } else if (pv.valence != 4) {
         __global const float *t = tables + taboff[pv.valence];
         tv.L = t[0];
         tv.lambda = t + 1;

@@ -435,6 +435,11 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     int used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int i = 0; i < np; ++i) {
         int n = pts[i].valence;
+        if (n < 0) {  /* fan patch: its vertex's fan record */
+            size_t end = pts[i].ring + CCSK_FAN_DOUBLES(-n);
+            if (end > ndata) ndata = end;
+            continue;
+        }
         size_t end = pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES);
         if (end > ndata) ndata = end;
         if (n != 4) {
@@ -482,13 +487,16 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     double G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)], C[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
     for (int i = 0; i < np; ++i) {
         const ccs_patch *pt = pts + i;
-        prec[4 * i] = pt->valence | (pt->rot << 8) | (pt->sector << 16);
+        /* valence (9 bits) | rot << 9 | fan flags << 11 | fan << 13 | sector << 14 */
+        int fan = pt->valence < 0;
+        prec[4 * i] = (fan ? -pt->valence : pt->valence) | (pt->rot << 9) | (pt->pad << 11) | (fan << 13) |
+                      (pt->sector << 14);
         prec[4 * i + 1] = (cl_int)pt->data;
         prec[4 * i + 2] = (cl_int)pt->ring;
         prec[4 * i + 3] = 0;
-        if (pt->valence == 4) continue;
+        if (pt->valence == 4 || fan) continue;
         ccsk_patchv pv;
-        pv.valence = pt->valence; pv.rot = pt->rot; pv.sector = pt->sector;
+        pv.valence = pt->valence; pv.flags = 0; pv.rot = pt->rot; pv.sector = pt->sector;
         pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
         const ccs_table *t = ccs__surface_table(surf, pt->valence);
         ccsk_gather(&pv, G);

@@ -1,7 +1,8 @@
 /* OpenCL batch evaluator against the double CPU path (ccs_surface_evaluate).
  *
  * Meshes: catmark_cube, catmark_toroidal_tet, catmark_righthanded,
- * catmark_smoothtris0 (../shared/meshes) and a generated mesh whose
+ * catmark_smoothtris0 (../shared/meshes), open meshes (catmark_xord_boundary,
+ * _edgecorner, _fvar_bound3, _quadstrips, both boundary modes) and a generated mesh whose
  * extraordinary vertices have every valence 3..max_valence and one above
  * it (run-time table): disjoint n-gonal prisms, n = 3..max+1, whose cap
  * centres get valence n after the first Catmull–Clark step and whose
@@ -23,7 +24,9 @@
  *        point). We require
  *            |dS_cl - dS_cpu| <= 1e-3 * |dS_cpu| + 1e-5 * diag * 4^(d+1),
  *        i.e. float-rounding-sized errors with a margin of ~20x, and report
- *        the measured maxima. Second derivatives use 1e-3 and 16^(d+1).
+ *        the measured maxima. Second derivatives use 1e-3 and 16^(d+1),
+ *        plus 256 eps32 |S'| / r at distance r from a cell corner, the
+ *        float rounding of a fan patch's relative net (see compare()). 
  * Near an EV the samples' (u,v) are rounded to float before both paths
  * see them: the device receives float parameters, and at an EV off the
  * ptex origin (u0 = 0.25, 0.5, ...) a 1e-7 offset is only resolved to 2^-24
@@ -123,9 +126,12 @@ static int load(const char *file, mesh *m)
     return 0;
 }
 
+/* Boundary interpolation of the meshes built next (open meshes). */
+static int g_boundary = ccs_boundary_edge_and_corner;
+
 static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
 {
-    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts, 0, 0, NULL};
+    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts, g_boundary, 0, NULL};
     size_t bytes;
     ccs_error err;
     if (ccs_surface_memory_bound(&cm, sch, &bytes) != ccs_status_ok) return NULL;
@@ -186,10 +192,24 @@ static long compare(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *
                                    q[i].face, q[i].u, q[i].v, eP);
         }
         if (fc[i] != fg[i] && bad++ < 5) fprintf(stderr, "%s: sample %zu: flags %d vs %d\n", what, i, fc[i], fg[i]);
+        /* Fan patches (boundary and corner vertices) take second
+         * derivatives from second differences of a net relative to the
+         * limit point, whose points are ~|S'| r in size at distance r from
+         * the vertex: in float32 that leaves an absolute error of about
+         * eps32 |S'| / r (patch units) in S'', times the rounding gathered
+         * over the ~log2(1/r) steps down to the sample's level (measured
+         * up to ~50 at r = 1e-10). Where that bound exceeds |S''| itself
+         * the float result has no digits to compare (closer than ~1e-10
+         * to a fan vertex), and S'' is skipped. */
+        double side = ldexp(1.0, dmax), gu = q[i].u * side, gv = q[i].v * side;
+        double ru = fabs(gu - floor(gu + 0.5)), rv = fabs(gv - floor(gv + 0.5)), r = sqrt(ru * ru + rv * rv) / side;
+        double d1ref = fmax(n3(cpu + 3 * (n + i)), n3(cpu + 3 * (2 * n + i)));
+        double fan2 = 256 * 6e-8 * d1ref / (side * fmax(r, 1e-300));
         for (int k = 1; k < (d2 ? 6 : 3); ++k) {
             const double *a = gpu + 3 * (k * n + i), *b = cpu + 3 * (k * n + i);
-            double e = d3(a, b), ref = n3(b), tol = 1e-3 * ref + (k < 3 ? s1 : s2);
+            double e = d3(a, b), ref = n3(b), tol = 1e-3 * ref + (k < 3 ? s1 : s2 + fan2);
             if (!isfinite(ref)) continue;  /* overflowed on the CPU too: not comparable */
+            if (k >= 3 && fan2 > ref) continue;  /* no float digits left by the bound above */
             double *use = k < 3 ? &me->d1 : &me->d2;
             if (e / tol > *use) *use = e / tol;
             if (k < 3 && ref >= 1e-2 * diag && e / ref > me->d1_rel) me->d1_rel = e / ref;
@@ -451,6 +471,21 @@ int main(int argc, char **argv)
     for (int i = 0; i < nm; ++i) {
         test_mesh(ctx, &ms[i], &cc, "CC", nrand);
         test_mesh(ctx, &ms[i], NULL, "paper default", nrand);
+    }
+    /* Open meshes: boundary regular and corner patches, and fan patches at
+     * boundary vertices of 1, 3 or more faces (exact local subdivision). */
+    const char *open_files[] = {"catmark_xord_boundary.obj", "catmark_edgecorner.obj", "catmark_fvar_bound3.obj",
+                                "catmark_quadstrips.obj"};
+    for (int i = 0; i < 4; ++i) {
+        mesh om;
+        if (load(open_files[i], &om) != 0) { CHECK_MSG(0, "cannot load %s", open_files[i]); continue; }
+        for (int b = 0; b < 2; ++b) {
+            g_boundary = b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner;
+            test_mesh(ctx, &om, &cc, b ? "CC edge-only" : "CC edge+corner", nrand / 5);
+            test_mesh(ctx, &om, NULL, b ? "paper edge-only" : "paper edge+corner", nrand / 5);
+        }
+        g_boundary = ccs_boundary_edge_and_corner;
+        free(om.pos); free(om.sizes); free(om.verts);
     }
     test_batches(&ms[0]);
     test_errors();
