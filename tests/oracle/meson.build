@@ -2,7 +2,7 @@
 # (bruteforce.c, written from SPEC.md and, for the tuned rule, TUNED.md
 # only; never from lib/). test_oracle_selfcheck checks
 # the oracle itself and does not need the library.
-oracle_lib = static_library('ccs_oracle', 'bruteforce.c',
+oracle_lib = static_library('ccs_oracle', 'bruteforce.c', 'bf_boundary.c',
   c_args: test_c_args,
   include_directories: test_inc,
   dependencies: libm)
@@ -24,3 +24,13 @@ foreach t : ['test_patch_oracle', 'test_mesh_oracle']
       dependencies: test_dep),
     suite: 'oracle', timeout: 120)
 endforeach
+
+# Open meshes (issue 3): bf_boundary.c, the boundary-rule oracle, checks
+# itself without the library (test_bf_boundary_selfcheck).
+test('bf_boundary_selfcheck',
+  executable('test_bf_boundary_selfcheck', 'test_bf_boundary_selfcheck.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: oracle_lib,
+    dependencies: libm),
+  suite: 'oracle', timeout: 120)
