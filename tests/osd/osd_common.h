@@ -1,11 +1,16 @@
-// Shared by the OpenSubdiv oracle test and the benchmark: building a
-// Far::TopologyRefiner from a plain face list (Catmark, closed meshes).
+// Shared by the OpenSubdiv oracle tests and the benchmark: building a
+// Far::TopologyRefiner from a plain face list (Catmark; closed meshes, or
+// open ones with a boundary mode and corner vertices), and the ptex
+// location of refined vertices.
 #ifndef CCS_OSD_COMMON_H
 #define CCS_OSD_COMMON_H
 
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
+#include <opensubdiv/far/topologyLevel.h>
+#include <opensubdiv/sdc/crease.h>
 
+#include <utility>
 #include <vector>
 
 namespace ccs_osd {
@@ -25,6 +30,125 @@ inline Far::TopologyRefiner *make_refiner(int nverts, int nfaces, const int *siz
     desc.vertIndicesPerFace = verts;
     typedef Far::TopologyRefinerFactory<Far::TopologyDescriptor> Factory;
     return Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, opts));
+}
+
+// Catmark for open meshes: boundary interpolation EDGE_ONLY or
+// EDGE_AND_CORNER, and the given vertices infinitely sharp
+// (Sdc::Crease::SHARPNESS_INFINITE; their edges stay smooth).
+inline Far::TopologyRefiner *make_refiner_open(int nverts, int nfaces, const int *sizes,
+                                               const int *verts, bool edge_and_corner,
+                                               int ncorners, const int *corners) {
+    Sdc::Options opts;
+    opts.SetVtxBoundaryInterpolation(edge_and_corner ? Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER
+                                                     : Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    opts.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
+    std::vector<float> weights(ncorners > 0 ? ncorners : 1, Sdc::Crease::SHARPNESS_INFINITE);
+    Far::TopologyDescriptor desc;
+    desc.numVertices = nverts;
+    desc.numFaces = nfaces;
+    desc.numVertsPerFace = sizes;
+    desc.vertIndicesPerFace = verts;
+    desc.numCorners = ncorners;
+    desc.cornerVertexIndices = corners;
+    desc.cornerWeights = ncorners > 0 ? &weights[0] : 0;
+    typedef Far::TopologyRefinerFactory<Far::TopologyDescriptor> Factory;
+    return Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, opts));
+}
+
+// (ptex face, u, v) of a vertex (ccsmooth.h's ptex convention).
+struct PtexLoc { int ptex; double u, v; };
+
+// (ptex, u, v) of every vertex of the refiner's last level, through the
+// parent/child relations only (GetFaceChildFaces, GetFaceChildVertex,
+// GetEdgeChildVertex, GetVertexChildVertex): the corners, edge midpoints and
+// centre of each parent face carry their (u,v) to the children, without
+// any assumption about child ordering; an input n-gon's child k is ptex
+// sub-face k. Vertices in no face get ptex -1. Returns false when the
+// relations do not fit.
+inline bool map_vertices_ptex(const Far::TopologyRefiner &ref, int nfaces, const int *sizes,
+                              std::vector<PtexLoc> &out) {
+    int L = ref.GetMaxLevel();
+    std::vector<int> ptex_first(nfaces);
+    int ptex = 0;
+    for (int f = 0; f < nfaces; ++f) {
+        ptex_first[f] = ptex;
+        ptex += sizes[f] == 4 ? 1 : sizes[f];
+    }
+    std::vector<std::vector<PtexLoc> > corners, next;
+    for (int lev = 0; lev < L; ++lev) {
+        const Far::TopologyLevel &pl = ref.GetLevel(lev);
+        const Far::TopologyLevel &cl = ref.GetLevel(lev + 1);
+        next.assign(cl.GetNumFaces(), std::vector<PtexLoc>());
+        for (int f = 0; f < pl.GetNumFaces(); ++f) {
+            Far::ConstIndexArray fv = pl.GetFaceVertices(f);
+            int n = fv.size();
+            Far::ConstIndexArray kids = pl.GetFaceChildFaces(f);
+            Far::Index fc = pl.GetFaceChildVertex(f);
+            if (lev == 0 && n != 4) {
+                for (int c = 0; c < kids.size(); ++c) {
+                    Far::ConstIndexArray cv = cl.GetFaceVertices(kids[c]);
+                    int k = -1;
+                    for (int j = 0; j < n && k < 0; ++j)
+                        for (int q = 0; q < cv.size(); ++q)
+                            if (cv[q] == pl.GetVertexChildVertex(fv[j])) k = j;
+                    if (k < 0) return false;
+                    Far::Index en = pl.GetEdgeChildVertex(pl.FindEdge(fv[k], fv[(k + 1) % n]));
+                    Far::Index ep = pl.GetEdgeChildVertex(pl.FindEdge(fv[(k + n - 1) % n], fv[k]));
+                    Far::Index vc = pl.GetVertexChildVertex(fv[k]);
+                    std::vector<PtexLoc> cc(cv.size());
+                    for (int q = 0; q < cv.size(); ++q) {
+                        PtexLoc lc = {ptex_first[f] + k, -1, -1};
+                        if (cv[q] == vc) { lc.u = 0; lc.v = 0; }
+                        else if (cv[q] == en) { lc.u = 1; lc.v = 0; }
+                        else if (cv[q] == fc) { lc.u = 1; lc.v = 1; }
+                        else if (cv[q] == ep) { lc.u = 0; lc.v = 1; }
+                        else return false;
+                        cc[q] = lc;
+                    }
+                    next[kids[c]] = cc;
+                }
+                continue;
+            }
+            std::vector<PtexLoc> pc;
+            if (lev == 0) {
+                static const double cu[4] = {0, 1, 1, 0}, cvv[4] = {0, 0, 1, 1};
+                for (int k = 0; k < 4; ++k) { PtexLoc lc = {ptex_first[f], cu[k], cvv[k]}; pc.push_back(lc); }
+            } else {
+                pc = corners[f];
+            }
+            if ((int)pc.size() != n) return false;
+            std::vector<std::pair<int, PtexLoc> > known;
+            PtexLoc centre = {pc[0].ptex, 0, 0};
+            for (int k = 0; k < n; ++k) {
+                centre.u += pc[k].u / n; centre.v += pc[k].v / n;
+                known.push_back(std::make_pair((int)pl.GetVertexChildVertex(fv[k]), pc[k]));
+                PtexLoc mid = {pc[0].ptex, 0.5 * (pc[k].u + pc[(k + 1) % n].u), 0.5 * (pc[k].v + pc[(k + 1) % n].v)};
+                known.push_back(std::make_pair((int)pl.GetEdgeChildVertex(pl.FindEdge(fv[k], fv[(k + 1) % n])), mid));
+            }
+            known.push_back(std::make_pair((int)fc, centre));
+            for (int c = 0; c < kids.size(); ++c) {
+                Far::ConstIndexArray cv = cl.GetFaceVertices(kids[c]);
+                std::vector<PtexLoc> cc;
+                for (int q = 0; q < cv.size(); ++q) {
+                    bool found = false;
+                    for (size_t t = 0; t < known.size(); ++t)
+                        if (known[t].first == cv[q]) { cc.push_back(known[t].second); found = true; break; }
+                    if (!found) return false;
+                }
+                next[kids[c]] = cc;
+            }
+        }
+        corners.swap(next);
+    }
+    const Far::TopologyLevel &ll = ref.GetLevel(L);
+    PtexLoc none = {-1, 0, 0};
+    out.assign(ll.GetNumVertices(), none);
+    for (int f = 0; f < ll.GetNumFaces(); ++f) {
+        Far::ConstIndexArray fv = ll.GetFaceVertices(f);
+        for (int q = 0; q < fv.size(); ++q)
+            if (out[fv[q]].ptex < 0) out[fv[q]] = corners[f][q];
+    }
+    return true;
 }
 
 // A point for PrimvarRefiner (double precision).
