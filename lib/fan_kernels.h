@@ -224,11 +224,20 @@ CCSK_FN void ccsk_fan_cell(const ccsk_real *net, int k, int flags, int i, int cu
         }
 }
 
-/* Stored levels of a fan record: nets of levels 0..CCSK_FAN_LEVELS-1. */
-#define CCSK_FAN_LEVELS 4
-/* Fan record: limit point, unit normal at B, then the stored nets
- * (relative to the limit point). */
-#define CCSK_FAN_DOUBLES(k) (6 + CCSK_FAN_LEVELS * 3 * CCSK_FAN_NET(k))
+/* Fan record: limit point, unit normal at B, the net of level 3 and the
+ * 16 control points of each cell (1,0), (0,1), (1,1) of each sector at
+ * levels 1..3 (63/64 of the patch: most samples read one stored cell),
+ * all relative to the limit point. */
+#define CCSK_FAN_CELL_LEVELS 3
+#define CCSK_FAN_NET_AT 6
+#define CCSK_FAN_CELLS_AT(k) (6 + 3 * CCSK_FAN_NET(k))
+#define CCSK_FAN_DOUBLES(k) (CCSK_FAN_CELLS_AT(k) + CCSK_FAN_CELL_LEVELS * (k) * 3 * 48)
+
+/* Offset in a fan record of the cell (cu, cv) of sector i at level m. */
+CCSK_FN int ccsk_fan_cell_at(int k, int m, int i, int cu, int cv)
+{
+    return CCSK_FAN_CELLS_AT(k) + (((m - 1) * k + i) * 3 + (cu + 2 * cv - 1)) * 48;
+}
 
 /* Patch (s, t) != (0,0) of sector i, B at (0,0): o[18] in patch scaling
  * (P absolute), nrm = Su x Sv. `work` holds 2 * 3 * CCSK_FAN_NET(k) reals. */
@@ -242,20 +251,30 @@ CCSK_FN void ccsk_fan_eval(CCSK_G const ccsk_real *rec, int k, int flags, int i,
         (void)frexp(mx, &e);
         m = 1 - e;
     }
-    int N = 3 * CCSK_FAN_NET(k);
-    int have = m - 1 < CCSK_FAN_LEVELS - 1 ? m - 1 : CCSK_FAN_LEVELS - 1;
-    CCSK_G const ccsk_real *src = rec + 6 + (size_t)have * N;
-    ccsk_real *a = work, *b = work + N;
-    for (int q = 0; q < N; ++q) a[q] = src[q];
-    for (int l = have; l < m - 1; ++l) {
-        ccsk_fan_step(a, k, flags, b);
-        ccsk_real *tmp = a; a = b; b = tmp;
-    }
     ccsk_real U = ldexp(s, m), V = ldexp(t, m);
     int cu = U >= CCSK_K(1.0), cv = V >= CCSK_K(1.0);
-    ccsk_real pts[48];
-    ccsk_fan_cell(a, k, flags, i, cu, cv, pts);
-    ccsk_bspline16(pts, U - cu, V - cv, want | CCS_WANT_P, o);
+    if (m <= CCSK_FAN_CELL_LEVELS) {
+        CCSK_G const ccsk_real *cell = rec + ccsk_fan_cell_at(k, m, i, cu, cv);
+#ifdef __OPENCL_VERSION__
+        ccsk_real pts[48];
+        for (int q = 0; q < 48; ++q) pts[q] = cell[q];
+        ccsk_bspline16(pts, U - cu, V - cv, want | CCS_WANT_P, o);
+#else
+        ccsk_bspline16(cell, U - cu, V - cv, want | CCS_WANT_P, o);
+#endif
+    } else {
+        int N = 3 * CCSK_FAN_NET(k);
+        CCSK_G const ccsk_real *src = rec + CCSK_FAN_NET_AT;
+        ccsk_real *a = work, *b = work + N;
+        for (int q = 0; q < N; ++q) a[q] = src[q];
+        for (int l = CCSK_FAN_CELL_LEVELS; l < m - 1; ++l) {
+            ccsk_fan_step(a, k, flags, b);
+            ccsk_real *tmp = a; a = b; b = tmp;
+        }
+        ccsk_real pts[48];
+        ccsk_fan_cell(a, k, flags, i, cu, cv, pts);
+        ccsk_bspline16(pts, U - cu, V - cv, want | CCS_WANT_P, o);
+    }
     for (int x = 0; x < 3; ++x) o[x] += rec[x];
     if (nrm) ccsk_cross3(o + 3, o + 6, nrm);
     ccsk_real d1 = ldexp(CCSK_K(1.0), m);

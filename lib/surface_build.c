@@ -144,7 +144,7 @@ static size_t boundary_half_edges(const ccs_hemesh *m)
 }
 
 /* Scratch doubles of build_fan for a fan of k faces. */
-static size_t fan_scratch(int k) { return 2 * 3 * (size_t)CCSK_FAN_NET(k); }
+static size_t fan_scratch(int k) { return (2 + CCSK_FAN_CELL_LEVELS + 1) * 3 * (size_t)CCSK_FAN_NET(k); }
 
 /* Exact bytes of the whole build (front and back of the arena) once the
  * level-0 mesh is known, mirroring the allocations below: level sizes
@@ -388,7 +388,7 @@ static void build_fan(const ccs_hemesh *m, int v, double *rec, double *work)
     int k = m->valence[v], flags = (m->vflags[v] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) |
                                    (m->vflags[v] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
     int N = 3 * CCSK_FAN_NET(k);
-    double *net = rec + 6;
+    double *net = rec + CCSK_FAN_NET_AT;
     int h = m->out_he[v];
     for (int i = 0; i < k; ++i) {
         int blk[3][3];
@@ -409,14 +409,25 @@ static void build_fan(const ccs_hemesh *m, int v, double *rec, double *work)
         L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
              : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
     for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
-    for (int l = 1; l < CCSK_FAN_LEVELS; ++l) ccsk_fan_step(net + (size_t)(l - 1) * N, k, flags, net + (size_t)l * N);
+    /* Levels 0..3 in the scratch (the record keeps level 3), and the
+     * cells of levels 1..3 from the level before each. */
+    double *lv = work + 2 * N;
+    memcpy(lv, net, sizeof(double) * N);
+    for (int l = 1; l <= CCSK_FAN_CELL_LEVELS; ++l) {
+        ccsk_fan_step(lv + (size_t)(l - 1) * N, k, flags, lv + (size_t)l * N);
+        for (int i = 0; i < k; ++i)
+            for (int c = 1; c < 4; ++c)
+                ccsk_fan_cell(lv + (size_t)(l - 1) * N, k, flags, i, c & 1, c >> 1,
+                              rec + ccsk_fan_cell_at(k, l, i, c & 1, c >> 1));
+    }
+    memcpy(net, lv + (size_t)CCSK_FAN_CELL_LEVELS * N, sizeof(double) * N);
     /* Normal: the sectors' average 2^-40 away, where the relative net
      * still has full precision. At some boundary vertices the normals of
      * the surface approach their limit only like d^0.1 at distance d, so a
      * closed-form limit would not be what any tessellation shows. */
     double *a = work, *b = work + N, nsum[3];
-    memcpy(a, net + (size_t)(CCSK_FAN_LEVELS - 1) * N, sizeof(double) * N);
-    for (int l = CCSK_FAN_LEVELS - 1; l < 40; ++l) {
+    memcpy(a, net, sizeof(double) * N);
+    for (int l = CCSK_FAN_CELL_LEVELS; l < 40; ++l) {
         ccsk_fan_step(a, k, flags, b);
         double *t = a; a = b; b = t;
     }

@@ -9,3 +9,8 @@ if have_cpp
     build_by_default: true)
 endif
 subdir('cl')
+# build/tests/bench/bench_boundary [samples] [edge-only]: boundary patches
+# against interior ones in one open mesh.
+bench_boundary = executable('bench_boundary', 'bench_boundary.c',
+  dependencies: ccsmooth_dep,
+  build_by_default: true)
