@@ -32,8 +32,11 @@ static void eval_all(const ccs_surface *s, const ccs_sample *smp, size_t ns, dou
 
 /* stride 0: chosen from the needed size. */
 /* stride 0: chosen from the bound (about 2000 sizes); (size_t)-1: coarse. */
+static int g_boundary = ccs_boundary_edge_and_corner;
+
 static void run(const uu_mesh *m, const ccs_scheme *sch, const char *sname, size_t stride) {
     ccs_mesh cm = uu_ccs_mesh(m);
+    cm.boundary = g_boundary;
     size_t bound = 0, size, reported = 0, first_ok = 0, tried = 0;
     unsigned char *buf;
     ccs_surface *s = NULL;
@@ -175,5 +178,21 @@ int main(void) {
     uu_mesh_free(&m);
     if (uu_load_obj("catmark_torus", &m) == 0) { run(&m, &cc, "CC", 0); uu_mesh_free(&m); } else CHECK(0);
     if (uu_load_obj("catmark_righthanded", &m) == 0) { run(&m, &pd, "paper-default", (size_t)-1); uu_mesh_free(&m); } else CHECK(0);
+    /* Open meshes: boundary half-edges in the level sizes, fan records and
+     * their scratch, two isolation steps for non-quads at the boundary. */
+    if (uu_load_obj("catmark_xord_boundary", &m) == 0) {
+        run(&m, &pd, "paper-default edge+corner", 0);
+        g_boundary = ccs_boundary_edge_only;
+        run(&m, &cc, "CC edge-only", 0);
+        g_boundary = ccs_boundary_edge_and_corner;
+        uu_mesh_free(&m);
+    } else CHECK(0);
+    if (uu_load_obj("catmark_nonquads", &m) == 0) { run(&m, &pd, "paper-default", 0); uu_mesh_free(&m); } else CHECK(0);
+    if (uu_load_obj("catmark_quadstrips", &m) == 0) {
+        g_boundary = ccs_boundary_edge_only;
+        run(&m, &cc, "CC edge-only", 0);
+        g_boundary = ccs_boundary_edge_and_corner;
+        uu_mesh_free(&m);
+    } else CHECK(0);
     return TEST_RESULT();
 }
