@@ -34,3 +34,12 @@ test('bf_boundary_selfcheck',
     link_with: oracle_lib,
     dependencies: libm),
   suite: 'oracle', timeout: 120)
+
+# Open meshes (issue 3): the library against bf_boundary.c.
+test('boundary_oracle',
+  executable('test_boundary_oracle', 'test_boundary_oracle.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: oracle_lib,
+    dependencies: test_dep),
+  suite: 'oracle', timeout: 120)
