@@ -353,7 +353,10 @@ typedef struct ccs_outputs {
 
 /* Evaluates `count` samples. Derivatives are with respect to the ptex
  * face's (u,v). All samples are checked first: on an invalid one nothing is
- * written and err->sample names it. No allocation; stack below 4 KiB. */
+ * written and err->sample names it. No allocation. Stack (gcc -O2,
+ * x86-64): 1.7 KB, plus 48 (2n+8) bytes for a sample within 1/8 of an
+ * extraordinary vertex of valence n (12.7 KB at n = 128) or 48 (6k+3)
+ * within 1/8 of a fan vertex of k faces (9.4 KB at k = CCS_FAN_CAP). */
 CCS_API ccs_status ccs_surface_evaluate(const ccs_surface *surface,
                                         const ccs_sample *samples,
                                         size_t count, const ccs_outputs *out,

@@ -430,7 +430,12 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         ccsk_real ss, tt;
         int m = pv->valence < 0 ? 0 : ccsk_locate(ps, pt_t, &cu, &cv, &ss, &tt);
         if (m == 0) {
+#ifdef __OPENCL_VERSION__
             ccsk_real work[2 * 3 * CCSK_FAN_NET(CCS_FAN_CAP)];
+#else
+            /* Sized by this fan (at most 9.4 KB at CCS_FAN_CAP). */
+            ccsk_real work[2 * 3 * CCSK_FAN_NET(-pv->valence)];
+#endif
             ccsk_fan_eval(pv->ring, -pv->valence, pv->flags, pv->sector, ps, pt_t, want, work, o, nrm);
         } else if (m <= 3) {
             ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3), m, cu, cv, ss, tt,
@@ -439,8 +444,9 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
 #ifdef __OPENCL_VERSION__
             ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, pv->coef, m, cu, cv, ss, tt, want, o, nrm);
 #else
-            ccsk_real G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
-            ccsk_real C[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
+            /* Sized by this valence (2 x 6.3 KB at CCS_VALENCE_HARD_CAP). */
+            ccsk_real G[3 * CCS_NET_SIZE(pv->valence)];
+            ccsk_real C[3 * CCS_NET_SIZE(pv->valence)];
             ccsk_gather(pv, G);
             ccsk_coefficients(tv->K, tv->proj, G, C);
             ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, C, m, cu, cv, ss, tt, want, o, nrm);
