@@ -79,8 +79,8 @@ static const char *pt_names[PT_COUNT] = {
     "interior EV near boundary", "interior EV", "interior corner"};
 
 typedef struct type_stats {
-    int n, n_near, n_at, fails;
-    double p, d, d2, p_near, d_near;
+    int n, n_near, n_at, fails, n_side, bad_side;
+    double p, d, d2, p_near, d_near, nangle;
 } type_stats;
 
 static type_stats g_types[PT_COUNT];
@@ -137,6 +137,8 @@ typedef struct sample {
     int level;       /* ptex level of the oracle's face */
     int type;
     int kind;        /* 0 random, 1 near vertex, 2 at vertex, 3 input corner */
+    double nnear[3]; /* at a vertex: the oracle's unit normal at 2^-12 from
+                        it, on the diagonal of the face (0 when unknown) */
 } sample;
 
 typedef struct sample_set {
@@ -254,8 +256,21 @@ static void collect(const bb_mesh *m0, const bb_mesh *lv0, const bb_mesh *lvk, i
         v = chosen[i];
         nc = bb_vertex_corners(lv0, v, ptex, uv, un, up, 64);
         for (c = 0; c < nc; ++c) {
-            /* at the vertex through every face */
-            oracle_sample(lv0, r, nb, ptex[c], uv[2 * c], uv[2 * c + 1], 2, ss);
+            /* at the vertex through every face, with the oracle's normal
+             * close by on the face's diagonal */
+            if (oracle_sample(lv0, r, nb, ptex[c], uv[2 * c], uv[2 * c + 1], 2, ss) &&
+                ss->s[ss->n - 1].at_vertex) {
+                double e = ldexp(1.0, -12), cr[3], cn;
+                double pu = uv[2 * c] + e * (un[2 * c] - uv[2 * c]) + e * (up[2 * c] - uv[2 * c]);
+                double pv = uv[2 * c + 1] + e * (un[2 * c + 1] - uv[2 * c + 1]) + e * (up[2 * c + 1] - uv[2 * c + 1]);
+                bb_result nr;
+                if (bb_eval(lv0, r, 0, ptex[c], pu, pv, 20, &nr)) {
+                    cross3(nr.out + 3, nr.out + 6, cr);
+                    cn = vnorm(cr);
+                    if (cn > 0)
+                        for (j = 0; j < 3; ++j) ss->s[ss->n - 1].nnear[j] = cr[j] / cn;
+                }
+            }
             if (c >= 3) continue;
             for (j = 1; j <= 8; ++j) {
                 double m = ldexp(1.0, -j) * (1.0 + tu_uniform(rng)) * 0.999, a, b, pu, pv;
@@ -484,7 +499,8 @@ static void run_config(const mesh_in *mi, int mode, int rule)
     bb_rule r;
     char emsg[200];
     unsigned probs;
-    int L, k, n, i, fails = 0, flag_fails = 0;
+    int L, k, n, i, fails = 0, flag_fails = 0, side_fails = 0;
+    double e_side = 0;
     double size = bbox(mi), e_p = 0, e_d = 0, e_d2 = 0, e_pn = 0, e_dn = 0, e_n = 0, e_at = 0;
     sample_set ss = {NULL, 0, 0};
     tu_rng rng;
@@ -610,6 +626,32 @@ static void run_config(const mesh_in *mi, int mode, int rule)
                 CHECK_MSG(zero, "%s %s: derivatives not 0 with CCS_FLAG_CORNER at ptex %d (%g,%g)",
                           mi->name, rule_label(rule), s->s.face, s->s.u, s->s.v);
             }
+            /* the vertex normal must lie on the side of the surface: its
+             * angle to the surface normal 2^-12 away is reported (a cone
+             * point of an interior corner, or a boundary vertex whose
+             * normal converges slowly, has no sharper test) and must be
+             * below 90 degrees */
+            if (vnorm(s->nnear) > 0) {
+                double dot = N[3 * i] * s->nnear[0] + N[3 * i + 1] * s->nnear[1] +
+                             N[3 * i + 2] * s->nnear[2];
+                double c3[3], ang;
+                cross3(N + 3 * i, s->nnear, c3);
+                ang = atan2(vnorm(c3), dot);
+                ts->n_side++;
+                if (ang > ts->nangle) ts->nangle = ang;
+                if (ang > e_side) e_side = ang;
+                if (!(dot > 0)) {
+                    ts->bad_side++;
+                    ++side_fails;
+                    if (side_fails <= 4)
+                        fprintf(stderr, "  %s %s %s: vertex normal at ptex %d (%g,%g) [%s] points away "
+                                "from the surface: N (%.6f %.6f %.6f), oracle normal at 2^-12 (%.6f "
+                                "%.6f %.6f), angle %.3f rad\n", mi->name,
+                                mode ? "edge-only" : "edge+corner", rule_label(rule), s->s.face,
+                                s->s.u, s->s.v, pt_names[s->type], N[3 * i], N[3 * i + 1],
+                                N[3 * i + 2], s->nnear[0], s->nnear[1], s->nnear[2], ang);
+                }
+            }
             bad = ep > TOL;
         } else {
             double dref = vnorm(s->ref + 3) > vnorm(s->ref + 6) ? vnorm(s->ref + 3) : vnorm(s->ref + 6);
@@ -682,12 +724,14 @@ static void run_config(const mesh_in *mi, int mode, int rule)
                   mode ? "edge-only" : "edge+corner", rule_label(rule), fails);
         CHECK_MSG(flag_fails == 0, "%s %s %s: %d wrong corner flag(s)", mi->name,
                   mode ? "edge-only" : "edge+corner", rule_label(rule), flag_fails);
-        if (fails || flag_fails) ++g_failed_configs;
+        CHECK_MSG(side_fails == 0, "%s %s %s: %d vertex normal(s) pointing away from the surface",
+                  mi->name, mode ? "edge-only" : "edge+corner", rule_label(rule), side_fails);
+        if (fails || flag_fails || side_fails) ++g_failed_configs;
         printf("%-24s %-11s %-13s L=%d n=%-4d P %.1e D %.1e D2 %.1e N %.1e | near-vertex P %.1e D "
-               "%.1e | at vertices %.1e | curve %.1e tangent %.1e corner %.1f ulp | %.2fs%s\n",
+               "%.1e | at vertices %.1e N %.2f rad | curve %.1e tangent %.1e corner %.1f ulp | %.2fs%s\n",
                mi->name, mode ? "edge-only" : "edge+corner", rule_label(rule), L, n, e_p, e_d, e_d2,
-               e_n, e_pn, e_dn, e_at, wp, wd, wc, (double)(clock() - t0) / CLOCKS_PER_SEC,
-               fails || flag_fails ? "  FAIL" : "");
+               e_n, e_pn, e_dn, e_at, e_side, wp, wd, wc, (double)(clock() - t0) / CLOCKS_PER_SEC,
+               fails || flag_fails || side_fails ? "  FAIL" : "");
     }
     free(req);
     free(P);
@@ -825,8 +869,9 @@ int main(int argc, char **argv)
     for (t = 0; t < PT_COUNT; ++t) {
         type_stats *ts = &g_types[t];
         printf("  %-26s %6d (%5d / %4d)  P %.1e  D %.1e  D2 %.1e | near/at vertex P %.1e D %.1e | "
-               "%d bad\n", pt_names[t], ts->n, ts->n_near, ts->n_at, ts->p, ts->d, ts->d2,
-               ts->p_near, ts->d_near, ts->fails);
+               "%d bad | vertex N vs N(2^-12): max %.3f rad, %d of %d on the wrong side\n",
+               pt_names[t], ts->n, ts->n_near, ts->n_at, ts->p, ts->d, ts->d2, ts->p_near,
+               ts->d_near, ts->fails, ts->nangle, ts->bad_side, ts->n_side);
     }
     printf("boundary curves: max rel err P %.2e, tangent %.2e; corners: P = V bitwise at %d of %d, "
            "max %.1f ulp\n", g_curve_p, g_curve_d, g_corner_exact, g_corner_count, g_corner);

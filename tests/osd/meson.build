@@ -20,3 +20,14 @@ if have_osd
       dependencies: [libm, osd_dep]),
     suite: 'opensubdiv', timeout: 120)
 endif
+# test_osd_boundary: the library on open meshes against OpenSubdiv (the
+# oracle library only reads the OBJ files and their tags).
+if have_osd
+  test('test_osd_boundary',
+    executable('test_osd_boundary', 'test_osd_boundary.cpp',
+      cpp_args: test_c_args,
+      include_directories: test_inc + [include_directories('../oracle')],
+      link_with: oracle_lib,
+      dependencies: test_dep + [osd_dep]),
+    suite: 'opensubdiv', timeout: 120)
+endif
