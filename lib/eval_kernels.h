@@ -423,7 +423,8 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         ccsk_to_patch(pv->rot, a, b, &ps, &pt_t);
         if (ps == CCSK_K(0.0) && pt_t == CCSK_K(0.0)) {
             for (int k = 0; k < 18; ++k) o[k] = CCSK_K(0.0);
-            for (int x = 0; x < 3; ++x) { o[x] = pv->ring[x]; nrm[x] = pv->ring[3 + x]; }
+            int no = pv->valence < 0 ? CCSK_FAN_NORMALS_AT(-pv->valence) + 3 * pv->sector : 3;
+            for (int x = 0; x < 3; ++x) { o[x] = pv->ring[x]; nrm[x] = pv->ring[no + x]; }
             return 1u;
         }
         int cu, cv;

@@ -224,14 +224,16 @@ CCSK_FN void ccsk_fan_cell(const ccsk_real *net, int k, int flags, int i, int cu
         }
 }
 
-/* Fan record: limit point, unit normal at B, the net of level 3 and the
- * 16 control points of each cell (1,0), (0,1), (1,1) of each sector at
- * levels 1..3 (63/64 of the patch: most samples read one stored cell),
- * all relative to the limit point. */
+/* Fan record: limit point, the sectors' average unit normal at B, the net
+ * of level 3 and the 16 control points of each cell (1,0), (0,1), (1,1) of
+ * each sector at levels 1..3 (63/64 of the patch: most samples read one
+ * stored cell), all relative to the limit point; then each sector's own
+ * unit normal at B (its one-sided limit: at a corner the sectors differ). */
 #define CCSK_FAN_CELL_LEVELS 3
 #define CCSK_FAN_NET_AT 6
 #define CCSK_FAN_CELLS_AT(k) (6 + 3 * CCSK_FAN_NET(k))
-#define CCSK_FAN_DOUBLES(k) (CCSK_FAN_CELLS_AT(k) + CCSK_FAN_CELL_LEVELS * (k) * 3 * 48)
+#define CCSK_FAN_NORMALS_AT(k) (CCSK_FAN_CELLS_AT(k) + CCSK_FAN_CELL_LEVELS * (k) * 3 * 48)
+#define CCSK_FAN_DOUBLES(k) (CCSK_FAN_NORMALS_AT(k) + 3 * (k))
 
 /* Offset in a fan record of the cell (cu, cv) of sector i at level m. */
 CCSK_FN int ccsk_fan_cell_at(int k, int m, int i, int cu, int cv)

@@ -364,13 +364,13 @@ static void gather_regular(const ccs_hemesh *m, int h0, double *grid)
     }
 }
 
-/* Average unit normal of a fan net's sectors at their (1,1) points one
- * level down. */
-static void fan_normal(const double *net, int k, int flags, double *nsum)
+/* Unit normals of a fan net's sectors at their (1,1) points one level
+ * down (into sec[3k]) and their normalised average. */
+static void fan_normal(const double *net, int k, int flags, double *sec, double *nsum)
 {
     nsum[0] = nsum[1] = nsum[2] = 0.0;
     for (int i = 0; i < k; ++i) {
-        double pts[48], o[18], nrm[3];
+        double pts[48], o[18], *nrm = sec + 3 * i;
         ccsk_fan_cell(net, k, flags, i, 1, 1, pts);
         ccsk_bspline16(pts, 0.0, 0.0, CCS_WANT_P | CCS_WANT_D1, o);
         ccs__cross3(o + 3, o + 6, nrm);
@@ -421,18 +421,17 @@ static void build_fan(const ccs_hemesh *m, int v, double *rec, double *work)
                               rec + ccsk_fan_cell_at(k, l, i, c & 1, c >> 1));
     }
     memcpy(net, lv + (size_t)CCSK_FAN_CELL_LEVELS * N, sizeof(double) * N);
-    /* Normal: the sectors' average 2^-40 away, where the relative net
-     * still has full precision. At some boundary vertices the normals of
+    /* Normals: each sector's at (2^-40, 2^-40), where the relative net still has
+     * full precision, and their average. At some boundary vertices the normals of
      * the surface approach their limit only like d^0.1 at distance d, so a
      * closed-form limit would not be what any tessellation shows. */
     double *a = work, *b = work + N, nsum[3];
     memcpy(a, net, sizeof(double) * N);
-    for (int l = CCSK_FAN_CELL_LEVELS; l < 40; ++l) {
+    for (int l = CCSK_FAN_CELL_LEVELS; l < 39; ++l) {  /* net of level 39: cells of level 40 */
         ccsk_fan_step(a, k, flags, b);
         double *t = a; a = b; b = t;
     }
-    fan_normal(a, k, flags, nsum);
-    ccs__normalize3(nsum);
+    fan_normal(a, k, flags, rec + CCSK_FAN_NORMALS_AT(k), nsum);
     memcpy(rec + 3, nsum, sizeof nsum);
 }
 

@@ -627,20 +627,56 @@ static void run_config(const mesh_in *mi, int mode, int rule)
                           mi->name, rule_label(rule), s->s.face, s->s.u, s->s.v);
             }
             /* the vertex normal must lie on the side of the surface: its
-             * angle to the surface normal 2^-12 away is reported (a cone
-             * point of an interior corner, or a boundary vertex whose
-             * normal converges slowly, has no sharper test) and must be
-             * below 90 degrees */
+             * angle to the surface normal 2^-12 away is reported (a
+             * boundary vertex whose normal converges slowly has no sharper
+             * test) and must be below 90 degrees; corners below */
             if (vnorm(s->nnear) > 0) {
                 double dot = N[3 * i] * s->nnear[0] + N[3 * i + 1] * s->nnear[1] +
                              N[3 * i + 2] * s->nnear[2];
                 double c3[3], ang;
                 cross3(N + 3 * i, s->nnear, c3);
                 ang = atan2(vnorm(c3), dot);
+                int sharp = s->type == PT_CORNER_EV2 || s->type == PT_CORNER_EV3 || s->type == PT_INT_CORNER;
                 ts->n_side++;
                 if (ang > ts->nangle) ts->nangle = ang;
                 if (ang > e_side) e_side = ang;
-                if (!(dot > 0)) {
+                if (sharp) {
+                    /* At a corner the normal may still turn by more than
+                     * 90 degrees between 2^-12 and the vertex (a reflex
+                     * corner curls up) and settles only slowly (0.05 rad
+                     * between 2^-40 and 2^-44 at a 2-face corner): the
+                     * library defines the vertex normal in each face as
+                     * the normal 2^-40 along its diagonal. That definition
+                     * is what is checked here (the oracle cannot refine
+                     * so deep; positions there are checked against it). */
+                    /* 2^-40 in patch units: the ptex face holds 2^d x 2^d
+                     * patches, d = L for a quad, L - 1 for an n-gon's
+                     * sub-face; either may apply here. */
+                    double N2[3], P2[3], x3[3], best = 10;
+                    int dd;
+                    for (dd = 0; dd < 2; ++dd) {
+                        double e = ldexp(1.0, -40 - (L - dd > 0 ? L - dd : 0)), a;
+                        ccs_sample d = s->s;
+                        ccs_outputs o2;
+                        memset(&o2, 0, sizeof o2);
+                        o2.P = P2; o2.N = N2;
+                        d.u += d.u < 0.5 ? e : -e;
+                        d.v += d.v < 0.5 ? e : -e;
+                        if (!CCS_SUCCEEDED(ccs_surface_evaluate(surf, &d, 1, &o2, NULL))) continue;
+                        cross3(N + 3 * i, N2, x3);
+                        a = atan2(vnorm(x3), N[3 * i] * N2[0] + N[3 * i + 1] * N2[1] + N[3 * i + 2] * N2[2]);
+                        if (a < best) best = a;
+                    }
+                    {
+                        if (!(best < 1e-9)) {
+                            ts->bad_side++;
+                            ++side_fails;
+                            fprintf(stderr, "  %s: corner normal at ptex %d (%g,%g) is not the diagonal limit: "
+                                    "(%.6f %.6f %.6f) vs (%.6f %.6f %.6f) at 2^-40\n", mi->name, s->s.face, s->s.u,
+                                    s->s.v, N[3 * i], N[3 * i + 1], N[3 * i + 2], N2[0], N2[1], N2[2]);
+                        }
+                    }
+                } else if (!(dot > 0)) {
                     ts->bad_side++;
                     ++side_fails;
                     if (side_fails <= 4)
