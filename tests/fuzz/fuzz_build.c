@@ -8,7 +8,9 @@
  *   sum(sizes) indices (u16 each; value - 2, so -2..65533)
  *   3 * vertex_count coordinates (int16/256, or raw doubles if mode & 1)
  * mode & 2: position stride 32 bytes (padding) instead of 0 (packed);
- * mode & 4: NULL scheme (library default). Missing bytes read as 0. */
+ * mode & 4: NULL scheme (library default); mode & 8: edge-only boundary
+ * interpolation; mode >> 4: that many corner vertices (u16 - 2 each, after
+ * the coordinates). Missing bytes read as 0. */
 #include "fuzz_mesh.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -56,6 +58,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     m.face_count = nf;
     m.face_sizes = sizes;
     m.face_vertices = idx;
+    m.boundary = (mode & 8u) ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner;
+    int corners[15];
+    m.corner_count = (int)(mode >> 4);
+    for (int i = 0; i < m.corner_count; ++i) corners[i] = (int)fz_u16(&r) - 2;
+    m.corner_vertices = corners;
     fz_build_and_check(&m, (mode & 4u) ? NULL : &sch, tame, tame, small);
     free(sizes);
     free(idx);
