@@ -362,6 +362,18 @@ CCS_API ccs_status ccs_surface_evaluate(const ccs_surface *surface,
                                         size_t count, const ccs_outputs *out,
                                         ccs_error *err);
 
+/* Evaluates ptex face `face` on the (res+1) x (res+1) grid u = i / res,
+ * v = j / res (point j (res+1) + i; res a power of two, 1..4096) into
+ * `out` (arrays of (res+1)^2 entries, as ccs_surface_evaluate's). Regular
+ * patches share their basis rows across the grid (several times faster
+ * than the batch call per point); the values equal ccs_surface_evaluate's
+ * at the same (u,v) to rounding (bit-identical at extraordinary and fan
+ * patches). No allocation. */
+CCS_API ccs_status ccs_surface_evaluate_grid(const ccs_surface *surface,
+                                             int face, int res,
+                                             const ccs_outputs *out,
+                                             ccs_error *err);
+
 /* Gaussian (K) and mean (H) curvature at `count` samples (either output
  * may be NULL), computed robustly near extraordinary vertices as
  * ccs_patch_curvature() does. At an extraordinary vertex itself (the

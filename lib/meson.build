@@ -21,6 +21,7 @@ core_sources = files(
   'mesh_refine.c',
   'surface_build.c',
   'surface_eval.c',
+  'surface_grid.c',
   'surface_curvature.c',
 )
 

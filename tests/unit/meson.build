@@ -10,6 +10,7 @@ unit_tests = {
   'test_affine': {'timeout': 60},
   'test_bad_input': {'timeout': 60},
   'test_size_query': {'timeout': 300},
+  'test_grid': {'timeout': 120},
   'test_threads': {'timeout': 120, 'deps': [threads_dep]},
 }
 
