@@ -64,7 +64,7 @@ typedef struct obj_parser {
     obj_vec corner_sharp;/* double */
     obj_vec holes;       /* int */
     int any_tex;
-    int interpolate_boundary;
+    int interpolate_boundary, interpolate_boundary_line;
     char ignored[256];
 } obj_parser;
 
@@ -297,6 +297,14 @@ static int parse_tag(obj_parser *p, char *rest)
         if (ni < 1 || parse_int_token(next_token(&rest), &m) != 0)
             return fail(p, "bad interpolateboundary tag");
         p->interpolate_boundary = m;
+        p->interpolate_boundary_line = p->line;
+    } else if (strcmp(namebuf, "smoothtriangles") == 0) {
+        /* Its value is the first string, after the ints and floats;
+         * "catmark" is the rule every face gets anyway. */
+        const char *value = NULL;
+        for (k = 0; k < ni + nf && next_token(&rest) != NULL; ++k) continue;
+        if (ns >= 1) value = next_token(&rest);
+        if (!value || strcmp(value, "catmark") != 0) note_ignored_tag(p, namebuf);
     } else if (strcmp(namebuf, "corner") == 0) {
         double sharp = 0.0;
         for (k = 0; k < ni; ++k) {
@@ -459,6 +467,7 @@ int ccs_obj_parse(const char *text, size_t length, const char *name,
         obj->face_texcoords = NULL;
     }
     obj->interpolate_boundary = p.interpolate_boundary;
+    obj->interpolate_boundary_line = p.interpolate_boundary_line;
     obj->corner_count = (int)p.corners.count;
     obj->corner_vertices = (int *)p.corners.data;
     obj->corner_sharpness = (double *)p.corner_sharp.data;

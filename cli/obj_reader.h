@@ -25,13 +25,16 @@ typedef struct ccs_obj {
     int *face_lines;          /* source line of each face (for messages) */
     /* OpenSubdiv tags (0-based indices, as in the files). */
     int interpolate_boundary; /* `t interpolateboundary`: -1 when absent */
+    int interpolate_boundary_line;  /* its source line (the last one), 0 */
     int corner_count;
     int *corner_vertices;     /* `t corner` vertices */
     double *corner_sharpness;
     int hole_count;
     int *hole_faces;          /* `t hole` faces */
     char ignored_tags[256];   /* comma-separated names of tags not honoured
-                                 (e.g. "crease,vertexedit"), "" when none */
+                                 (e.g. "crease,vertexedit"), "" when none;
+                                 `smoothtriangles catmark` (the default rule)
+                                 is not listed */
     int *vertex_lines;        /* source line of each `v` record */
 } ccs_obj;
 

@@ -78,10 +78,29 @@ static void test_tags(void)
         "t vertexedit 0/0/0\n"
         "t crease 2/1/0 1 2 1.0\n";
     CHECK(parse(t, &o, err) == 0);
-    CHECK(o.interpolate_boundary == 2);
+    CHECK(o.interpolate_boundary == 2 && o.interpolate_boundary_line == 5);
     CHECK(o.corner_count == 2 && o.corner_vertices[1] == 2 && o.corner_sharpness[1] == 3.5);
     CHECK(o.hole_count == 1 && o.hole_faces[0] == 0);
     CHECK_MSG(strcmp(o.ignored_tags, "crease,vertexedit") == 0, "ignored '%s'", o.ignored_tags);
+    ccs_obj_free(&o);
+
+    /* smoothtriangles: "catmark" is the default rule, not an ignored tag;
+     * the last interpolateboundary wins, with its line. */
+    CHECK(parse("t smoothtriangles 0/0/1 catmark\nt interpolateboundary 1/0/0 1\n"
+                "t interpolateboundary 1/0/0 0\n", &o, err) == 0);
+    CHECK_MSG(o.ignored_tags[0] == '\0', "ignored '%s'", o.ignored_tags);
+    CHECK(o.interpolate_boundary == 0 && o.interpolate_boundary_line == 3);
+    ccs_obj_free(&o);
+    CHECK(parse("t smoothtriangles 1/1/1 9 0.5 catmark\n", &o, err) == 0);  /* the string after ints, floats */
+    CHECK_MSG(o.ignored_tags[0] == '\0', "ignored '%s'", o.ignored_tags);
+    ccs_obj_free(&o);
+    CHECK(parse("t smoothtriangles 0/0/1 smooth\n", &o, err) == 0);
+    CHECK_MSG(strcmp(o.ignored_tags, "smoothtriangles") == 0, "ignored '%s'", o.ignored_tags);
+    ccs_obj_free(&o);
+    CHECK(parse("t smoothtriangles 0/0/0\n", &o, err) == 0);
+    CHECK_MSG(strcmp(o.ignored_tags, "smoothtriangles") == 0, "ignored '%s'", o.ignored_tags);
+    ccs_obj_free(&o);
+    CHECK(parse("v 0 0 0\n", &o, err) == 0 && o.interpolate_boundary == -1 && o.interpolate_boundary_line == 0);
     ccs_obj_free(&o);
 }
 
