@@ -85,6 +85,27 @@ bool finish_scheme(SchemeChoice &scheme, bool rule_given, bool delta_given, std:
     return true;
 }
 
+int parse_boundary_option(int argc, char **argv, int *i, BoundaryChoice &boundary, std::string &err)
+{
+    std::string a = argv[*i];
+    if (a != "--boundary") return 0;
+    if (*i + 1 >= argc) {
+        err = a + " needs a value";
+        return -1;
+    }
+    std::string v = argv[++*i];
+    if (v == "edge-and-corner") {
+        boundary.mode = ccs_boundary_edge_and_corner;
+    } else if (v == "edge-only") {
+        boundary.mode = ccs_boundary_edge_only;
+    } else {
+        err = "--boundary must be edge-and-corner or edge-only, not '" + v + "'";
+        return -1;
+    }
+    boundary.given = true;
+    return 1;
+}
+
 int usage_error(const std::string &command, const std::string &message)
 {
     std::fprintf(stderr, "ccsmooth%s%s: %s\n", command.empty() ? "" : " ", command.c_str(),

@@ -17,6 +17,15 @@
     "  --delta D           the paper's blend weight in [0,1] (implies paper;\n"   \
     "                      not with cc or tuned)\n"
 
+// Help text of --boundary, shared likewise.
+#define CCS_CLI_BOUNDARY_HELP                                                   \
+    "  --boundary edge-and-corner|edge-only\n"                                  \
+    "                      boundary interpolation of open meshes, as OpenSubdiv's\n" \
+    "                      (boundary vertices of one face interpolated, or\n"     \
+    "                      smooth like the others); default: the OBJ's\n"         \
+    "                      't interpolateboundary' (1 edge-and-corner, 2\n"       \
+    "                      edge-only), else edge-and-corner\n"
+
 namespace ccs_cli {
 
 // Exit codes.
@@ -34,6 +43,9 @@ int parse_scheme_option(int argc, char **argv, int *i, SchemeChoice &scheme,
                         bool *delta_given, std::string &err);
 // Checks the combination after all options are read.
 bool finish_scheme(SchemeChoice &scheme, bool rule_given, bool delta_given, std::string &err);
+
+// Parses --boundary at argv[*i], as parse_scheme_option.
+int parse_boundary_option(int argc, char **argv, int *i, BoundaryChoice &boundary, std::string &err);
 
 // Prints "ccsmooth: message" and a hint to stderr; returns kExitUsage.
 int usage_error(const std::string &command, const std::string &message);

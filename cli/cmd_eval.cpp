@@ -19,6 +19,7 @@ namespace {
 
 const char kHelp[] =
     "Usage: ccsmooth eval MESH.obj [--scheme cc|paper|tuned] [--delta D]\n"
+    "                     [--boundary edge-and-corner|edge-only]\n"
     "                     [--backend cpu|cl] [--cl-device SEL] < samples\n"
     "\n"
     "Reads lines 'face u v' from stdin (face: ptex face index, u and v in [0,1];\n"
@@ -29,6 +30,7 @@ const char kHelp[] =
     "\n"
     "Options:\n"
     CCS_CLI_SCHEME_HELP
+    CCS_CLI_BOUNDARY_HELP
     "  --backend cpu|cl  cpu: the exact f64 evaluator (default); cl: the OpenCL\n"
     "                    batch evaluator (float32 on the device); the device that\n"
     "                    ran is printed on stderr\n"
@@ -65,6 +67,7 @@ int run_eval(int argc, char **argv)
     const std::string cmd = "eval";
     std::string input;
     SchemeChoice scheme;
+    BoundaryChoice boundary;
     bool rule_given = false, delta_given = false, use_cl = false;
     std::string cl_device;
     for (int i = 0; i < argc; ++i) {
@@ -88,6 +91,9 @@ int run_eval(int argc, char **argv)
             if (a == "--scheme") rule_given = true;
             continue;
         }
+        s = parse_boundary_option(argc, argv, &i, boundary, err);
+        if (s < 0) return usage_error(cmd, err);
+        if (s > 0) continue;
         if (!a.empty() && a[0] == '-') return usage_error(cmd, "unknown option '" + a + "'");
         if (!input.empty()) return usage_error(cmd, "unexpected argument '" + a + "'");
         input = a;
@@ -97,10 +103,11 @@ int run_eval(int argc, char **argv)
     if (!finish_scheme(scheme, rule_given, delta_given, err)) return usage_error(cmd, err);
 
     LoadedMesh mesh;
-    if (!mesh.load(input, err) || !mesh.build(scheme, err)) {
+    if (!mesh.load(input, err, boundary) || !mesh.build(scheme, err)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
+    std::fputs(mesh.tag_warnings().c_str(), stderr);
     const ccs_surface *surface = mesh.surface();
     const int faces = ccs_surface_ptex_face_count(surface);
 #ifdef CCS_HAVE_OPENCL

@@ -21,10 +21,11 @@ namespace {
 const char kHelp[] =
     "Usage: ccsmooth tessellate IN.obj -o OUT.glb|OUT.gltf [options]\n"
     "\n"
-    "Tessellates the limit surface of a closed Catmull-Clark control mesh into a\n"
-    "glTF 2.0 triangle mesh (.glb: one file; .gltf: JSON plus OUT.bin). Points on\n"
-    "shared edges and corners are evaluated once and shared, so a closed input\n"
-    "gives a closed, consistently oriented triangle mesh.\n"
+    "Tessellates the limit surface of a Catmull-Clark control mesh, closed or\n"
+    "open, into a glTF 2.0 triangle mesh (.glb: one file; .gltf: JSON plus\n"
+    "OUT.bin). Points on shared edges and corners are evaluated once and shared,\n"
+    "so a closed input gives a closed, consistently oriented triangle mesh, and\n"
+    "an open one a mesh whose only edges of one triangle lie on its boundary.\n"
     "\n"
     "Options:\n"
     "  -o, --output FILE   output file, .glb or .gltf (required)\n"
@@ -36,6 +37,7 @@ const char kHelp[] =
     "                      surface so the chord error stays below T (model units);\n"
     "                      both faces along an edge sample it identically\n"
     CCS_CLI_SCHEME_HELP
+    CCS_CLI_BOUNDARY_HELP
     "  --curvature         COLOR_0 from mean curvature (Moreland cool-warm map,\n"
     "                      symmetric range written to asset.extras.ccsmooth), plus\n"
     "                      float attributes _MEAN_CURVATURE and _GAUSSIAN_CURVATURE\n"
@@ -162,6 +164,7 @@ int run_tessellate(int argc, char **argv)
     std::string input, output;
     TessOptions opt;
     SchemeChoice scheme;
+    BoundaryChoice boundary;
     bool rule_given = false, delta_given = false, level_given = false, quiet = false;
     bool ptex_uv = false, range_given = false, timings = false;
     double range_lo = 0, range_hi = 0;
@@ -177,6 +180,9 @@ int run_tessellate(int argc, char **argv)
             if (a == "--scheme") rule_given = true;
             continue;
         }
+        s = parse_boundary_option(argc, argv, &i, boundary, err);
+        if (s < 0) return usage_error(cmd, err);
+        if (s > 0) continue;
         if (a == "-o" || a == "--output" || a == "--level" || a == "--tolerance" || a == "--threads") {
             if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
             std::string v = argv[++i];
@@ -241,7 +247,7 @@ int run_tessellate(int argc, char **argv)
         return kExitFailure;
     }
     LoadedMesh mesh;
-    if (!mesh.load(input, err) || !mesh.build(scheme, err)) {
+    if (!mesh.load(input, err, boundary) || !mesh.build(scheme, err)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
@@ -257,7 +263,8 @@ int run_tessellate(int argc, char **argv)
                                   std::to_string(CCSMOOTH_VERSION_MINOR) + "." +
                                   std::to_string(CCSMOOTH_VERSION_PATCH);
     std::string extras = "{\"ccsmooth\":{\"source\":" + json_string(input) +
-                         ",\"scheme\":" + json_string(scheme.describe());
+                         ",\"scheme\":" + json_string(scheme.describe()) +
+                         ",\"boundary\":" + json_string(boundary_name(mesh.tags().boundary));
     if (opt.tolerance > 0) extras += ",\"tolerance\":" + json_number(opt.tolerance);
     else extras += ",\"level\":" + std::to_string(opt.level);
     if (opt.tex == TexMode::ptex) extras += ",\"texcoord\":\"ptex (u,v)\"";

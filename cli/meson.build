@@ -28,6 +28,8 @@ if have_cpp and not cli_opt.disabled()
     'curvature.cpp',
     'face_triangulation.cpp',
     'gltf_writer.cpp',
+    'mesh_boundary.cpp',
+    'obj_tags.cpp',
     'progress.cpp',
     'ptex_topology.cpp',
     'ray_curvature.cpp',

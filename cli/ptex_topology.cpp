@@ -47,27 +47,34 @@ bool PtexTopology::build(const ccs_obj &obj, std::string &err)
     std::vector<int> corner_edge(keys.size(), -1);
     std::vector<int> first_corner_edge;  // edge id by rank of first corner
     {
-        std::vector<std::pair<int, int>> groups;  // (first corner, group start)
+        struct Group {
+            int first_corner, start, faces;  // faces: 1 (boundary) or 2
+        };
+        std::vector<Group> groups;
         for (size_t i = 0; i < sorted.size();) {
             size_t j = i;
             while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
-            if (j - i != 2) {
-                err = "edge used by " + std::to_string(j - i) +
-                      " faces (the mesh must be closed and manifold)";
+            // One face: a boundary edge, sampled for that face alone.
+            if (j - i > 2) {
+                err = "edge (" + std::to_string(sorted[i].key >> 32) + "," +
+                      std::to_string(sorted[i].key & 0xffffffff) + ") used by " + std::to_string(j - i) +
+                      " faces (the mesh must be manifold)";
                 return false;
             }
-            groups.push_back({sorted[i].index, static_cast<int>(i)});
+            groups.push_back({sorted[i].index, static_cast<int>(i), static_cast<int>(j - i)});
             i = j;
         }
-        std::sort(groups.begin(), groups.end());
+        std::sort(groups.begin(), groups.end(),
+                  [](const Group &x, const Group &y) { return x.first_corner < y.first_corner; });
         curves.resize(groups.size());
         for (size_t g = 0; g < groups.size(); ++g) {
-            size_t s = static_cast<size_t>(groups[g].second);
-            for (size_t m = s; m < s + 2; ++m)
+            size_t s = static_cast<size_t>(groups[g].start);
+            for (size_t m = s; m < s + static_cast<size_t>(groups[g].faces); ++m)
                 corner_edge[static_cast<size_t>(sorted[m].index)] = static_cast<int>(g);
             int64_t key = sorted[s].key;
             curves[g].start_vertex = static_cast<int>(key >> 32);
             curves[g].end_vertex = static_cast<int>(key & 0xffffffff);
+            curves[g].boundary = groups[g].faces == 1;
         }
     }
     original_edge_count = static_cast<int>(curves.size());

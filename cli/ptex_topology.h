@@ -2,9 +2,10 @@
 // curves, so that a tessellation can sample every shared curve once.
 //
 // Each original edge (v0 < v1) is a curve sampled at t = i/rate, i = 0..rate,
-// from v0 to v1. A quad's side covers a whole edge; a side of an n-gon's
-// sub-face covers half of one (the edge's midpoint is then sample rate/2, so
-// rate is even). The n inner edges of an n-gon run from the midpoint of
+// from v0 to v1, once for the two faces along it (or the one, on the
+// boundary of an open mesh). A quad's side covers a whole edge; a side of an
+// n-gon's sub-face covers half of one (the edge's midpoint is then sample
+// rate/2, so rate is even). The n inner edges of an n-gon run from the midpoint of
 // edge (k, k+1) to the face centre. Ptex sides are numbered
 //   0: (0,0)->(1,0)  1: (1,0)->(1,1)  2: (0,1)->(1,1)  3: (0,0)->(0,1)
 // and each side refers to a range of samples of its curve.
@@ -25,6 +26,7 @@ struct Curve {
     int start_curve = -1;   // inner edge: the original edge whose midpoint starts it
     int face = -1;          // inner edge: its n-gon
     bool has_mid = false;   // original edge next to an n-gon: rate must be even
+    bool boundary = false;  // original edge of one face
     int rate = 1;
 };
 
@@ -44,7 +46,8 @@ struct PtexFace {
 
 class PtexTopology {
 public:
-    // The mesh must already have passed ccs_surface_build (closed, manifold).
+    // The mesh must already have passed ccs_surface_build (manifold, closed
+    // or open); an edge of more than two faces is still refused here.
     bool build(const ccs_obj &obj, std::string &err);
 
     std::vector<Curve> curves;       // original edges first, then inner edges

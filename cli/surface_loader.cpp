@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "mesh_boundary.h"
+
 namespace ccs_cli {
 
 std::string SchemeChoice::describe() const
@@ -25,7 +27,7 @@ LoadedMesh::~LoadedMesh()
     std::free(memory_);
 }
 
-bool LoadedMesh::load(const std::string &path, std::string &err)
+bool LoadedMesh::load(const std::string &path, std::string &err, const BoundaryChoice &boundary)
 {
     char msg[512];
     path_ = path;
@@ -33,6 +35,7 @@ bool LoadedMesh::load(const std::string &path, std::string &err)
         err = msg;
         return false;
     }
+    tags_ = plan_tags(obj_, path_, boundary, boundary_edge_count(obj_) > 0);
     return true;
 }
 
@@ -75,6 +78,15 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
     mesh.face_count = obj_.face_count;
     mesh.face_sizes = obj_.face_sizes;
     mesh.face_vertices = obj_.face_vertices;
+    // The single place where the tags reach the library.
+    if (!tags_.error.empty()) {
+        if (status_out) *status_out = ccs_status_invalid_argument;
+        err = tags_.error;
+        return false;
+    }
+    mesh.boundary = tags_.boundary;
+    mesh.corner_count = static_cast<int>(tags_.corners.size());
+    mesh.corner_vertices = tags_.corners.empty() ? nullptr : tags_.corners.data();
 
     ccs_error e;
     std::memset(&e, 0, sizeof e);
@@ -136,21 +148,6 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
         return false;
     }
     return true;
-}
-
-std::string LoadedMesh::tag_warnings() const
-{
-    std::string w;
-    if (obj_.ignored_tags[0])
-        w += path_ + ": warning: tags ignored (not supported): " +
-             obj_.ignored_tags + "\n";
-    if (obj_.corner_count > 0)
-        w += path_ + ": warning: " + std::to_string(obj_.corner_count) +
-             " corner tag vertices ignored (sharp corners are not supported)\n";
-    if (obj_.hole_count > 0)
-        w += path_ + ": warning: " + std::to_string(obj_.hole_count) +
-             " hole tag faces ignored (holes are not supported)\n";
-    return w;
 }
 
 }  // namespace ccs_cli

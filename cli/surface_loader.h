@@ -7,6 +7,7 @@
 
 #include "ccsmooth.h"
 #include "obj_reader.h"
+#include "obj_tags.h"
 
 namespace ccs_cli {
 
@@ -28,11 +29,15 @@ public:
     LoadedMesh(const LoadedMesh &) = delete;
     LoadedMesh &operator=(const LoadedMesh &) = delete;
 
-    // Reads the OBJ file. On failure `err` is "file:line: reason".
-    bool load(const std::string &path, std::string &err);
-    // Builds the surface (memory bound, malloc, build, realloc down).
-    // On failure `err` names the element ("file:line: status: message") and
-    // `status` is the library's answer.
+    // Reads the OBJ file and settles how its tags are honoured (boundary:
+    // --boundary, else the file's tag, else edge-and-corner). On failure
+    // `err` is "file:line: reason".
+    bool load(const std::string &path, std::string &err,
+              const BoundaryChoice &boundary = BoundaryChoice());
+    // Builds the surface (memory bound, malloc, build, realloc down) with
+    // the boundary interpolation and corners of tags(). On failure `err`
+    // names the element ("file:line: status: message") and `status` is the
+    // library's answer (ccs_status_invalid_argument for tags().error).
     bool build(const SchemeChoice &scheme, std::string &err,
                ccs_status *status = nullptr);
 
@@ -46,13 +51,15 @@ public:
     std::string face_location(int face) const;
     std::string vertex_location(int vertex) const;
 
-    // Warnings about OBJ content the tool does not honour (tags), one per
-    // line, empty when none.
-    std::string tag_warnings() const;
+    // Warnings about OBJ tags the tool does not honour (or overrides), one
+    // per line, empty when none.
+    std::string tag_warnings() const { return tags_.warnings; }
+    const TagPlan &tags() const { return tags_; }
 
 private:
     std::string path_;
     ccs_obj obj_;
+    TagPlan tags_;
     void *memory_ = nullptr;
     ccs_surface *surface_ = nullptr;
     size_t surface_bytes_ = 0, bound_bytes_ = 0;

@@ -148,12 +148,23 @@ bool assign_adaptive_rates(PtexTopology &topo, const ccs_surface *surface, doubl
         }
     for (Curve &c : topo.curves)
         if (c.has_mid && (c.rate & 1)) ++c.rate;
-    // Inner grids at least as fine as the sides they face.
+    // Inner grids at least as fine as the sides they face. A boundary edge
+    // has no other face to agree with: it follows its face's inner grid, or
+    // a straight boundary of few segments would be zipped to a fine grid by
+    // long slivers.
     auto fit_inner = [&]() {
         for (size_t f = 0; f < nfaces; ++f) {
             const PtexFace &pf = topo.faces[f];
             inner[f].nu = std::max({inner[f].nu, topo.side_rate(pf.side[0]), topo.side_rate(pf.side[2])});
             inner[f].nv = std::max({inner[f].nv, topo.side_rate(pf.side[1]), topo.side_rate(pf.side[3])});
+            for (int k = 0; k < 4; ++k) {
+                const PtexSide &sd = pf.side[k];
+                Curve &c = topo.curves[static_cast<size_t>(sd.curve)];
+                if (!c.boundary) continue;
+                int want = (k == 0 || k == 2 ? inner[f].nu : inner[f].nv) * (sd.half ? 2 : 1);
+                if (c.has_mid && (want & 1)) ++want;
+                c.rate = std::max(c.rate, want);
+            }
         }
     };
     fit_inner();

@@ -1,7 +1,9 @@
-// Tessellation of a ccsmooth surface into a closed, consistently oriented
-// triangle mesh: every point on a shared edge or corner is evaluated once
-// and shared through the index buffer, so shared edges are sampled
-// identically from both sides (no cracks, no T-junctions).
+// Tessellation of a ccsmooth surface into a consistently oriented triangle
+// mesh: every point on a shared edge or corner is evaluated once and shared
+// through the index buffer, so shared edges are sampled identically from
+// both sides (no cracks, no T-junctions). A closed control mesh gives a
+// closed triangle mesh; on an open one the edges along its boundary are the
+// only ones with a single triangle.
 #ifndef CCS_CLI_TESSELLATOR_H
 #define CCS_CLI_TESSELLATOR_H
 

@@ -127,6 +127,51 @@ inline std::string source_path(const std::string &rel)
     return std::string(CCS_SOURCE_DIR) + "/" + rel;
 }
 
+// An open test mesh: a 6 x 6 grid of quads over a curved height field with
+// the middle 2 x 2 quads cut out (an inner boundary loop whose corners have
+// three faces), corner quad (0,0) split into two triangles (so vertex 0 is a
+// boundary vertex of one face), quads (5,0) and (5,1) merged into a hexagon
+// (vertex (6,1), pushed out to x = 6.35, then has one face),
+// corner quad (5,5) a pentagon with an extra vertex 49 bulging out of its
+// side x = 6 (a boundary vertex of one face), and two `t corner` tags:
+// interior vertex (1,1) and boundary vertex (3,6) of two faces. Vertex
+// (i,j) is j * 7 + i (0-based).
+inline std::string holed_grid_obj()
+{
+    std::string s = "# holed grid (tests/cli/cli_test_util.h)\n";
+    auto id = [](int i, int j) { return j * 7 + i + 1; };  // 1-based
+    char line[160];
+    for (int j = 0; j <= 6; ++j)
+        for (int i = 0; i <= 6; ++i) {
+            double x = i, y = j, z = 0.1 * (x - 3) * (x - 3) - 0.06 * (y - 3) * (y - 3) + 0.03 * x * y;
+            if (i == 6 && j == 1) x = 6.35;  // not a straight angle in the hexagon
+            std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", x, y, z);
+            s += line;
+        }
+    s += "v 6.4 5.5 0.3\n";  // vertex 49 (1-based 50)
+    for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i) {
+            if (i >= 2 && i <= 3 && j >= 2 && j <= 3) continue;  // the hole
+            if (i == 0 && j == 0) {
+                std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", id(0, 0), id(1, 0), id(0, 1),
+                              id(1, 0), id(1, 1), id(0, 1));
+            } else if (i == 5 && j == 0) {
+                std::snprintf(line, sizeof line, "f %d %d %d %d %d %d\n", id(5, 0), id(6, 0), id(6, 1), id(6, 2),
+                              id(5, 2), id(5, 1));
+            } else if (i == 5 && j == 1) {
+                continue;  // in the hexagon
+            } else if (i == 5 && j == 5) {
+                std::snprintf(line, sizeof line, "f %d %d %d %d %d\n", id(5, 5), id(6, 5), 50, id(6, 6), id(5, 6));
+            } else {
+                std::snprintf(line, sizeof line, "f %d %d %d %d\n", id(i, j), id(i + 1, j), id(i + 1, j + 1),
+                              id(i, j + 1));
+            }
+            s += line;
+        }
+    std::snprintf(line, sizeof line, "t corner 1/1/0 %d 10\nt corner 1/1/0 %d 10\n", id(1, 1) - 1, id(3, 6) - 1);
+    return s + line;
+}
+
 }  // namespace clitest
 
 #endif

@@ -58,8 +58,29 @@ int main(int argc, char **argv)
                "f 2 10 9 6\n");
     expect_failure("non-manifold edge", {"tessellate", in / "fin.obj", "-o", glb}, 1, {"fin.obj:", "non_manifold"},
                    out);
-    expect_failure("boundary", {"tessellate", shared_mesh("catmark_flap"), "-o", glb}, 1,
-                   {"catmark_flap.obj:", "boundary_not_supported"}, out);
+    // Open meshes are accepted; non-manifold ones still are not, the
+    // element named.
+    expect_failure("edge of 100 faces", {"tessellate", shared_mesh("catmark_nonman_edge100"), "-o", glb}, 1,
+                   {"catmark_nonman_edge100.obj:410:", "non_manifold_edge", "edge (200,201) is used by 100 faces"},
+                   out);
+    expect_failure("two fans at a vertex", {"tessellate", shared_mesh("catmark_nonman_verts"), "-o", glb}, 1,
+                   {"catmark_nonman_verts.obj:", "non_manifold_vertex", "vertex 1 is non-manifold"}, out);
+    expect_failure("eval non-manifold", {"eval", shared_mesh("catmark_nonman_edge100")}, 1,
+                   {"catmark_nonman_edge100.obj:410:", "non_manifold_edge"}, out);
+    // `t interpolateboundary 0` (none) on an open mesh: refused unless
+    // --boundary says otherwise; so is a value OpenSubdiv does not have.
+    for (const char *c : {"tessellate", "eval", "curvature"}) {
+        std::vector<std::string> args = {c, shared_mesh("catmark_edgenone")};
+        if (std::string(c) == "tessellate") args.insert(args.end(), {"-o", glb});
+        expect_failure(std::string(c) + " boundary none", args, 1,
+                       {"catmark_edgenone.obj:4: t interpolateboundary 0 (none) is not supported", "--boundary"}, out);
+    }
+    write_file(in / "ib3.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n# next\nt interpolateboundary 1/0/0 3\n");
+    expect_failure("boundary tag 3", {"tessellate", in / "ib3.obj", "-o", glb}, 1,
+                   {"ib3.obj:7: t interpolateboundary 3 is not a boundary interpolation"}, out);
+    expect_failure("bad --boundary", {"tessellate", cage, "-o", glb, "--boundary", "none"}, 2,
+                   {"--boundary must be edge-and-corner or edge-only, not 'none'"}, out);
+    expect_failure("--boundary without value", {"eval", cage, "--boundary"}, 2, {"--boundary needs a value"}, out);
     // Unwritable output: a folder that does not exist, a "folder" that is a
     // file, and the output folder itself as the name.
     expect_failure("missing output folder", {"tessellate", cage, "-o", out / "no/such/dir/x.glb"}, 1,
@@ -101,7 +122,7 @@ int main(int argc, char **argv)
     expect_failure("missing value", {"tessellate", cage, "-o"}, 2, {"needs a value"}, out);
     expect_failure("eval without mesh", {"eval"}, 2, {"no input"}, out);
     expect_failure("info missing file", {"info", in / "nope.obj"}, 1, {"No such file or directory"}, out);
-    expect_failure("info unsupported", {"info", shared_mesh("catmark_flap")}, 1, {}, out);
+    expect_failure("info unsupported", {"info", shared_mesh("catmark_nonman_edge100")}, 1, {}, out);
 
     // Help and info succeed.
     RunResult h = run({g_tool, "tessellate", "--help"});
@@ -117,9 +138,21 @@ int main(int argc, char **argv)
     }
     RunResult ht = run({g_tool, "curvature", "--help"});
     CHECK(ht.status == 0 && contains(ht.out, "tuned") && contains(ht.out, "--levels"));
-    for (const char *c : {"tessellate", "eval", "info"}) {
+    for (const char *c : {"tessellate", "eval"}) {
         RunResult hc = run({g_tool, c, "--help"});
-        CHECK_MSG(hc.status == 0 && contains(hc.out, "cc|paper|tuned"), "%s --help: %s", c, hc.out.c_str());
+        CHECK_MSG(hc.status == 0 && contains(hc.out, "cc|paper|tuned") &&
+                      contains(hc.out, "--boundary edge-and-corner|edge-only"),
+                  "%s --help: %s", c, hc.out.c_str());
+    }
+    // With --boundary the tag 0 is overridden, and a warning says so.
+    {
+        RunResult ok0 = run({g_tool, "tessellate", shared_mesh("catmark_edgenone"), "-o", glb, "--level", "1",
+                             "--boundary", "edge-only"});
+        CHECK_MSG(ok0.status == 0 &&
+                      contains(ok0.err, "catmark_edgenone.obj:4: warning: --boundary edge-only overrides t "
+                                        "interpolateboundary 0 (none, not supported)"),
+                  "edgenone --boundary edge-only: exit %d: %s", ok0.status, ok0.err.c_str());
+        std::remove(glb.c_str());
     }
     RunResult nm = run({g_tool, "info", in / "fin.obj"});
     CHECK_MSG(nm.status == 1 && contains(nm.out, "non-manifold edges (more than two faces): 1") &&

@@ -1,7 +1,13 @@
 // Suite 'cli': `ccsmooth eval` round trip. Random and corner samples go
 // through the tool; its %.17g output must parse back to exactly the doubles
 // ccs_surface_evaluate gives in-process. Bad lines name their line number.
+// Open meshes also round-trip (both --boundary modes, and as tagged), and
+// their boundary samples are the cubic B-spline of the boundary polygon:
+// (V0 + 23 V1 + 23 V2 + V3) / 48 at the middle of an edge V1 V2, derivative
+// (V3 - V0 + 5 (V2 - V1)) / 8, (E_prev + 4 V + E_next) / 6 at a vertex of
+// two faces, V itself at a corner (edge-and-corner, one face).
 // Usage: test_cli_eval PATH/TO/ccsmooth
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -13,12 +19,24 @@ using namespace clitest;
 
 namespace {
 
+// The boundary interpolation a run gets: --boundary, else the OBJ's tag.
+ccs_cli::BoundaryChoice boundary_of(const std::vector<std::string> &args)
+{
+    ccs_cli::BoundaryChoice b;
+    for (size_t i = 0; i + 1 < args.size(); ++i)
+        if (args[i] == "--boundary") {
+            b.given = true;
+            b.mode = args[i + 1] == "edge-only" ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner;
+        }
+    return b;
+}
+
 void round_trip(const std::string &tool, const std::string &mesh_path, const std::vector<std::string> &scheme_args,
                 const ccs_cli::SchemeChoice &scheme)
 {
     ccs_cli::LoadedMesh mesh;
     std::string err;
-    if (!mesh.load(mesh_path, err) || !mesh.build(scheme, err)) {
+    if (!mesh.load(mesh_path, err, boundary_of(scheme_args)) || !mesh.build(scheme, err)) {
         CHECK_MSG(false, "%s", err.c_str());
         return;
     }
@@ -70,6 +88,104 @@ void round_trip(const std::string &tool, const std::string &mesh_path, const std
     std::printf("  %s: %zu samples round-tripped exactly\n", mesh_path.c_str(), lines);
 }
 
+// P, Su, Sv of one sample through the tool.
+bool eval_tool(const std::string &tool, const std::string &mesh, const std::vector<std::string> &args, int face,
+               double u, double v, double out[9])
+{
+    std::vector<std::string> argv = {tool, "eval", mesh};
+    argv.insert(argv.end(), args.begin(), args.end());
+    char line[96];
+    std::snprintf(line, sizeof line, "%d %.17g %.17g\n", face, u, v);
+    RunResult r = run(argv, line);
+    std::istringstream in(r.out);
+    int n = 0;
+    while (n < 9 && in >> out[n]) ++n;
+    CHECK_MSG(r.status == 0 && n == 9, "eval %s face %d (%g, %g): exit %d: %s", mesh.c_str(), face, u, v, r.status,
+              r.err.c_str());
+    return r.status == 0 && n == 9;
+}
+
+double dist(const double *a, const double *b)
+{
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Boundary samples of the holed grid (tests/cli/cli_test_util.h) against
+// the B-spline of the boundary polygon, in both modes.
+void boundary_samples(const std::string &tool, const std::string &holed)
+{
+    ccs_obj o;
+    char msg[256];
+    CHECK(ccs_obj_load(holed.c_str(), &o, msg, sizeof msg) == 0);
+    ccs_cli::LoadedMesh mesh;
+    std::string err;
+    CHECK_MSG(mesh.load(holed, err) && mesh.build(ccs_cli::SchemeChoice(), err), "%s", err.c_str());
+    auto V = [&](int i, int j) { return &o.positions[3 * static_cast<size_t>(j * 7 + i)]; };
+    // Input face 3 is the quad (2,0) (3,0) (3,1) (2,1); face 0 the triangle
+    // (0,0) (1,0) (0,1).
+    const int quad = ccs_surface_ptex_first(mesh.surface(), 3), tri = ccs_surface_ptex_first(mesh.surface(), 0);
+    for (const char *mode : {"edge-and-corner", "edge-only"}) {
+        const std::vector<std::string> args = {"--boundary", mode};
+        const bool ec = std::string(mode) == "edge-and-corner";
+        double r[9], want[3], dwant[3];
+        // Middle of boundary edge (2,0)-(3,0), between boundary vertices of
+        // two faces: u runs along it.
+        if (eval_tool(tool, holed, args, quad, 0.5, 0, r)) {
+            for (int c = 0; c < 3; ++c) {
+                want[c] = (V(1, 0)[c] + 23 * V(2, 0)[c] + 23 * V(3, 0)[c] + V(4, 0)[c]) / 48;
+                dwant[c] = (V(4, 0)[c] - V(1, 0)[c] + 5 * (V(3, 0)[c] - V(2, 0)[c])) / 8;
+            }
+            CHECK_MSG(dist(r, want) < 1e-13 && dist(r + 3, dwant) < 1e-12,
+                      "%s: edge middle P off by %.3g, Su by %.3g", mode, dist(r, want), dist(r + 3, dwant));
+            std::printf("  holed grid, %s: boundary edge middle (V0 + 23 V1 + 23 V2 + V3)/48 to %.2g, Su to %.2g\n",
+                        mode, dist(r, want), dist(r + 3, dwant));
+        }
+        // Vertex (3,0), two faces: corner (1,0) of the quad.
+        if (eval_tool(tool, holed, args, quad, 1, 0, r)) {
+            for (int c = 0; c < 3; ++c) want[c] = (V(2, 0)[c] + 4 * V(3, 0)[c] + V(4, 0)[c]) / 6;
+            CHECK_MSG(dist(r, want) < 1e-13, "%s: boundary vertex off by %.3g", mode, dist(r, want));
+        }
+        // Vertex (0,0), one face (the triangle): interpolated by
+        // edge-and-corner, else (E_prev + 4 V + E_next) / 6 like the others.
+        if (eval_tool(tool, holed, args, tri, 0, 0, r)) {
+            for (int c = 0; c < 3; ++c)
+                want[c] = ec ? V(0, 0)[c] : (V(0, 1)[c] + 4 * V(0, 0)[c] + V(1, 0)[c]) / 6;
+            CHECK_MSG(dist(r, want) < 1e-13, "%s: one-face vertex off by %.3g", mode, dist(r, want));
+            std::printf("  holed grid, %s: one-face vertex %s to %.2g\n", mode,
+                        ec ? "= V" : "= (E_prev + 4 V + E_next)/6", dist(r, want));
+        }
+        // Middle of the triangle's edge (0,0)-(1,0) (sub-face 0, u = 1 is
+        // the edge midpoint): the phantom point 2 V0 - V1 at the corner.
+        if (eval_tool(tool, holed, args, tri, 1, 0, r)) {
+            for (int c = 0; c < 3; ++c) {
+                double p = ec ? 2 * V(0, 0)[c] - V(1, 0)[c] : V(0, 1)[c];
+                want[c] = (p + 23 * V(0, 0)[c] + 23 * V(1, 0)[c] + V(2, 0)[c]) / 48;
+            }
+            CHECK_MSG(dist(r, want) < 1e-13, "%s: triangle edge middle off by %.3g", mode, dist(r, want));
+        }
+        // The tagged vertices (3,6) (boundary, two faces) and (1,1) (inside)
+        // stay put in both modes, seen from every face around them.
+        for (int tagged : {45, 8}) {
+            int seen = 0;
+            for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f)
+                for (int k = 0; k < o.face_sizes[f]; ++k) {
+                    if (o.face_vertices[at + k] != tagged) continue;
+                    const double uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+                    const int first = ccs_surface_ptex_first(mesh.surface(), f);
+                    const bool q = o.face_sizes[f] == 4;
+                    if (!eval_tool(tool, holed, args, q ? first : first + k, q ? uv[k][0] : 0, q ? uv[k][1] : 0, r))
+                        continue;
+                    ++seen;
+                    const double *x = &o.positions[3 * tagged];
+                    CHECK_MSG(dist(r, x) < 1e-13, "%s: tagged vertex %d off by %.3g in face %d", mode, tagged,
+                              dist(r, x), f);
+                }
+            CHECK_MSG(seen == (tagged == 45 ? 2 : 4), "%s: vertex %d in %d faces", mode, tagged, seen);
+        }
+    }
+    ccs_obj_free(&o);
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -88,6 +204,16 @@ int main(int argc, char **argv)
     round_trip(tool, shared_mesh("catmark_toroidal_tet"), {"--delta", "0.5"}, half);
     round_trip(tool, source_path("examples/cage.obj"), {"--scheme", "tuned"}, tuned);
     round_trip(tool, shared_mesh("catmark_righthanded"), {"--scheme", "tuned"}, tuned);
+    // Open meshes.
+    TempDir dir;
+    const std::string holed = dir / "holed.obj";
+    write_file(holed, holed_grid_obj());
+    round_trip(tool, holed, {}, def);
+    round_trip(tool, holed, {"--boundary", "edge-only", "--scheme", "tuned"}, tuned);
+    round_trip(tool, shared_mesh("catmark_edgeonly"), {}, def);
+    round_trip(tool, shared_mesh("catmark_xord_boundary"), {"--boundary", "edge-only", "--scheme", "cc"}, cc);
+    round_trip(tool, shared_mesh("catmark_nonquads"), {"--boundary", "edge-and-corner"}, def);
+    boundary_samples(tool, holed);
 
     const std::string cage = source_path("examples/cage.obj");
     struct Bad {

@@ -346,7 +346,7 @@ int main(int argc, char **argv)
         {{cage, "--vertex", "100000"}, 1, "out of range"},
         {{cage, "--centre", "0"}, 1, "a quad"},
         {{dir / "missing.obj"}, 1, "No such file"},
-        {{shared_mesh("catmark_flap")}, 1, "boundary_not_supported"},
+        {{shared_mesh("catmark_nonman_edge100")}, 1, "non_manifold_edge"},
     };
     for (const Bad &b : bad) {
         std::vector<std::string> argv = {g_tool, "curvature"};

@@ -10,6 +10,13 @@
 //     two triangles in opposite directions, no triangle is degenerate, the
 //     Euler characteristic equals the input's and the orientation (signed
 //     volume) matches the input's;
+//   - open meshes (both --boundary modes, and the OBJ's tag): the same,
+//     except that the edges of one triangle are exactly those along the
+//     mesh boundary: each lies on a ptex side over a boundary edge of the
+//     control mesh, they cover every boundary edge once (parameter lengths
+//     sum to 1), and their vertices lie on the limit boundary curve, the
+//     cubic B-spline of the boundary polygon (phantom end points 2V - W at
+//     corners), computed here from the control points;
 //   - vertices are split only where TEXCOORD_0 differs (normals bit-equal);
 //   - normals are unit and agree with area-weighted normals of the output;
 //   - adaptive mode keeps the chord error below the tolerance;
@@ -17,6 +24,7 @@
 //   - the output does not depend on --threads.
 // Usage: test_cli_tessellate PATH/TO/ccsmooth
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -56,8 +64,9 @@ double bbox_diagonal(const ccs_obj &o)
                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
-// Euler characteristic and signed volume of the control mesh.
-void control_mesh_stats(const ccs_obj &o, long long *euler, double *volume)
+// Euler characteristic, signed volume and boundary edges of the control
+// mesh.
+void control_mesh_stats(const ccs_obj &o, long long *euler, double *volume, long long *boundary_edges)
 {
     std::unordered_map<uint64_t, int> edges;
     std::vector<char> used(static_cast<size_t>(o.vertex_count), 0);
@@ -80,6 +89,132 @@ void control_mesh_stats(const ccs_obj &o, long long *euler, double *volume)
     long long v = std::count(used.begin(), used.end(), 1);
     *euler = v - static_cast<long long>(edges.size()) + o.face_count;
     *volume = vol;
+    *boundary_edges = 0;
+    for (const auto &kv : edges) *boundary_edges += kv.second == 1;
+}
+
+// The limit boundary of an open control mesh, from its control points
+// alone: boundary edge x -> y (in its face's winding) is the uniform cubic
+// B-spline segment of (p, x, y, q), p and q its neighbours along the
+// boundary, replaced by the phantom points 2x - y, 2y - x at corners
+// (`t corner` vertices of sharpness > 0; with edge-and-corner also the
+// boundary vertices of one face).
+class BoundaryCurves {
+public:
+    BoundaryCurves(const ccs_obj &o, int boundary) : o_(o)
+    {
+        std::unordered_map<uint64_t, int> uses;
+        std::vector<int> faces(static_cast<size_t>(o.vertex_count), 0);
+        for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f)
+            for (int k = 0; k < o.face_sizes[f]; ++k) {
+                int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % o.face_sizes[f]];
+                uses[key(std::min(a, b), std::max(a, b))]++;
+                faces[static_cast<size_t>(a)]++;
+            }
+        std::vector<int> next(static_cast<size_t>(o.vertex_count), -1), prev(next);
+        for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f)
+            for (int k = 0; k < o.face_sizes[f]; ++k) {
+                int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % o.face_sizes[f]];
+                if (uses[key(std::min(a, b), std::max(a, b))] != 1) continue;
+                next[static_cast<size_t>(a)] = b;
+                prev[static_cast<size_t>(b)] = a;
+                edges_.push_back(key(a, b));
+            }
+        corner_.assign(static_cast<size_t>(o.vertex_count), 0);
+        for (int i = 0; i < o.corner_count; ++i)
+            if (o.corner_sharpness[i] > 0) corner_[static_cast<size_t>(o.corner_vertices[i])] = 1;
+        for (int v = 0; v < o.vertex_count; ++v)
+            if (boundary == ccs_boundary_edge_and_corner && next[static_cast<size_t>(v)] >= 0 &&
+                faces[static_cast<size_t>(v)] == 1)
+                corner_[static_cast<size_t>(v)] = 1;
+        for (uint64_t e : edges_) {
+            int x = static_cast<int>(e >> 32), y = static_cast<int>(e & 0xffffffffu);
+            seg_[e] = {prev[static_cast<size_t>(x)], x, y, next[static_cast<size_t>(y)]};
+        }
+    }
+    static uint64_t key(int a, int b) { return (static_cast<uint64_t>(a) << 32) | static_cast<uint32_t>(b); }
+    const std::vector<uint64_t> &edges() const { return edges_; }
+    bool is_boundary(int x, int y) const { return seg_.count(key(x, y)) != 0; }
+    bool is_corner(int v) const { return corner_[static_cast<size_t>(v)] != 0; }
+    // The curve of boundary edge x -> y at parameter s in [0,1] from x.
+    void point(int x, int y, double s, double out[3]) const
+    {
+        const std::array<int, 4> &c = seg_.at(key(x, y));
+        const double *X = pos(x), *Y = pos(y);
+        const double b[4] = {(1 - s) * (1 - s) * (1 - s) / 6, (3 * s * s * s - 6 * s * s + 4) / 6,
+                             (-3 * s * s * s + 3 * s * s + 3 * s + 1) / 6, s * s * s / 6};
+        for (int i = 0; i < 3; ++i) {
+            double p = is_corner(x) ? 2 * X[i] - Y[i] : pos(c[0])[i];
+            double q = is_corner(y) ? 2 * Y[i] - X[i] : pos(c[3])[i];
+            out[i] = b[0] * p + b[1] * X[i] + b[2] * Y[i] + b[3] * q;
+        }
+    }
+
+private:
+    const double *pos(int v) const { return &o_.positions[3 * static_cast<size_t>(v)]; }
+    const ccs_obj &o_;
+    std::vector<uint64_t> edges_;
+    std::unordered_map<uint64_t, std::array<int, 4>> seg_;
+    std::vector<char> corner_;
+};
+
+// The control edge x -> y (in its face's winding) under the ptex side that
+// holds the tessellation edge (u0,v0)-(u1,v1) of ptex face `ptex`, and the
+// edge's parameters s0, s1 there; false when the two points share no side
+// or the side is an n-gon's inner edge.
+bool control_edge_of(const ccs_obj &o, const std::vector<int> &offset, const ccs_surface *surface, int ptex,
+                     const double *uv0, const double *uv1, int *x, int *y, double *s0, double *s1)
+{
+    const int base = ccs_surface_ptex_base_face(surface, ptex);
+    const int sub = ptex - ccs_surface_ptex_first(surface, base);
+    const int n = o.face_sizes[base];
+    const int *fv = &o.face_vertices[offset[static_cast<size_t>(base)]];
+    int side;
+    if (uv0[1] == 0 && uv1[1] == 0) side = 0;       // v = 0, along u
+    else if (uv0[0] == 1 && uv1[0] == 1) side = 1;  // u = 1, along v
+    else if (uv0[1] == 1 && uv1[1] == 1) side = 2;  // v = 1, along u
+    else if (uv0[0] == 0 && uv1[0] == 0) side = 3;  // u = 0, along v
+    else return false;
+    double t0 = side == 0 || side == 2 ? uv0[0] : uv0[1], t1 = side == 0 || side == 2 ? uv1[0] : uv1[1];
+    if (n == 4) {
+        // Sides 0, 1 run with the winding (q0->q1, q1->q2), 2 and 3 against
+        // it (q3->q2, q0->q3).
+        const int from[4] = {0, 1, 2, 3}, to[4] = {1, 2, 3, 0};
+        *x = fv[from[side]];
+        *y = fv[to[side]];
+        *s0 = side < 2 ? t0 : 1 - t0;
+        *s1 = side < 2 ? t1 : 1 - t1;
+        return true;
+    }
+    // Sub-face k: side 0 the half of edge (k, k+1) at k, side 3 the half of
+    // edge (k-1, k) at k; sides 1 and 2 lie inside the face.
+    if (side == 0) {
+        *x = fv[sub];
+        *y = fv[(sub + 1) % n];
+        *s0 = t0 / 2;
+        *s1 = t1 / 2;
+        return true;
+    }
+    if (side == 3) {
+        *x = fv[(sub + n - 1) % n];
+        *y = fv[sub];
+        *s0 = 1 - t0 / 2;
+        *s1 = 1 - t1 / 2;
+        return true;
+    }
+    return false;
+}
+
+// The boundary interpolation a run gets: --boundary, else the OBJ's tag.
+ccs_cli::BoundaryChoice boundary_of(const std::vector<std::string> &args)
+{
+    ccs_cli::BoundaryChoice b;
+    for (size_t i = 0; i + 1 < args.size(); ++i)
+        if (args[i] == "--boundary") {
+            b.given = true;
+            b.mode = args[i + 1] == "edge-only" ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner;
+        }
+    return b;
 }
 
 uint64_t bits3(const float *p)
@@ -105,7 +240,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
     const std::string tag = mesh_path.substr(mesh_path.find_last_of('/') + 1) + " [" + mode.label + "]";
     ccs_cli::LoadedMesh mesh;
     std::string err;
-    CHECK_MSG(mesh.load(mesh_path, err), "%s: %s", tag.c_str(), err.c_str());
+    CHECK_MSG(mesh.load(mesh_path, err, boundary_of(mode.args)), "%s: %s", tag.c_str(), err.c_str());
     ccs_cli::SchemeChoice scheme;
     if (mode.cc) {
         scheme.use_default = false;
@@ -279,6 +414,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         wid[v] = it->second;
     }
     std::unordered_map<uint64_t, int> directed;
+    std::unordered_map<uint64_t, size_t> directed_corner;  // -> 3 * triangle + corner
     long long degenerate = 0;
     double volume = 0;
     const std::vector<float> &pos = g["POSITION"];
@@ -287,8 +423,11 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         uint32_t a = wid[g.indices[3 * t]], b = wid[g.indices[3 * t + 1]], c = wid[g.indices[3 * t + 2]];
         if (a == b || b == c || a == c) ++degenerate;
         const uint32_t tri[3] = {a, b, c};
-        for (int k = 0; k < 3; ++k)
-            directed[(static_cast<uint64_t>(tri[k]) << 32) | tri[(k + 1) % 3]]++;
+        for (int k = 0; k < 3; ++k) {
+            const uint64_t d = (static_cast<uint64_t>(tri[k]) << 32) | tri[(k + 1) % 3];
+            directed[d]++;
+            directed_corner[d] = 3 * t + static_cast<size_t>(k);
+        }
         const float *p0 = &pos[3 * g.indices[3 * t]], *p1 = &pos[3 * g.indices[3 * t + 1]],
                     *p2 = &pos[3 * g.indices[3 * t + 2]];
         double e1[3], e2[3], n[3];
@@ -303,22 +442,85 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         for (int k = 0; k < 3; ++k)
             for (int x = 0; x < 3; ++x) fd[3 * tri[k] + static_cast<size_t>(x)] += n[x];
     }
-    long long bad_edges = 0;
+    long long euler_in, boundary_in;
+    double volume_in;
+    control_mesh_stats(mesh.obj(), &euler_in, &volume_in, &boundary_in);
+    long long bad_edges = 0, edges_out = 0;
+    std::vector<uint64_t> unpaired;  // directed edges of one triangle
     for (const auto &kv : directed) {
         uint64_t rev = (kv.first << 32) | (kv.first >> 32);
         auto it = directed.find(rev);
-        if (kv.second != 1 || it == directed.end() || it->second != 1) ++bad_edges;
+        if (kv.second != 1 || (it != directed.end() && it->second != 1)) ++bad_edges;
+        if (it == directed.end()) {
+            unpaired.push_back(kv.first);
+            ++edges_out;
+        } else if (kv.first < rev) {
+            ++edges_out;
+        }
     }
     CHECK_MSG(degenerate == 0, "%s: %lld degenerate triangles", tag.c_str(), degenerate);
-    CHECK_MSG(bad_edges == 0, "%s: %lld directed edges not paired exactly once with their reverse", tag.c_str(),
+    CHECK_MSG(bad_edges == 0, "%s: %lld directed edges used twice or paired more than once", tag.c_str(),
               bad_edges);
-    long long euler_in;
-    double volume_in;
-    control_mesh_stats(mesh.obj(), &euler_in, &volume_in);
-    long long euler_out = static_cast<long long>(weld.size()) - static_cast<long long>(directed.size() / 2) +
-                          static_cast<long long>(T);
+    CHECK_MSG(boundary_in > 0 || unpaired.empty(), "%s: closed input, %zu edges of one triangle", tag.c_str(),
+              unpaired.size());
+    CHECK_MSG(boundary_in == 0 || !unpaired.empty(), "%s: open input, no edge of one triangle", tag.c_str());
+    long long euler_out = static_cast<long long>(weld.size()) - edges_out + static_cast<long long>(T);
     CHECK_MSG(euler_out == euler_in, "%s: Euler characteristic %lld, input %lld", tag.c_str(), euler_out, euler_in);
-    CHECK_MSG((volume > 0) == (volume_in > 0), "%s: signed volume %.6g, input %.6g", tag.c_str(), volume, volume_in);
+    // (An open surface has no volume to compare.)
+    if (boundary_in == 0)
+        CHECK_MSG((volume > 0) == (volume_in > 0), "%s: signed volume %.6g, input %.6g", tag.c_str(), volume,
+                  volume_in);
+
+    // 4b. Open meshes: the edges of one triangle are the limit boundary,
+    // sampled once.
+    if (boundary_in > 0) {
+        const ccs_obj &o = mesh.obj();
+        const BoundaryCurves curves(o, mesh.tags().boundary);
+        std::vector<int> offset(static_cast<size_t>(o.face_count), 0);
+        for (int f = 1; f < o.face_count; ++f)
+            offset[static_cast<size_t>(f)] = offset[static_cast<size_t>(f - 1)] + o.face_sizes[f - 1];
+        std::unordered_map<uint64_t, double> covered;  // boundary edge -> parameter length
+        long long off_side = 0, inside = 0;
+        double worst = 0;
+        for (uint64_t d : unpaired) {
+            const size_t c = directed_corner.at(d), t = c / 3, k = c % 3;
+            const double *uv0 = &tm.triangle_uv[6 * t + 2 * k], *uv1 = &tm.triangle_uv[6 * t + 2 * ((k + 1) % 3)];
+            int x, y;
+            double s0, s1;
+            if (!control_edge_of(o, offset, mesh.surface(), tm.triangle_face[t], uv0, uv1, &x, &y, &s0, &s1)) {
+                ++off_side;
+                continue;
+            }
+            if (!curves.is_boundary(x, y)) {
+                ++inside;
+                continue;
+            }
+            covered[BoundaryCurves::key(x, y)] += std::fabs(s1 - s0);
+            const double s[2] = {s0, s1};
+            for (int e = 0; e < 2; ++e) {
+                const size_t p = tm.vertex_point[tm.indices[3 * t + (k + static_cast<size_t>(e)) % 3]];
+                double B[3];
+                curves.point(x, y, s[e], B);
+                for (int i = 0; i < 3; ++i) worst = std::max(worst, std::fabs(EP[3 * p + static_cast<size_t>(i)] - B[i]));
+            }
+        }
+        long long badly_covered = 0;
+        for (uint64_t e : curves.edges()) {
+            auto it = covered.find(e);
+            if (it == covered.end() || std::fabs(it->second - 1) > 1e-12) ++badly_covered;
+        }
+        CHECK_MSG(off_side == 0, "%s: %lld edges of one triangle not on a ptex side", tag.c_str(), off_side);
+        CHECK_MSG(inside == 0, "%s: %lld edges of one triangle over interior control edges (cracks)", tag.c_str(),
+                  inside);
+        CHECK_MSG(badly_covered == 0 && covered.size() == curves.edges().size(),
+                  "%s: %lld of %zu boundary edges not covered exactly once", tag.c_str(), badly_covered,
+                  curves.edges().size());
+        CHECK_MSG(worst <= 1e-10 * diag, "%s: a boundary vertex is %.3g off the limit boundary curve", tag.c_str(),
+                  worst);
+        std::printf("  %s: %zu boundary edges of the tessellation over %lld of the mesh (%s), on the boundary "
+                    "curve to %.2g\n",
+                    tag.c_str(), unpaired.size(), boundary_in, ccs_cli::boundary_name(mesh.tags().boundary), worst);
+    }
 
     // 5. Splits only at attribute seams.
     {
@@ -341,18 +543,37 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                     T, euler_out);
     }
 
-    // 6. Unit normals that agree with the output's own geometry.
+    // 6. Unit normals that agree with the output's own geometry (except at
+    // `t corner` vertices, where the surface has no normal: inside the mesh
+    // the tip of a spike, which every sector leaves in one direction; on the
+    // boundary a kink between the sectors).
     {
+        const ccs_obj &o = mesh.obj();
+        std::vector<const double *> spikes;
+        for (int v : mesh.tags().corners) spikes.push_back(&o.positions[3 * static_cast<size_t>(v)]);
         double worst_len = 0, worst_angle = 0, sum_angle = 0;
         for (size_t v = 0; v < V; ++v) {
             const float *n = &g["NORMAL"][3 * v];
             double len = std::sqrt(static_cast<double>(n[0]) * n[0] + static_cast<double>(n[1]) * n[1] +
                                    static_cast<double>(n[2]) * n[2]);
             worst_len = std::max(worst_len, std::fabs(len - 1));
+            bool spike = false;
+            for (const double *x : spikes) {
+                const float *p = &g["POSITION"][3 * v];
+                spike = spike || std::fabs(p[0] - x[0]) + std::fabs(p[1] - x[1]) + std::fabs(p[2] - x[2]) < 1e-6 * diag;
+            }
+            if (spike) continue;
             const double *f = &fd[3 * wid[v]];
             double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
             double c = (f[0] * n[0] + f[1] * n[1] + f[2] * n[2]) / (fl * len);
             double ang = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / 3.14159265358979323846;
+            if (ang > worst_angle && std::getenv("CCS_DEBUG_NORMAL")) {
+                ccs_sample q = tm.sample(tm.vertex_point[v]);
+                std::printf("    worst so far %.2f deg: point %u, ptex %d (u,v) = (%.6f, %.6f), P %.6f %.6f %.6f, "
+                            "N %.4f %.4f %.4f, mesh %.4f %.4f %.4f\n",
+                            ang, tm.vertex_point[v], q.face, q.u, q.v, g["POSITION"][3 * v], g["POSITION"][3 * v + 1],
+                            g["POSITION"][3 * v + 2], n[0], n[1], n[2], f[0] / fl, f[1] / fl, f[2] / fl);
+            }
             worst_angle = std::max(worst_angle, ang);
             sum_angle += ang;
         }
@@ -377,6 +598,78 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
             if (!(g["TEXCOORD_0"][i] >= 0 && g["TEXCOORD_0"][i] <= 1)) ++bad;
         CHECK_MSG(bad == 0, "%s: %lld ptex uv components outside [0,1]", tag.c_str(), bad);
     }
+}
+
+// Positions of a tessellation of `mesh` (file bytes, and the positions).
+std::string tessellate_bytes(const std::string &mesh, const std::vector<std::string> &args, const TempDir &dir,
+                             std::vector<float> *positions, std::string *err_out = nullptr)
+{
+    const std::string out = dir / "modes.glb";
+    std::vector<std::string> argv = {g_tool, "tessellate", mesh, "-o", out, "--level", "3"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    RunResult r = run(argv);
+    CHECK_MSG(r.status == 0, "%s: exit %d: %s", mesh.c_str(), r.status, r.err.c_str());
+    if (err_out) *err_out = r.err;
+    GltfData g;
+    std::string err;
+    if (positions && load_gltf(out, g, err) && g.has("POSITION")) *positions = g["POSITION"];
+    return read_file(out);
+}
+
+// Smallest distance from control vertex v to a tessellation vertex.
+double nearest(const std::vector<float> &P, const double *v)
+{
+    double best = 1e300;
+    for (size_t i = 0; i + 2 < P.size(); i += 3) {
+        double d = std::sqrt((P[i] - v[0]) * (P[i] - v[0]) + (P[i + 1] - v[1]) * (P[i + 1] - v[1]) +
+                             (P[i + 2] - v[2]) * (P[i + 2] - v[2]));
+        best = std::min(best, d);
+    }
+    return best;
+}
+
+// The boundary mode decides the surface where it should and nowhere else:
+// a tag is what its --boundary value gives, byte for byte; a boundary
+// vertex of one face is interpolated by edge-and-corner only; a tagged
+// corner in both modes.
+void check_boundary_modes(const std::string &holed, const TempDir &dir)
+{
+    std::vector<float> ec, eo, tag;
+    // catmark_edgeonly: `t interpolateboundary 2` (edge-only).
+    const std::string edgeonly = shared_mesh("catmark_edgeonly");
+    std::string b_tag = tessellate_bytes(edgeonly, {}, dir, &tag);
+    std::string b_eo = tessellate_bytes(edgeonly, {"--boundary", "edge-only"}, dir, &eo);
+    std::string b_ec = tessellate_bytes(edgeonly, {"--boundary", "edge-and-corner"}, dir, &ec);
+    CHECK_MSG(!b_tag.empty() && b_tag == b_eo, "catmark_edgeonly: the tag does not give edge-only");
+    CHECK_MSG(b_ec != b_eo, "catmark_edgeonly: the boundary modes give the same file");
+
+    // The holed grid has no tag: edge-and-corner by default.
+    ccs_obj o;
+    char msg[256];
+    CHECK(ccs_obj_load(holed.c_str(), &o, msg, sizeof msg) == 0);
+    b_tag = tessellate_bytes(holed, {}, dir, &tag);
+    b_ec = tessellate_bytes(holed, {"--boundary", "edge-and-corner"}, dir, &ec);
+    b_eo = tessellate_bytes(holed, {"--boundary", "edge-only"}, dir, &eo);
+    CHECK_MSG(b_tag == b_ec && b_ec != b_eo, "holed grid: default is not edge-and-corner");
+    // One face: vertex 0, 6 ((6,0)), 13 ((6,1), in the hexagon), 49 (the
+    // pentagon's bulge); tagged: 45 ((3,6), two faces), 8 ((1,1), inside);
+    // smooth boundary vertices: 3 ((3,0)), 16 ((2,2), on the hole).
+    struct Expect {
+        int v;
+        bool in_ec, in_eo;
+    } expect[] = {{0, true, false},  {6, true, false}, {13, true, false}, {49, true, false},
+                  {45, true, true},  {8, true, true},  {3, false, false}, {16, false, false}};
+    for (const Expect &x : expect) {
+        const double *p = &o.positions[3 * x.v];
+        double d_ec = nearest(ec, p), d_eo = nearest(eo, p);
+        CHECK_MSG((d_ec < 1e-6) == x.in_ec && (d_eo < 1e-6) == x.in_eo,
+                  "holed grid vertex %d: nearest tessellation vertex %.3g (edge-and-corner), %.3g (edge-only)", x.v,
+                  d_ec, d_eo);
+        std::printf("  holed grid vertex %d: %s by edge-and-corner (%.2g), %s by edge-only (%.2g)\n", x.v,
+                    d_ec < 1e-6 ? "interpolated" : "not interpolated", d_ec,
+                    d_eo < 1e-6 ? "interpolated" : "not interpolated", d_eo);
+    }
+    ccs_obj_free(&o);
 }
 
 }  // namespace
@@ -404,6 +697,30 @@ int main(int argc, char **argv)
     TempDir dir;
     for (const std::string &m : meshes)
         for (const Mode &mode : modes) check_run(m, mode, dir);
+
+    // Open meshes, in both boundary modes and as their tags say.
+    TempDir src;
+    const std::string holed = src / "holed_grid.obj";
+    write_file(holed, holed_grid_obj());
+    const std::vector<std::string> open_meshes = {
+        shared_mesh("catmark_flap"),         shared_mesh("catmark_edgeonly"),   shared_mesh("catmark_edgecorner"),
+        shared_mesh("catmark_xord_boundary"), shared_mesh("catmark_quadstrips"), shared_mesh("catmark_nonquads"),
+        shared_mesh("catmark_pole8"),         shared_mesh("catmark_tent"),       shared_mesh("catmark_nonman_bareverts"),
+        holed};
+    std::vector<Mode> open_modes;
+    open_modes.push_back({"level 2 edge-and-corner", {"--boundary", "edge-and-corner"}, ".glb", 2});
+    open_modes.push_back({"level 2 edge-only", {"--boundary", "edge-only"}, ".glb", 2});
+    open_modes.push_back({"level 3 gltf tag", {}, ".gltf", 3});
+    open_modes.push_back({"tolerance edge-only", {"--boundary", "edge-only"}, ".glb", 0, 0.002});
+    open_modes.push_back({"level 1 ptex-uv tuned", {"--ptex-uv", "--scheme", "tuned"}, ".glb", 1, 0, true, false,
+                          true});
+    open_modes.push_back({"level 2 cc edge-only", {"--scheme", "cc", "--boundary", "edge-only"}, ".glb", 2, 0,
+                          false, true});
+    for (const std::string &m : open_meshes)
+        for (const Mode &mode : open_modes) check_run(m, mode, dir);
+    // Streamed (uint32 indices) with a boundary.
+    check_run(holed, {"level 6 glb streamed", {"--boundary", "edge-only"}, ".glb", 6}, dir);
+    check_boundary_modes(holed, dir);
     // A large uniform level: uint32 indices, and the output streamed (no
     // curvature, no texture coordinates) while the in-process run keeps
     // its arrays.

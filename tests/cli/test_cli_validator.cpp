@@ -38,6 +38,22 @@ int main(int argc, char **argv)
         cases.push_back({m.second, dir / (m.first + "_l0.gltf"), {"--level", "0", "--delta", "0.5"}});
         cases.push_back({m.second, dir / (m.first + "_tuned.glb"), {"--level", "2", "--scheme", "tuned", "--curvature"}});
     }
+    // Open meshes, both boundary modes.
+    const std::string holed = dir / "holed_grid.obj";
+    write_file(holed, holed_grid_obj());
+    const std::vector<std::pair<std::string, std::string>> open_meshes = {
+        {"flap", shared_mesh("catmark_flap")},
+        {"edgeonly", shared_mesh("catmark_edgeonly")},
+        {"xord_boundary", shared_mesh("catmark_xord_boundary")},
+        {"nonquads", shared_mesh("catmark_nonquads")},
+        {"holed_grid", holed}};
+    for (const auto &m : open_meshes) {
+        cases.push_back({m.second, dir / (m.first + "_ec_l3.glb"), {"--level", "3", "--boundary", "edge-and-corner"}});
+        cases.push_back({m.second, dir / (m.first + "_eo_curv.gltf"),
+                         {"--level", "2", "--curvature", "--boundary", "edge-only"}});
+        cases.push_back({m.second, dir / (m.first + "_tol.glb"), {"--tolerance", "0.01"}});
+        cases.push_back({m.second, dir / (m.first + "_ptex.glb"), {"--level", "1", "--ptex-uv", "--scheme", "tuned"}});
+    }
     cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_uint32.glb", {"--level", "5", "--curvature"}});
     // Streamed (no curvature, no texture coordinates, uint32 indices).
     cases.push_back({source_path("examples/cage.obj"), dir / "cage_l5_stream.glb", {"--level", "5"}});

@@ -1,0 +1,46 @@
+// How the tool honours an OBJ's OpenSubdiv tags: the boundary interpolation
+// (--boundary, else `t interpolateboundary`, else edge-and-corner), the
+// corner vertices (`t corner`, all taken as infinitely sharp), and a warning
+// line for each thing it does not honour.
+#ifndef CCS_CLI_OBJ_TAGS_H
+#define CCS_CLI_OBJ_TAGS_H
+
+#include <string>
+#include <vector>
+
+#include "ccsmooth.h"
+#include "obj_reader.h"
+
+namespace ccs_cli {
+
+// --boundary as given on the command line; given = false: the OBJ decides.
+struct BoundaryChoice {
+    bool given = false;
+    int mode = ccs_boundary_edge_and_corner;  // ccs_boundary
+};
+
+// "edge-and-corner" or "edge-only".
+const char *boundary_name(int mode);
+
+struct TagPlan {
+    int boundary = ccs_boundary_edge_and_corner;  // ccs_boundary in effect
+    std::string boundary_source;  // "default", "--boundary" or
+                                  // "t interpolateboundary at FILE:LINE"
+    // Non-empty when the mesh cannot be built as tagged ("FILE:LINE:
+    // reason"): an open mesh, `t interpolateboundary` 0 (none) or an unknown
+    // value, and no --boundary.
+    std::string error;
+    std::vector<int> corners;  // `t corner` vertices of sharpness > 0
+    int semi_sharp = 0;        // of them below 10 (OpenSubdiv's infinity)
+    int smooth = 0;            // corner tags of sharpness <= 0 (no effect)
+    std::string ignored;       // names of the tags ignored, ", "-separated
+    std::string warnings;      // "FILE[:LINE]: warning: ...\n" lines
+};
+
+// `open`: the mesh has boundary edges (on a closed one the boundary tag has
+// no effect and is not checked).
+TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryChoice &flag, bool open);
+
+}  // namespace ccs_cli
+
+#endif
