@@ -17,11 +17,15 @@ namespace {
 
 const char kHelp[] =
     "Usage: ccsmooth curvature MESH.obj [--scheme cc|paper|tuned] [--delta D]\n"
+    "                          [--boundary edge-and-corner|edge-only]\n"
     "                          [--vertex V | --centre F] [--levels N]\n"
     "\n"
-    "Curvature near extraordinary points: for every vertex of valence != 4 and\n"
-    "every centre of an n-gon face (n != 4), or only vertex V / the centre of\n"
-    "face F (0-based indices, in file order), prints one CSV row per level band\n"
+    "Curvature near extraordinary points: for every interior vertex of valence\n"
+    "!= 4, every boundary vertex of other than 2 faces, every corner (t corner,\n"
+    "or with edge-and-corner a boundary vertex of one face) of more than one\n"
+    "face or inside the mesh, and every centre of an n-gon face (n != 4), or\n"
+    "only vertex V / the centre of face F (0-based indices, in file order),\n"
+    "prints one CSV row per level band\n"
     "m = 1..N: max |K| (Gaussian) and max |H| (mean curvature) over the samples\n"
     "of band m, and their growth per level max(m)/max(m-1) (empty at m = 1).\n"
     "Band m: the points at parameter distance in [2^-m, 2^(1-m)) (max norm of\n"
@@ -34,6 +38,7 @@ const char kHelp[] =
     "\n"
     "Options:\n"
     CCS_CLI_SCHEME_HELP
+    CCS_CLI_BOUNDARY_HELP
     "  --vertex V          only input vertex V (any valence)\n"
     "  --centre F          only the centre of input face F (an n-gon, n != 4)\n"
     "  --levels N          deepest level band (default 40; 1..50: beyond ~45 the\n"
@@ -44,10 +49,13 @@ const char kHelp[] =
     "  --quiet             no summary on stderr\n"
     "  -h, --help          this help\n"
     "\n"
-    "Columns: scheme, delta (the paper's blend at that valence; empty for tuned),\n"
-    "target (vertex or centre), index, valence, level, max_abs_K, max_abs_H,\n"
-    "growth_K, growth_H, samples. Unless --quiet, stderr gets per point the\n"
-    "range of growth per level over the last 10 levels.\n";
+    "Columns: scheme, delta (the paper's blend at that valence; empty for tuned\n"
+    "and at boundary and corner targets, where the plain Catmull-Clark boundary\n"
+    "and corner rules apply whatever the scheme), target (vertex: interior,\n"
+    "boundary, corner or centre), index, valence (faces around the point),\n"
+    "level, max_abs_K, max_abs_H, growth_K, growth_H, samples. Unless --quiet,\n"
+    "stderr gets per point the range of growth per level over the last 10\n"
+    "levels.\n";
 
 std::string scheme_name(const SchemeChoice &s)
 {
@@ -59,9 +67,12 @@ std::string scheme_name(const SchemeChoice &s)
     }
 }
 
-// The blend delta in effect at valence n ("" where there is none).
-std::string delta_column(const SchemeChoice &s, int n)
+// The blend delta in effect at valence n ("" where there is none: the
+// tuned rule, and the plain rules of boundary and corner vertices).
+std::string delta_column(const SchemeChoice &s, const RayTarget &t)
 {
+    if (t.kind == RayTarget::boundary_vertex || t.kind == RayTarget::corner_vertex) return "";
+    const int n = t.valence;
     const ccs_scheme *sc = s.get();
     double d;
     if (!sc || (sc->rule == ccs_rule_paper && sc->delta == CCS_DELTA_DEFAULT)) d = ccs_default_delta(n);
@@ -88,6 +99,7 @@ int run_curvature(int argc, char **argv)
     const std::string cmd = "curvature";
     std::string input;
     SchemeChoice scheme;
+    BoundaryChoice boundary;
     RayOptions ro;
     bool rule_given = false, delta_given = false, quiet = false;
     int vertex = -1, centre = -1;
@@ -103,6 +115,9 @@ int run_curvature(int argc, char **argv)
             if (a == "--scheme") rule_given = true;
             continue;
         }
+        s = parse_boundary_option(argc, argv, &i, boundary, err);
+        if (s < 0) return usage_error(cmd, err);
+        if (s > 0) continue;
         if (a == "--vertex" || a == "--centre" || a == "--levels" || a == "--rays" || a == "--points") {
             if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
             std::string v = argv[++i];
@@ -142,16 +157,17 @@ int run_curvature(int argc, char **argv)
     if (!finish_scheme(scheme, rule_given, delta_given, err)) return usage_error(cmd, err);
 
     LoadedMesh mesh;
-    if (!mesh.load(input, err) || !mesh.build(scheme, err)) {
+    if (!mesh.load(input, err, boundary) || !mesh.build(scheme, err)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
     if (!quiet) std::fputs(mesh.tag_warnings().c_str(), stderr);
     const ccs_obj &o = mesh.obj();
+    const MeshBoundary mb = mesh_boundary(o, mesh.tags().boundary, mesh.tags().corners);
     std::vector<RayTarget> targets;
     if (vertex >= 0 || centre >= 0) {
         RayTarget t;
-        if (vertex >= 0 && !vertex_target(o, mesh.surface(), vertex, t)) {
+        if (vertex >= 0 && !vertex_target(o, mesh.surface(), mb, vertex, t)) {
             std::fprintf(stderr, "ccsmooth: %s: vertex %d: %s\n", input.c_str(), vertex,
                          vertex < o.vertex_count ? "in no face" : ("out of range (the mesh has " +
                                                                    std::to_string(o.vertex_count) + " vertices)").c_str());
@@ -166,10 +182,11 @@ int run_curvature(int argc, char **argv)
         }
         targets.push_back(t);
     } else {
-        targets = extraordinary_targets(o, mesh.surface());
+        targets = extraordinary_targets(o, mesh.surface(), mb);
         if (targets.empty() && !quiet)
-            std::fprintf(stderr, "ccsmooth: %s: no extraordinary points (every vertex has valence 4 and "
-                                 "every face is a quad)\n", input.c_str());
+            std::fprintf(stderr, "ccsmooth: %s: no extraordinary points (every vertex is regular: valence 4 "
+                                 "inside, 2 faces on the boundary, 1 at a corner; every face is a quad)\n",
+                         input.c_str());
     }
 
     const std::string name = scheme_name(scheme);
@@ -178,11 +195,11 @@ int run_curvature(int argc, char **argv)
         std::vector<BandCurvature> bands;
         if (!ray_curvature(mesh.surface(), t, ro, bands, err)) {
             std::fprintf(stderr, "ccsmooth: %s: %s %d: %s\n", input.c_str(),
-                         t.kind == RayTarget::vertex ? "vertex" : "centre of face", t.index, err.c_str());
+                         t.kind == RayTarget::centre ? "centre of face" : "vertex", t.index, err.c_str());
             return kExitFailure;
         }
-        const std::string delta = delta_column(scheme, t.valence);
-        const char *kind = t.kind == RayTarget::vertex ? "vertex" : "centre";
+        const std::string delta = delta_column(scheme, t);
+        const char *kind = target_kind_name(t.kind);
         double gk_lo = INFINITY, gk_hi = -INFINITY, gh_lo = INFINITY, gh_hi = -INFINITY;
         for (size_t m = 0; m < bands.size(); ++m) {
             const BandCurvature &b = bands[m];

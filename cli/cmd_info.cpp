@@ -8,6 +8,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "mesh_boundary.h"
 #include "surface_loader.h"
 
 namespace ccs_cli {
@@ -16,14 +17,18 @@ namespace {
 
 const char kHelp[] =
     "Usage: ccsmooth info IN.obj [--scheme cc|paper|tuned] [--delta D]\n"
+    "                  [--boundary edge-and-corner|edge-only]\n"
     "\n"
     "Prints vertex and face counts, faces by size, the valence histogram,\n"
-    "extraordinary vertices, boundary edges, non-manifold problems and whether\n"
-    "ccsmooth supports the mesh (the answer of ccs_surface_build).\n"
+    "extraordinary vertices, the boundary (edges, vertices, boundary vertices of\n"
+    "other than two faces, corners, the boundary interpolation and where it came\n"
+    "from), non-manifold problems and whether ccsmooth supports the mesh (the\n"
+    "answer of ccs_surface_build).\n"
     "Exit status: 0 supported, 1 not supported or unreadable, 2 bad arguments.\n"
     "\n"
     "Options:\n"
-    CCS_CLI_SCHEME_HELP;
+    CCS_CLI_SCHEME_HELP
+    CCS_CLI_BOUNDARY_HELP;
 
 struct Dsu {
     std::vector<int> parent;
@@ -53,6 +58,7 @@ int run_info(int argc, char **argv)
     const std::string cmd = "info";
     std::string input;
     SchemeChoice scheme;
+    BoundaryChoice boundary_flag;
     bool rule_given = false, delta_given = false;
     for (int i = 0; i < argc; ++i) {
         std::string a = argv[i], err;
@@ -66,6 +72,9 @@ int run_info(int argc, char **argv)
             if (a == "--scheme") rule_given = true;
             continue;
         }
+        s = parse_boundary_option(argc, argv, &i, boundary_flag, err);
+        if (s < 0) return usage_error(cmd, err);
+        if (s > 0) continue;
         if (!a.empty() && a[0] == '-') return usage_error(cmd, "unknown option '" + a + "'");
         if (!input.empty()) return usage_error(cmd, "unexpected argument '" + a + "'");
         input = a;
@@ -75,11 +84,13 @@ int run_info(int argc, char **argv)
     if (!finish_scheme(scheme, rule_given, delta_given, err)) return usage_error(cmd, err);
 
     LoadedMesh mesh;
-    if (!mesh.load(input, err)) {
+    if (!mesh.load(input, err, boundary_flag)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
+    std::fputs(mesh.tag_warnings().c_str(), stderr);
     const ccs_obj &o = mesh.obj();
+    const TagPlan &tags = mesh.tags();
 
     // Corners, and the edges they start.
     std::vector<int> corner_face, corner_start;
@@ -165,18 +176,44 @@ int run_info(int argc, char **argv)
     std::printf("extraordinary vertices (interior, valence != 4): %lld, by valence: %s\n", interior_ev,
                 histogram(ev_valences).c_str());
     std::printf("boundary edges: %lld (%lld boundary vertices)\n", boundary, boundary_vertices);
+    {
+        const MeshBoundary mb = mesh_boundary(o, tags.boundary, tags.corners);
+        std::map<int, long long> bev;
+        long long tagged = 0, one_face = 0;  // one_face: untagged
+        for (int v = 0; v < o.vertex_count; ++v) {
+            const size_t x = static_cast<size_t>(v);
+            if (mb.on_boundary[x] && mb.faces[x] != 2) ++bev[mb.faces[x]];
+            tagged += mb.tagged[x];
+            one_face += mb.on_boundary[x] && mb.faces[x] == 1 && !mb.tagged[x];
+        }
+        long long bev_total = 0;
+        for (const auto &kv : bev) bev_total += kv.second;
+        std::printf("boundary extraordinary vertices (faces != 2): %lld, by faces: %s\n", bev_total,
+                    histogram(bev).c_str());
+        const bool ec = tags.boundary == ccs_boundary_edge_and_corner;
+        std::string smooth = !ec && one_face ? " (edge-only keeps " + std::to_string(one_face) + " smooth)" : "";
+        std::printf("corners (interpolated vertices): %lld: %lld tagged (t corner), %lld boundary vertices of one "
+                    "face%s\n",
+                    tagged + (ec ? one_face : 0), tagged, ec ? one_face : 0, smooth.c_str());
+        if (!tags.error.empty())
+            std::printf("boundary interpolation: not supported (%s)\n", tags.boundary_source.c_str());
+        else
+            std::printf("boundary interpolation: %s (%s)\n", boundary_name(tags.boundary),
+                        tags.boundary_source.c_str());
+    }
     std::printf("non-manifold edges (more than two faces): %lld\n", nonmanifold_edges);
     std::printf("edges used twice in one direction (inconsistent orientation): %lld\n", flipped);
     std::printf("non-manifold vertices (faces form more than one fan): %lld\n", nonmanifold_vertices);
     std::printf("faces repeating a vertex: %lld\n", repeated);
-    if (o.ignored_tags[0] || o.corner_count || o.hole_count)
-        std::printf("tags not honoured: %s%s%s\n", o.ignored_tags, o.corner_count ? " corner" : "",
-                    o.hole_count ? " hole" : "");
+    if (!tags.ignored.empty()) std::printf("tags not honoured: %s\n", tags.ignored.c_str());
+    if (tags.semi_sharp)
+        std::printf("semi-sharp corner tags (taken as infinitely sharp): %d\n", tags.semi_sharp);
     std::printf("scheme: %s\n", scheme.describe().c_str());
 
     ccs_status st;
     if (!mesh.build(scheme, err, &st)) {
-        std::printf("supported: no (%s)\n", ccs_status_string(st));
+        std::printf("supported: no (%s)\n",
+                    tags.error.empty() ? ccs_status_string(st) : "boundary interpolation");
         std::printf("reason: %s\n", err.c_str());
         return kExitFailure;
     }

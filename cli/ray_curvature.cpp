@@ -25,11 +25,25 @@ void corner_uv(int corner, double s, double t, double *u, double *v)
 
 }  // namespace
 
-bool vertex_target(const ccs_obj &obj, const ccs_surface *surface, int v, RayTarget &out)
+const char *target_kind_name(RayTarget::Kind kind)
+{
+    switch (kind) {
+    case RayTarget::centre: return "centre";
+    case RayTarget::boundary_vertex: return "boundary";
+    case RayTarget::corner_vertex: return "corner";
+    default: return "vertex";
+    }
+}
+
+bool vertex_target(const ccs_obj &obj, const ccs_surface *surface, const MeshBoundary &mb, int v,
+                   RayTarget &out)
 {
     if (v < 0 || v >= obj.vertex_count) return false;
     out = RayTarget();
-    out.kind = RayTarget::vertex;
+    const size_t x = static_cast<size_t>(v);
+    out.kind = mb.corner[x]        ? RayTarget::corner_vertex
+               : mb.on_boundary[x] ? RayTarget::boundary_vertex
+                                   : RayTarget::vertex;
     out.index = v;
     for (int f = 0, at = 0; f < obj.face_count; at += obj.face_sizes[f], ++f) {
         const int n = obj.face_sizes[f];
@@ -64,17 +78,13 @@ bool centre_target(const ccs_obj &obj, const ccs_surface *surface, int f, RayTar
     return true;
 }
 
-std::vector<RayTarget> extraordinary_targets(const ccs_obj &obj, const ccs_surface *surface)
+std::vector<RayTarget> extraordinary_targets(const ccs_obj &obj, const ccs_surface *surface,
+                                             const MeshBoundary &mb)
 {
-    std::vector<int> valence(static_cast<size_t>(obj.vertex_count), 0);
-    for (int f = 0, at = 0; f < obj.face_count; at += obj.face_sizes[f], ++f)
-        for (int k = 0; k < obj.face_sizes[f]; ++k) ++valence[static_cast<size_t>(obj.face_vertices[at + k])];
     std::vector<RayTarget> out;
     RayTarget t;
     for (int v = 0; v < obj.vertex_count; ++v)
-        if (valence[static_cast<size_t>(v)] != 0 && valence[static_cast<size_t>(v)] != 4 &&
-            vertex_target(obj, surface, v, t))
-            out.push_back(t);
+        if (mb.irregular(v) && vertex_target(obj, surface, mb, v, t)) out.push_back(t);
     for (int f = 0; f < obj.face_count; ++f)
         if (obj.face_sizes[f] != 4 && centre_target(obj, surface, f, t)) out.push_back(t);
     return out;

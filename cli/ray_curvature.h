@@ -1,11 +1,13 @@
 // Curvature along rays towards an extraordinary point of a surface, level
 // band by level band (`ccsmooth curvature`).
 //
-// A target is an input vertex (normally of valence != 4) or the centre of
-// an input n-gon (n != 4, which one Catmull-Clark step turns into a vertex
-// of valence n). It sits at a corner of every ptex face around it: corner k
-// of a quad that has it as vertex k, (0,0) of sub-face k of an n-gon at its
-// corner k, (1,1) of every sub-face of the n-gon whose centre it is.
+// A target is an input vertex (normally of valence != 4; on the boundary of
+// an open mesh of faces != 2; a corner of faces != 1 or inside) or the
+// centre of an input n-gon (n != 4, which one Catmull-Clark step turns into
+// a vertex of valence n). It sits at a corner of every ptex face around it:
+// corner k of a quad that has it as vertex k, (0,0) of sub-face k of an
+// n-gon at its corner k, (1,1) of every sub-face of the n-gon whose centre
+// it is.
 //
 // Level band m (m = 1, 2, ...) is the set of points at parameter distance
 // in [2^-m, 2^(1-m)) from the target's corner, the distance measured in the
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "ccsmooth.h"
+#include "mesh_boundary.h"
 #include "obj_reader.h"
 
 namespace ccs_cli {
@@ -33,23 +36,33 @@ namespace ccs_cli {
 constexpr int kMaxRayLevel = 50;
 
 struct RayTarget {
-    enum Kind { vertex, centre };
+    // vertex: an interior vertex (the scheme's rule); boundary_vertex,
+    // corner_vertex: a boundary vertex, a corner (the plain boundary and
+    // corner rules there, whatever the scheme).
+    enum Kind { vertex, centre, boundary_vertex, corner_vertex };
     Kind kind = vertex;
-    int index = 0;    // input vertex (vertex) or input face (centre), 0-based
+    int index = 0;    // input vertex, or input face for a centre, 0-based
     int valence = 0;  // faces around it (the n-gon's size for a centre)
     // The ptex faces around it and which of their corners it is:
     // 0 (0,0), 1 (1,0), 2 (1,1), 3 (0,1).
     std::vector<int> ptex_face, corner;
 };
 
-// The ptex corners of input vertex v (any valence) / of the centre of
-// input face f (n-gons only; false for a quad or an out-of-range index).
-bool vertex_target(const ccs_obj &obj, const ccs_surface *surface, int v, RayTarget &out);
+// "vertex", "centre", "boundary" or "corner".
+const char *target_kind_name(RayTarget::Kind kind);
+
+// The ptex corners of input vertex v (any valence; its kind from `mb`) /
+// of the centre of input face f (n-gons only; false for a quad or an
+// out-of-range index).
+bool vertex_target(const ccs_obj &obj, const ccs_surface *surface, const MeshBoundary &mb, int v,
+                   RayTarget &out);
 bool centre_target(const ccs_obj &obj, const ccs_surface *surface, int f, RayTarget &out);
 
-// Every extraordinary point: vertices in a face with valence != 4 (in
-// vertex order), then the centres of faces with size != 4 (in face order).
-std::vector<RayTarget> extraordinary_targets(const ccs_obj &obj, const ccs_surface *surface);
+// Every extraordinary point: the irregular vertices (MeshBoundary::
+// irregular, in vertex order), then the centres of faces with size != 4 (in
+// face order).
+std::vector<RayTarget> extraordinary_targets(const ccs_obj &obj, const ccs_surface *surface,
+                                             const MeshBoundary &mb);
 
 struct RayOptions {
     int levels = 40;  // bands 1..levels

@@ -58,6 +58,13 @@ if build_cli
     override_options: ['cpp_std=c++17'])
   test('cli_eval', test_cli_eval, args: [ccsmooth_exe], suite: 'cli', timeout: 120)
 
+  test_cli_tags = executable('test_cli_tags', 'test_cli_tags.cpp',
+    cpp_args: test_c_args,
+    include_directories: cli_test_inc,
+    dependencies: [cli_core_dep] + test_dep,
+    override_options: ['cpp_std=c++17'])
+  test('cli_tags', test_cli_tags, args: [ccsmooth_exe], suite: 'cli', timeout: 120)
+
   test_cli_ray_curvature = executable('test_cli_ray_curvature', 'test_cli_ray_curvature.cpp',
     cpp_args: test_c_args,
     include_directories: cli_test_inc,

@@ -81,6 +81,9 @@ int main(int argc, char **argv)
     expect_failure("bad --boundary", {"tessellate", cage, "-o", glb, "--boundary", "none"}, 2,
                    {"--boundary must be edge-and-corner or edge-only, not 'none'"}, out);
     expect_failure("--boundary without value", {"eval", cage, "--boundary"}, 2, {"--boundary needs a value"}, out);
+    expect_failure("info bad --boundary", {"info", cage, "--boundary", "corner"}, 2, {"--boundary"}, out);
+    expect_failure("curvature bad --boundary", {"curvature", cage, "--boundary", "EDGE-ONLY"}, 2, {"--boundary"},
+                   out);
     // Unwritable output: a folder that does not exist, a "folder" that is a
     // file, and the output folder itself as the name.
     expect_failure("missing output folder", {"tessellate", cage, "-o", out / "no/such/dir/x.glb"}, 1,
@@ -138,13 +141,14 @@ int main(int argc, char **argv)
     }
     RunResult ht = run({g_tool, "curvature", "--help"});
     CHECK(ht.status == 0 && contains(ht.out, "tuned") && contains(ht.out, "--levels"));
-    for (const char *c : {"tessellate", "eval"}) {
+    for (const char *c : {"tessellate", "eval", "info", "curvature"}) {
         RunResult hc = run({g_tool, c, "--help"});
         CHECK_MSG(hc.status == 0 && contains(hc.out, "cc|paper|tuned") &&
                       contains(hc.out, "--boundary edge-and-corner|edge-only"),
                   "%s --help: %s", c, hc.out.c_str());
     }
-    // With --boundary the tag 0 is overridden, and a warning says so.
+    // With --boundary the tag 0 is overridden, and a warning says so; info
+    // reports "supported: no" with the tag's line when it is not.
     {
         RunResult ok0 = run({g_tool, "tessellate", shared_mesh("catmark_edgenone"), "-o", glb, "--level", "1",
                              "--boundary", "edge-only"});
@@ -153,6 +157,10 @@ int main(int argc, char **argv)
                                         "interpolateboundary 0 (none, not supported)"),
                   "edgenone --boundary edge-only: exit %d: %s", ok0.status, ok0.err.c_str());
         std::remove(glb.c_str());
+        RunResult in0 = run({g_tool, "info", shared_mesh("catmark_edgenone")});
+        CHECK_MSG(in0.status == 1 && contains(in0.out, "supported: no (boundary interpolation)") &&
+                      contains(in0.out, "reason: " + shared_mesh("catmark_edgenone") + ":4: t interpolateboundary 0"),
+                  "info edgenone: %s", in0.out.c_str());
     }
     RunResult nm = run({g_tool, "info", in / "fin.obj"});
     CHECK_MSG(nm.status == 1 && contains(nm.out, "non-manifold edges (more than two faces): 1") &&

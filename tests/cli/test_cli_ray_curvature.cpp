@@ -19,6 +19,10 @@
 //      pentagonal prism (corner (1,1) of every sub-face) are bounded with
 //      tuned; a mesh without extraordinary points gives the header only;
 //      bad arguments are usage errors.
+//   4. Open meshes: boundary vertices of other than two faces and corners
+//      (tagged, or of one face under edge-and-corner when asked for) are
+//      targets named boundary / corner, without delta (the plain rules
+//      apply there, so cc and tuned give the same rows).
 // Usage: test_cli_ray_curvature PATH/TO/ccsmooth
 #include <cmath>
 #include <cstring>
@@ -330,6 +334,69 @@ int main(int argc, char **argv)
     CHECK_MSG(torus.status == 0 && torus.out.find('\n') == torus.out.size() - 1 && contains(torus.err, "no extraordinary"),
               "torus: exit %d: %s / %s", torus.status, torus.out.c_str(), torus.err.c_str());
 
+    // 4. Open meshes. catmark_flap (4 boundary vertices of one face, 4 of
+    // two): regular with edge-and-corner (no targets); with edge-only the
+    // one-face vertices are boundary extraordinary points; --vertex 0 is a
+    // corner. Boundary points follow the plain rules whatever the scheme:
+    // same rows for cc and tuned, no delta.
+    {
+        RunResult flap = run({g_tool, "curvature", shared_mesh("catmark_flap")});
+        CHECK_MSG(flap.status == 0 && flap.out.find('\n') == flap.out.size() - 1 &&
+                      contains(flap.err, "no extraordinary points"),
+                  "flap: exit %d: %s / %s", flap.status, flap.out.c_str(), flap.err.c_str());
+        Table eo = run_table({shared_mesh("catmark_flap"), "--boundary", "edge-only", "--levels", "12"});
+        CHECK_MSG(eo.size() == 4, "flap edge-only: %zu targets", eo.size());
+        for (const auto &kv : eo) {
+            const Row &r = kv.second[1];
+            CHECK_MSG(kv.first.first == "boundary" && r.valence == 1 && r.delta.empty() && kv.second.size() == 13,
+                      "flap edge-only %s %d: valence %d, delta '%s'", kv.first.first.c_str(), kv.first.second,
+                      r.valence, r.delta.c_str());
+        }
+        Table c0 = run_table({shared_mesh("catmark_flap"), "--vertex", "0", "--levels", "12"});
+        CHECK_MSG(c0.size() == 1 && c0.count({"corner", 0}) && c0.begin()->second[1].valence == 1,
+                  "flap --vertex 0: %zu targets", c0.size());
+
+        // catmark_xord_boundary: boundary vertices of 3..6 faces.
+        Table xc = run_table({shared_mesh("catmark_xord_boundary"), "--scheme", "cc", "--levels", "20"});
+        Table xt = run_table({shared_mesh("catmark_xord_boundary"), "--scheme", "tuned", "--levels", "20"});
+        std::map<int, int> faces;
+        for (const auto &kv : xc) {
+            const std::vector<Row> &v = kv.second;
+            CHECK(kv.first.first == "boundary" && v[1].delta.empty());
+            ++faces[v[1].valence];
+            const auto it = xt.find(kv.first);
+            bool same = it != xt.end() && it->second.size() == v.size();
+            for (size_t m = 1; same && m < v.size(); ++m)
+                same = v[m].K == it->second[m].K && v[m].H == it->second[m].H;
+            CHECK_MSG(same, "xord_boundary %d: cc and tuned rows differ", kv.first.second);
+            std::printf("  xord_boundary vertex %d (%d faces): growth per level 10..20 |K| %.4f, |H| %.4f\n",
+                        kv.first.second, v[1].valence, geo_growth(v, 10, 20, true), geo_growth(v, 10, 20, false));
+        }
+        CHECK_MSG(xc.size() == xt.size() && faces[3] == 1 && faces[4] == 1 && faces[5] == 1 && faces[6] == 1,
+                  "xord_boundary: %zu targets", xc.size());
+
+        // The holed grid: an interior corner, a tagged boundary corner of
+        // two faces, the hole's corners (three faces), boundary vertices of
+        // three faces next to the split quad and the hexagon, and the
+        // n-gon centres.
+        const std::string holed = dir / "holed.obj";
+        write_file(holed, holed_grid_obj());
+        Table h = run_table({holed, "--levels", "10"});
+        int corners = 0, boundary3 = 0, centres = 0;
+        for (const auto &kv : h) {
+            const Row &r = kv.second[1];
+            if (kv.first.first == "corner") ++corners;
+            if (kv.first.first == "boundary" && r.valence == 3) ++boundary3;
+            if (kv.first.first == "centre") ++centres;
+            CHECK_MSG(kv.first.first == "centre" || kv.first.first == "vertex" || r.delta.empty(),
+                      "holed %s %d: delta '%s'", kv.first.first.c_str(), kv.first.second, r.delta.c_str());
+        }
+        CHECK_MSG(h.count({"corner", 8}) && h.at({"corner", 8})[1].valence == 4 && h.count({"corner", 45}) &&
+                      h.at({"corner", 45})[1].valence == 2 && corners == 2 && centres == 4 && boundary3 >= 4,
+                  "holed grid: %zu targets, %d corners, %d boundary of 3 faces, %d centres", h.size(), corners,
+                  boundary3, centres);
+    }
+
     // Errors.
     struct Bad {
         std::vector<std::string> args;
@@ -347,6 +414,7 @@ int main(int argc, char **argv)
         {{cage, "--centre", "0"}, 1, "a quad"},
         {{dir / "missing.obj"}, 1, "No such file"},
         {{shared_mesh("catmark_nonman_edge100")}, 1, "non_manifold_edge"},
+        {{cage, "--boundary", "none"}, 2, "--boundary"},
     };
     for (const Bad &b : bad) {
         std::vector<std::string> argv = {g_tool, "curvature"};

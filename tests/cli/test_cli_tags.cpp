@@ -1,0 +1,172 @@
+// Suite 'cli': OpenSubdiv tags and open meshes through the tool.
+//   - `t interpolateboundary` sets the boundary interpolation when there is
+//     no --boundary; --boundary wins over it, with a warning; `info` says
+//     which is in effect and where it came from, and reports boundary edges
+//     and vertices, boundary vertices of other than two faces and corners;
+//   - `t corner` vertices are interpolated (their limit point is the control
+//     point), also semi-sharp ones (rounded up, with a warning);
+//   - every other tag is named in one warning line, once per run, by every
+//     command; `smoothtriangles catmark` (the default rule) is not.
+// Usage: test_cli_tags PATH/TO/ccsmooth
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "cli_test_util.h"
+#include "obj_reader.h"
+
+using namespace clitest;
+
+namespace {
+
+std::string g_tool;
+
+size_t count(const std::string &hay, const std::string &needle)
+{
+    size_t n = 0;
+    for (size_t at = hay.find(needle); at != std::string::npos; at = hay.find(needle, at + 1)) ++n;
+    return n;
+}
+
+void expect_info(const std::string &label, const std::vector<std::string> &args,
+                 const std::vector<std::string> &lines)
+{
+    std::vector<std::string> argv = {g_tool, "info"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    RunResult r = run(argv);
+    CHECK_MSG(r.status == 0, "%s: exit %d: %s", label.c_str(), r.status, r.err.c_str());
+    for (const std::string &l : lines)
+        CHECK_MSG(contains(r.out, l + "\n"), "%s: no line '%s' in:\n%s", label.c_str(), l.c_str(), r.out.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) return 2;
+    g_tool = argv[1];
+    TempDir dir;
+    const std::string edgeonly = shared_mesh("catmark_edgeonly");
+
+    // 1. info: the boundary and where its interpolation came from.
+    expect_info("edgeonly", {edgeonly},
+                {"boundary edges: 32 (32 boundary vertices)",
+                 "boundary extraordinary vertices (faces != 2): 16, by faces: 1:16",
+                 "corners (interpolated vertices): 6: 6 tagged (t corner), 0 boundary vertices of one face "
+                 "(edge-only keeps 10 smooth)",
+                 "boundary interpolation: edge-only (t interpolateboundary 2 at " + edgeonly + ":4)",
+                 "semi-sharp corner tags (taken as infinitely sharp): 2", "supported: yes"});
+    expect_info("edgeonly --boundary edge-and-corner", {edgeonly, "--boundary", "edge-and-corner"},
+                {"corners (interpolated vertices): 16: 6 tagged (t corner), 10 boundary vertices of one face",
+                 "boundary interpolation: edge-and-corner (--boundary)", "supported: yes"});
+    expect_info("edgecorner", {shared_mesh("catmark_edgecorner")},
+                {"boundary interpolation: edge-and-corner (t interpolateboundary 1 at " +
+                 shared_mesh("catmark_edgecorner") + ":4)"});
+    const std::string holed = dir / "holed.obj";
+    write_file(holed, holed_grid_obj());
+    expect_info("holed grid", {holed},
+                {"boundary edges: 33 (33 boundary vertices)",
+                 "boundary extraordinary vertices (faces != 2): 12, by faces: 1:6 3:6",
+                 "corners (interpolated vertices): 8: 2 tagged (t corner), 6 boundary vertices of one face",
+                 "boundary interpolation: edge-and-corner (default)", "supported: yes"});
+    expect_info("holed grid edge-only", {holed, "--boundary", "edge-only"},
+                {"corners (interpolated vertices): 2: 2 tagged (t corner), 0 boundary vertices of one face "
+                 "(edge-only keeps 6 smooth)",
+                 "boundary interpolation: edge-only (--boundary)"});
+    expect_info("flap (no tags)", {shared_mesh("catmark_flap")},
+                {"boundary edges: 8 (8 boundary vertices)",
+                 "corners (interpolated vertices): 4: 0 tagged (t corner), 4 boundary vertices of one face",
+                 "boundary interpolation: edge-and-corner (default)"});
+    expect_info("closed cube", {shared_mesh("catmark_cube")},
+                {"boundary edges: 0 (0 boundary vertices)",
+                 "boundary extraordinary vertices (faces != 2): 0, by faces: -"});
+    // On a closed mesh `t interpolateboundary 0` has nothing to do.
+    write_file(dir / "closed0.obj", read_file(shared_mesh("catmark_cube")) + "t interpolateboundary 1/0/0 0\n");
+    expect_info("closed with tag 0", {dir / "closed0.obj"}, {"supported: yes"});
+
+    // 2. The override warning: once, naming the tag's line; none when the
+    // flag agrees with the tag.
+    {
+        RunResult r = run({g_tool, "eval", edgeonly, "--boundary", "edge-and-corner"}, "0 0.5 0.5\n");
+        CHECK_MSG(r.status == 0 &&
+                      count(r.err, edgeonly + ":4: warning: --boundary edge-and-corner overrides t interpolateboundary "
+                                              "2 (edge-only)\n") == 1,
+                  "eval override: %s", r.err.c_str());
+        RunResult same = run({g_tool, "eval", edgeonly, "--boundary", "edge-only"}, "0 0.5 0.5\n");
+        CHECK_MSG(same.status == 0 && !contains(same.err, "overrides"), "eval same: %s", same.err.c_str());
+    }
+
+    // 3. Ignored tags: one line, every command, once; semi-sharp and smooth
+    // corners: one line.
+    const std::string tagged = dir / "tagged.obj";
+    write_file(tagged, read_file(shared_mesh("catmark_cube")) +
+                           "t crease 2/1/0 0 1 2.0\nt crease 2/1/0 1 3 10.0\nt hole 1/0/0 2\n"
+                           "t vertexedit 0/0/0\nt creasemethod 0/0/1 chaikin\n"
+                           "t facevaryinginterpolateboundary 1/0/0 1\nt smoothtriangles 0/0/1 smooth\n"
+                           "t vertexedit 0/0/0\nt corner 1/1/0 3 2.0\nt corner 1/1/0 5 0\nt corner 1/1/0 6 10\n");
+    const std::string ignored_line =
+        tagged + ": warning: tags ignored (not supported yet): crease, vertexedit, creasemethod, "
+                 "facevaryinginterpolateboundary, smoothtriangles, hole\n";
+    const std::string corner_line =
+        tagged + ": warning: 1 corner tag vertex has sharpness below 10: taken as infinitely sharp (semi-sharp "
+                 "corners are not supported); 1 corner tag vertex has sharpness 0: ignored (smooth)\n";
+    const std::string glb = dir / "t.glb";
+    const std::vector<std::vector<std::string>> commands = {
+        {"tessellate", tagged, "-o", glb, "--level", "1"}, {"eval", tagged}, {"info", tagged}, {"curvature", tagged,
+                                                                                                "--levels", "2"}};
+    for (const auto &c : commands) {
+        std::vector<std::string> argv = {g_tool};
+        argv.insert(argv.end(), c.begin(), c.end());
+        RunResult r = run(argv, "0 0.5 0.5\n");
+        CHECK_MSG(r.status == 0 && count(r.err, ignored_line) == 1 && count(r.err, corner_line) == 1 &&
+                      count(r.err, "warning:") == 2,
+                  "%s: exit %d: %s", c[0].c_str(), r.status, r.err.c_str());
+        if (c[0] == "info")
+            CHECK_MSG(contains(r.out, "tags not honoured: crease, vertexedit, creasemethod, "
+                                      "facevaryinginterpolateboundary, smoothtriangles, hole\n") &&
+                          contains(r.out, "corners (interpolated vertices): 2: 2 tagged (t corner)") &&
+                          contains(r.out, "semi-sharp corner tags (taken as infinitely sharp): 1\n"),
+                      "info tagged: %s", r.out.c_str());
+    }
+    {
+        RunResult q = run({g_tool, "tessellate", tagged, "-o", glb, "--level", "1", "--quiet"});
+        CHECK_MSG(q.status == 0 && q.err.empty(), "--quiet: %s", q.err.c_str());
+    }
+    // The default triangle rule needs no warning.
+    {
+        RunResult r = run({g_tool, "tessellate", shared_mesh("catmark_smoothtris0"), "-o", glb, "--level", "1"});
+        CHECK_MSG(r.status == 0 && !contains(r.err, "warning"), "smoothtris0: %s", r.err.c_str());
+        RunResult i = run({g_tool, "info", shared_mesh("catmark_smoothtris0")});
+        CHECK_MSG(i.status == 0 && !contains(i.out, "tags not honoured"), "info smoothtris0: %s", i.out.c_str());
+    }
+
+    // 4. Corners are interpolated: on the cube, tagged vertex 3 (sharpness
+    // 2, rounded up) and 6 are their control points in the limit, vertex 5
+    // (sharpness 0) is not; the cube's face 0 is (0, 1, 3, 2), face 2
+    // (4, 5, 7, 6) (catmark_cube.obj).
+    {
+        ccs_obj o;
+        char msg[256];
+        CHECK(ccs_obj_load(tagged.c_str(), &o, msg, sizeof msg) == 0);
+        RunResult r = run({g_tool, "eval", tagged}, "0 1 1\n2 0 1\n2 1 0\n");
+        std::istringstream in(r.out);
+        double p[3][9];
+        bool ok = r.status == 0;
+        for (int s = 0; s < 3 && ok; ++s)
+            for (int k = 0; k < 9 && ok; ++k) ok = static_cast<bool>(in >> p[s][k]);
+        CHECK_MSG(ok, "eval corners: %s", r.err.c_str());
+        auto off = [&](const double *x, int v) {
+            const double *c = &o.positions[3 * v];
+            return std::fabs(x[0] - c[0]) + std::fabs(x[1] - c[1]) + std::fabs(x[2] - c[2]);
+        };
+        if (ok) {
+            CHECK_MSG(o.face_vertices[2] == 3 && off(p[0], 3) < 1e-14, "vertex 3 off by %.3g", off(p[0], 3));
+            CHECK_MSG(o.face_vertices[11] == 6 && off(p[1], 6) < 1e-14, "vertex 6 off by %.3g", off(p[1], 6));
+            CHECK_MSG(o.face_vertices[9] == 5 && off(p[2], 5) > 0.1, "vertex 5 (smooth) off by %.3g", off(p[2], 5));
+            std::printf("  cube: tagged corners at their control points (%.2g, %.2g), sharpness 0 smooth (%.2g)\n",
+                        off(p[0], 3), off(p[1], 6), off(p[2], 5));
+        }
+        ccs_obj_free(&o);
+    }
+    return TEST_RESULT();
+}
