@@ -70,6 +70,7 @@ struct BatchBuffers {
     std::vector<double> P, N, D;
     std::vector<float> Pf, Nf;  // streaming
     std::vector<unsigned char> flags;
+    std::vector<size_t> grid_index;  // grid blocks: each point's grid index
     BatchBuffers() : S(kBatch), P(3 * kBatch), N(3 * kBatch), D(15 * kBatch), flags(kBatch) {}
 };
 
@@ -119,6 +120,148 @@ ccs_status eval_batch(const ccs_surface *surface, size_t at, size_t n, const Sam
     return st;
 }
 
+// Largest inner grid evaluated through ccs_surface_evaluate_grid (its
+// (res+1)^2 scratch per thread: 1.6 MB of positions and normals at 256).
+constexpr int kGridMax = 256;
+
+bool grid_block(const PointBlock &blk)
+{
+    return blk.nu == blk.nv && blk.nu >= 2 && blk.nu <= kGridMax && (blk.nu & (blk.nu - 1)) == 0;
+}
+
+struct GridBuffers {
+    std::vector<double> P, N, D;
+    std::vector<unsigned char> flags;
+    std::vector<ccs_sample> S;
+};
+
+// A block whose inner grid is a power-of-two square: the ptex face on that
+// grid in one call (regular patches share their basis rows), its points
+// picked from it (side points too, where they lie on the grid; others, as
+// on adaptive sides, one by one).
+ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, const double *xuv,
+                           const SampleRequest &req, TessMesh &out, GridBuffers &g, BatchBuffers &b,
+                           std::vector<size_t> &corners, ccs_error &e)
+{
+    const int res = blk.nu;
+    const size_t G = static_cast<size_t>(res + 1) * static_cast<size_t>(res + 1);
+    g.P.resize(3 * G);
+    g.N.resize(3 * G);
+    g.flags.resize(G);
+    ccs_outputs o;
+    std::memset(&o, 0, sizeof o);
+    o.P = g.P.data();
+    o.N = g.N.data();
+    o.flags = g.flags.data();
+    if (req.curvature) {
+        g.D.resize(15 * G);
+        o.Su = g.D.data();
+        o.Sv = g.D.data() + 3 * G;
+        o.Suu = g.D.data() + 6 * G;
+        o.Suv = g.D.data() + 9 * G;
+        o.Svv = g.D.data() + 12 * G;
+    }
+    std::memset(&e, 0, sizeof e);
+    e.sample = -1;
+    ccs_status st = ccs_surface_evaluate_grid(surface, blk.face, res, &o, &e);
+    if (!CCS_SUCCEEDED(st)) {
+        g.S.assign(1, ccs_sample{blk.face, 0.0, 0.0});
+        e.sample = 0;
+        return st;
+    }
+    const size_t inner = static_cast<size_t>(res - 1) * static_cast<size_t>(res - 1);
+    const size_t n = blk.explicit_count + inner;
+    // Grid index of each of the block's points, or G where a side point is
+    // off the grid.
+    b.S.resize(std::max(b.S.size(), n));
+    std::vector<size_t> &at = b.grid_index;
+    at.resize(n);
+    size_t off_grid = 0;
+    for (size_t k = 0; k < blk.explicit_count; ++k) {
+        double u = xuv[2 * (blk.explicit_first + k)], v = xuv[2 * (blk.explicit_first + k) + 1];
+        double iu = u * res, iv = v * res;
+        if (iu == static_cast<double>(static_cast<int>(iu)) && iv == static_cast<double>(static_cast<int>(iv)))
+            at[k] = static_cast<size_t>(iv) * static_cast<size_t>(res + 1) + static_cast<size_t>(iu);
+        else {
+            at[k] = G;
+            b.S[off_grid++] = ccs_sample{blk.face, u, v};
+        }
+    }
+    for (size_t q = 0; q < inner; ++q) {
+        size_t i = q % static_cast<size_t>(res - 1) + 1, j = q / static_cast<size_t>(res - 1) + 1;
+        at[blk.explicit_count + q] = j * static_cast<size_t>(res + 1) + i;
+    }
+    // Off-grid side points (adaptive sides): evaluated one batch at a time.
+    std::vector<double> &xP = b.P, &xN = b.N, &xD = b.D;
+    std::vector<unsigned char> &xf = b.flags;
+    if (off_grid) {
+        xP.resize(3 * off_grid);
+        xN.resize(3 * off_grid);
+        xf.resize(off_grid);
+        xD.resize(15 * off_grid);
+        ccs_outputs x;
+        std::memset(&x, 0, sizeof x);
+        x.P = xP.data();
+        x.N = xN.data();
+        x.flags = xf.data();
+        if (req.curvature) {
+            x.Su = xD.data();
+            x.Sv = xD.data() + 3 * off_grid;
+            x.Suu = xD.data() + 6 * off_grid;
+            x.Suv = xD.data() + 9 * off_grid;
+            x.Svv = xD.data() + 12 * off_grid;
+        }
+        st = ccs_surface_evaluate(surface, b.S.data(), off_grid, &x, &e);
+        if (!CCS_SUCCEEDED(st)) return st;
+    }
+    if (req.sink) {
+        b.Pf.resize(3 * n);
+        b.Nf.resize(3 * n);
+    }
+    const size_t first = blk.first;
+    float *pos = req.sink ? b.Pf.data() : &out.position[3 * first], *nrm = req.sink ? b.Nf.data() : &out.normal[3 * first];
+    size_t xi = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const double *p, *nn, *d[5];
+        unsigned char fl;
+        size_t stride;
+        if (at[k] < G) {
+            p = &g.P[3 * at[k]];
+            nn = &g.N[3 * at[k]];
+            fl = g.flags[at[k]];
+            stride = 3 * G;
+            if (req.curvature)
+                for (int c = 0; c < 5; ++c) d[c] = &g.D[c * stride + 3 * at[k]];
+        } else {
+            p = &xP[3 * xi];
+            nn = &xN[3 * xi];
+            fl = xf[xi];
+            stride = 3 * off_grid;
+            if (req.curvature)
+                for (int c = 0; c < 5; ++c) d[c] = &xD[c * stride + 3 * xi];
+            ++xi;
+        }
+        for (int c = 0; c < 3; ++c) {
+            pos[3 * k + c] = static_cast<float>(p[c]);
+            nrm[3 * k + c] = static_cast<float>(nn[c]);
+        }
+        if (req.curvature) {
+            if (fl & CCS_FLAG_CORNER) {
+                corners.push_back(first + k);
+            } else {
+                Curvature cv = curvature_from_derivatives(d[0], d[1], d[2], d[3], d[4], nn);
+                out.mean_curvature[first + k] = static_cast<float>(cv.mean);
+                out.gaussian_curvature[first + k] = static_cast<float>(cv.gaussian);
+            }
+        }
+    }
+    if (req.sink && !req.sink->points(first, n, pos, nrm)) {
+        std::strncpy(e.message, "writing the output failed", sizeof e.message - 1);
+        return ccs_status_invalid_argument;  // reported through e.message
+    }
+    return ccs_status_ok;
+}
+
 }  // namespace
 
 PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
@@ -133,7 +276,9 @@ PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &
         out.mean_curvature.resize(total);
         out.gaussian_curvature.resize(total);
     }
-    batches_ = (total + kBatch - 1) / kBatch;
+    // Work items: one block (a ptex face's points) each; the count is the
+    // ptex face count.
+    batches_ = static_cast<size_t>(ccs_surface_ptex_face_count(surface));
     threads_ = eval_threads(req.threads, total);
     fail_batch_ = batches_;
     corners_.resize(static_cast<size_t>(threads_));
@@ -170,23 +315,40 @@ void PointEvaluator::publish(size_t points_ready, size_t blocks_ready)
 void PointEvaluator::work(int t, bool report)
 {
     BatchBuffers b;
+    GridBuffers g;
     ccs_error e;
     const long long total_faces = ccs_surface_ptex_face_count(surface_);
     for (;;) {
         if (failed_.load(std::memory_order_relaxed)) return;
         size_t k = next_.fetch_add(1);
         if (k >= batches_) return;
-        size_t at = k * kBatch, n = std::min(kBatch, total_ - at);
-        // Wait for the builder to have made these points.
+        // Wait for the builder to have made block k.
         size_t nblocks;
         {
             std::unique_lock<std::mutex> lock(ready_mutex_);
-            ready_cv_.wait(lock, [&] { return ready_.load(std::memory_order_acquire) >= at + n || failed_; });
+            ready_cv_.wait(lock, [&] { return blocks_ready_ > k || failed_; });
             nblocks = blocks_ready_;
         }
         if (failed_) return;
-        out_.expand_samples(at, n, b.S.data(), nblocks);
-        ccs_status st = eval_batch(surface_, at, n, req_, out_, b, corners_[static_cast<size_t>(t)], e);
+        const PointBlock &blk = out_.blocks[k];
+        const size_t n = blk.explicit_count + static_cast<size_t>(blk.nu - 1) * static_cast<size_t>(blk.nv - 1);
+        ccs_status st = ccs_status_ok;
+        if (grid_block(blk)) {
+            st = eval_grid_block(surface_, blk, out_.explicit_uv.data(), req_, out_, g, b,
+                                 corners_[static_cast<size_t>(t)], e);
+            if (!CCS_SUCCEEDED(st) && g.S.size() == 1) b.S[0] = g.S[0];
+        } else {
+            for (size_t at = blk.first; at < blk.first + n && CCS_SUCCEEDED(st); at += kBatch) {
+                size_t m = std::min(kBatch, blk.first + n - at);
+                b.S.resize(std::max(b.S.size(), kBatch));
+                b.P.resize(std::max(b.P.size(), 3 * kBatch));
+                b.N.resize(std::max(b.N.size(), 3 * kBatch));
+                b.D.resize(std::max(b.D.size(), 15 * kBatch));
+                b.flags.resize(std::max(b.flags.size(), kBatch));
+                out_.expand_samples(at, m, b.S.data(), nblocks);
+                st = eval_batch(surface_, at, m, req_, out_, b, corners_[static_cast<size_t>(t)], e);
+            }
+        }
         if (!CCS_SUCCEEDED(st)) {
             std::lock_guard<std::mutex> lock(fail_mutex_);
             if (k < fail_batch_) {
@@ -199,7 +361,7 @@ void PointEvaluator::work(int t, bool report)
             ready_cv_.notify_all();
             return;
         }
-        if (report && progress_) progress_("evaluating", b.S[n - 1].face + 1, total_faces);
+        if (report && progress_) progress_("evaluating", blk.face + 1, total_faces);
     }
 }
 

@@ -338,10 +338,21 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         std::memset(&e, 0, sizeof e);
         ccs_status st = ccs_surface_evaluate(mesh.surface(), samples.data(), P, &o, &e);
         CHECK_MSG(CCS_SUCCEEDED(st), "%s: evaluate: %s", tag.c_str(), ccs_status_string(st));
+        // The tessellator evaluates uniform grids through
+        // ccs_surface_evaluate_grid, equal to ccs_surface_evaluate to
+        // double rounding: the float it stores is the nearest float of
+        // either, within one float ulp of the reference (plus 1e-14 of the
+        // size for coordinates that are nearly 0).
+        double lo = 1e300, hi = -1e300;
+        for (size_t i = 0; i < 3 * P; ++i) { lo = std::min(lo, EP[i]); hi = std::max(hi, EP[i]); }
+        const double size = hi - lo, ulp = std::ldexp(1.0, -23);
         long long bad = 0;
         for (size_t i = 0; i < 3 * P; ++i)
-            if (static_cast<float>(EP[i]) != tm.position[i] || static_cast<float>(EN[i]) != tm.normal[i]) ++bad;
-        CHECK_MSG(bad == 0, "%s: %lld coordinates differ from ccs_surface_evaluate", tag.c_str(), bad);
+            if (!(std::fabs(EP[i] - tm.position[i]) <= ulp * std::fabs(EP[i]) + 1e-14 * size) ||
+                !(std::fabs(EN[i] - tm.normal[i]) <= ulp * std::fabs(EN[i]) + 1e-14))
+                ++bad;
+        CHECK_MSG(bad == 0, "%s: %lld coordinates differ from ccs_surface_evaluate by more than a float ulp",
+                  tag.c_str(), bad);
     }
 
     // 3. Triangle corners on the surface at their own face's (u,v); chord error.
