@@ -141,7 +141,7 @@ struct GridBuffers {
 // on adaptive sides, one by one).
 ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, const double *xuv,
                            const SampleRequest &req, TessMesh &out, GridBuffers &g, BatchBuffers &b,
-                           std::vector<size_t> &corners, ccs_error &e)
+                           std::vector<size_t> &corners, ccs_error &e, float *pos, float *nrm)
 {
     const int res = blk.nu;
     const size_t G = static_cast<size_t>(res + 1) * static_cast<size_t>(res + 1);
@@ -214,12 +214,7 @@ ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, co
         st = ccs_surface_evaluate(surface, b.S.data(), off_grid, &x, &e);
         if (!CCS_SUCCEEDED(st)) return st;
     }
-    if (req.sink) {
-        b.Pf.resize(3 * n);
-        b.Nf.resize(3 * n);
-    }
     const size_t first = blk.first;
-    float *pos = req.sink ? b.Pf.data() : &out.position[3 * first], *nrm = req.sink ? b.Nf.data() : &out.normal[3 * first];
     size_t xi = 0;
     for (size_t k = 0; k < n; ++k) {
         const double *p, *nn, *d[5];
@@ -255,12 +250,18 @@ ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, co
             }
         }
     }
-    if (req.sink && !req.sink->points(first, n, pos, nrm)) {
-        std::strncpy(e.message, "writing the output failed", sizeof e.message - 1);
-        return ccs_status_invalid_argument;  // reported through e.message
-    }
     return ccs_status_ok;
 }
+
+// Points of a block (explicit side points, then the inner grid).
+size_t block_points(const PointBlock &blk)
+{
+    return blk.explicit_count + static_cast<size_t>(blk.nu - 1) * static_cast<size_t>(blk.nv - 1);
+}
+
+// Blocks per work item: consecutive blocks give one contiguous range of
+// points, handed to a streaming sink in one write.
+constexpr size_t kGroup = 16;
 
 }  // namespace
 
@@ -278,7 +279,8 @@ PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &
     }
     // Work items: one block (a ptex face's points) each; the count is the
     // ptex face count.
-    batches_ = static_cast<size_t>(ccs_surface_ptex_face_count(surface));
+    nblocks_ = static_cast<size_t>(ccs_surface_ptex_face_count(surface));
+    batches_ = (nblocks_ + kGroup - 1) / kGroup;
     threads_ = eval_threads(req.threads, total);
     fail_batch_ = batches_;
     corners_.resize(static_cast<size_t>(threads_));
@@ -317,27 +319,53 @@ void PointEvaluator::work(int t, bool report)
     BatchBuffers b;
     GridBuffers g;
     ccs_error e;
+    std::vector<float> gp, gn;  // a group's points, when streaming
     const long long total_faces = ccs_surface_ptex_face_count(surface_);
+    std::vector<size_t> &corners = corners_[static_cast<size_t>(t)];
     for (;;) {
         if (failed_.load(std::memory_order_relaxed)) return;
         size_t k = next_.fetch_add(1);
         if (k >= batches_) return;
-        // Wait for the builder to have made block k.
+        const size_t b0 = k * kGroup, b1 = std::min(b0 + kGroup, nblocks_);
+        // Wait for the builder to have made these blocks.
         size_t nblocks;
         {
             std::unique_lock<std::mutex> lock(ready_mutex_);
-            ready_cv_.wait(lock, [&] { return blocks_ready_ > k || failed_; });
+            ready_cv_.wait(lock, [&] { return blocks_ready_ >= b1 || failed_; });
             nblocks = blocks_ready_;
         }
         if (failed_) return;
-        const PointBlock &blk = out_.blocks[k];
-        const size_t n = blk.explicit_count + static_cast<size_t>(blk.nu - 1) * static_cast<size_t>(blk.nv - 1);
         ccs_status st = ccs_status_ok;
-        if (grid_block(blk)) {
-            st = eval_grid_block(surface_, blk, out_.explicit_uv.data(), req_, out_, g, b,
-                                 corners_[static_cast<size_t>(t)], e);
-            if (!CCS_SUCCEEDED(st) && g.S.size() == 1) b.S[0] = g.S[0];
-        } else {
+        // A run of grid blocks [run_first, here) collected in gp/gn.
+        size_t run_first = out_.blocks[b0].first, run_n = 0;
+        auto flush_run = [&]() {
+            if (req_.sink && run_n && !req_.sink->points(run_first, run_n, gp.data(), gn.data())) {
+                std::strncpy(e.message, "writing the output failed", sizeof e.message - 1);
+                st = ccs_status_invalid_argument;  // reported through e.message
+            }
+            run_n = 0;
+        };
+        for (size_t q = b0; q < b1 && CCS_SUCCEEDED(st); ++q) {
+            const PointBlock &blk = out_.blocks[q];
+            const size_t n = block_points(blk);
+            if (grid_block(blk)) {
+                float *pos, *nrm;
+                if (req_.sink) {
+                    if (run_n == 0) run_first = blk.first;
+                    gp.resize(3 * (run_n + n));
+                    gn.resize(3 * (run_n + n));
+                    pos = gp.data() + 3 * run_n;
+                    nrm = gn.data() + 3 * run_n;
+                    run_n += n;
+                } else {
+                    pos = out_.position.data() + 3 * blk.first;
+                    nrm = out_.normal.data() + 3 * blk.first;
+                }
+                st = eval_grid_block(surface_, blk, out_.explicit_uv.data(), req_, out_, g, b, corners, e, pos, nrm);
+                if (!CCS_SUCCEEDED(st) && g.S.size() == 1) b.S[0] = g.S[0];
+                continue;
+            }
+            flush_run();
             for (size_t at = blk.first; at < blk.first + n && CCS_SUCCEEDED(st); at += kBatch) {
                 size_t m = std::min(kBatch, blk.first + n - at);
                 b.S.resize(std::max(b.S.size(), kBatch));
@@ -346,9 +374,10 @@ void PointEvaluator::work(int t, bool report)
                 b.D.resize(std::max(b.D.size(), 15 * kBatch));
                 b.flags.resize(std::max(b.flags.size(), kBatch));
                 out_.expand_samples(at, m, b.S.data(), nblocks);
-                st = eval_batch(surface_, at, m, req_, out_, b, corners_[static_cast<size_t>(t)], e);
+                st = eval_batch(surface_, at, m, req_, out_, b, corners, e);
             }
         }
+        if (CCS_SUCCEEDED(st)) flush_run();
         if (!CCS_SUCCEEDED(st)) {
             std::lock_guard<std::mutex> lock(fail_mutex_);
             if (k < fail_batch_) {
@@ -361,7 +390,7 @@ void PointEvaluator::work(int t, bool report)
             ready_cv_.notify_all();
             return;
         }
-        if (report && progress_) progress_("evaluating", blk.face + 1, total_faces);
+        if (report && progress_) progress_("evaluating", out_.blocks[b1 - 1].face + 1, total_faces);
     }
 }
 

@@ -65,7 +65,7 @@ private:
     const ccs_surface *surface_;
     SampleRequest req_;
     TessMesh &out_;
-    size_t total_, batches_ = 0;
+    size_t total_, batches_ = 0, nblocks_ = 0;
     std::function<void(const char *, long long, long long)> progress_;
     int threads_ = 1;
     std::vector<std::thread> pool_;
