@@ -19,6 +19,7 @@
  *   Mesh level (caller-owned memory, no allocation inside):
  *     ccs_surface_memory_bound()  ->  ccs_surface_build()
  *     ccs_surface_evaluate()      batch of (face, u, v) samples
+ *     ccs_surface_evaluate_grid() a ptex face on a uniform grid
  *     ccs_surface_bytes(), ccs_surface_ptex_face_count(), ...
  *
  * Conventions (see README.md):
