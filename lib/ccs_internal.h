@@ -5,6 +5,7 @@
 #include "ccsmooth.h"
 #include "ccs_config.h"
 
+#include <stdarg.h>
 #include <stddef.h>
 
 #define CCS_HIDDEN
@@ -231,5 +232,13 @@ size_t ccs__refine_bytes(size_t V, size_t E, size_t F, size_t H);
 
 void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
                     int v0, int v1, const char *fmt, ...);
+
+/* ---- message formatting (format.c) -------------------------------------- */
+
+/* vsnprintf for the conversions the core's messages use (%d %i %u %zu %lld
+ * %s %c %g %%), so that the core needs no stdio. Always NUL-terminates
+ * when size > 0; returns the length the full text would have. */
+int ccs__vformat(char *buf, size_t size, const char *fmt, va_list ap);
+int ccs__format(char *buf, size_t size, const char *fmt, ...);
 
 #endif

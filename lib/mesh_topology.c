@@ -21,7 +21,7 @@ void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
     err->sample = -1;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    ccs__vformat(err->message, sizeof err->message, fmt, ap);
     va_end(ap);
 }
 

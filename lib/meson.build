@@ -7,6 +7,7 @@ config_h = configure_file(output: 'ccs_config.h', configuration: conf)
 
 core_sources = files(
   'status.c',
+  'format.c',
   'scheme.c',
   'rules.c',
   'tuned.c',
