@@ -12,6 +12,7 @@ add_project_arguments(cc.get_supported_arguments(
 
 max_valence = get_option('max_valence')
 inc = include_directories('include')
+is_cross = meson.is_cross_build()
 
 subdir('lib')
 
@@ -35,14 +36,22 @@ endif
 # The OpenCL library first: the CLI's eval can use it.
 subdir('opencl')
 subdir('cli')
-if get_option('tests')
+# The suite checks double results to 1e-12 and more: a real=float build
+# is checked by embedded/ instead.
+build_tests = get_option('tests') and get_option('real') == 'double'
+if get_option('tests') and not build_tests
+  warning('tests: the test suite needs real=double; only embedded/ checks are built')
+endif
+if build_tests
   subdir('tests')
 endif
 
 summary({
   'max_valence': max_valence,
+  'real': get_option('real'),
+  'static_rules': get_option('static_rules').length() > 0 ? get_option('static_rules') : ['none'],
   'cli': build_cli,
   'opencl': build_opencl,
   'opensubdiv oracle': have_osd,
-  'tests': get_option('tests'),
+  'tests': build_tests,
 }, section: 'ccsmooth')

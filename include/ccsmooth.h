@@ -10,6 +10,7 @@
  *     ccs_patch_evaluate()      P and derivatives of one patch from its
  *                               2n+8 control points (SPEC §2 order)
  *     ccs_patch_normal()        unit normal, also at the extraordinary vertex
+ *     ccs_patch_evaluatef(), ccs_patch_normalf()  the same in float
  *     ccs_patch_evaluate_table()  the same with a run-time table
  *
  *   Tables for schemes without a static table (any delta, any valence up to
@@ -35,6 +36,24 @@
  *   - Neighbouring ptex faces agree along their shared edge: the same
  *     limit curve, parametrised linearly from each side (a quad's full edge
  *     against an n-gon sub-face's half edge: u' = 2u).
+ *
+ * Build configurations (Meson options, README "Embedding"):
+ *   real=double (default): static tables and the patch level in double;
+ *     the float twins take and return float and compute in double.
+ *   real=float: static tables in float and ccs_patch_evaluatef() /
+ *     ccs_patch_normalf() computing in float (no double operation: for
+ *     cores with a single-precision FPU); ccs_patch_evaluate() /
+ *     ccs_patch_normal() keep their double signature but round the input
+ *     to float and compute in float. Run-time tables
+ *     (ccs_table_compute, ccs_patch_evaluate_table,
+ *     ccs_patch_curvature_table) and the whole mesh level stay double;
+ *     ccs_static_table() returns NULL (its tables are double), so the mesh
+ *     level computes run-time tables for every valence, and
+ *     ccs_patch_curvature() answers ccs_status_no_static_table for n != 4.
+ *   static_rules, max_valence: which rules' tables are baked in, for
+ *     valences 3..max_valence; ccs_has_static_table() tells. Elsewhere the
+ *     patch level answers ccs_status_no_static_table.
+ *   ccs_real_bytes() reports the build's precision (8 or 4).
  *
  * Thread safety: every function is reentrant. A built surface and the
  * static tables are read-only during evaluation, so any number of threads may
@@ -147,6 +166,16 @@ CCS_API ccs_status ccs_tuned_parameters(int valence, ccs_tuned_params *out);
 /* Static table range: 3..ccs_max_static_valence() (Meson option). */
 CCS_API int ccs_max_static_valence(void);
 
+/* Whether this build carries the static table of (scheme, valence) (Meson
+ * options static_rules, max_valence), in either precision: 1 when
+ * ccs_patch_evaluate[f]() can evaluate it, 0 otherwise (and for n = 4,
+ * which needs no table). NULL scheme = library default. */
+CCS_API int ccs_has_static_table(const ccs_scheme *scheme, int valence);
+
+/* Bytes of the patch level's working precision and of the static tables'
+ * numbers: 8 (Meson option real=double) or 4 (real=float). */
+CCS_API int ccs_real_bytes(void);
+
 /* ------------------------------------------------------------------------ */
 /* Per-valence tables (SPEC §4, §7).                                         */
 
@@ -155,7 +184,9 @@ CCS_API int ccs_max_static_valence(void);
 typedef struct ccs_table ccs_table;
 
 /* Static table for (scheme, valence), or NULL when there is none (then
- * compute one with ccs_table_compute). NULL scheme = library default. */
+ * compute one with ccs_table_compute). NULL scheme = library default.
+ * Always NULL in a real=float build, whose static tables are float and
+ * serve ccs_patch_evaluatef() only. */
 CCS_API const ccs_table *ccs_static_table(const ccs_scheme *scheme, int valence);
 
 /* Bytes ccs_table_compute() needs for valence n (table plus its scratch),
@@ -194,10 +225,20 @@ CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
  * extraordinary patch (P = limit point, derivatives 0). Errors leave `out`
  * untouched. NULL scheme = library default (paper at delta*(n)). Needs a
  * static table (ccs_status_no_static_table otherwise; see
- * ccs_patch_evaluate_table). No allocation; stack below 4 KiB. */
+ * ccs_patch_evaluate_table). In a real=float build it computes in float
+ * (see the top of this header). No allocation; stack below 4 KiB. */
 CCS_API ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,
                                       const double *ctrl, double u, double v,
                                       double *out);
+
+/* ccs_patch_evaluate() in float: ctrl 3*(2n+8) floats, out 18 floats.
+ * Computes in float with float tables in a real=float build (P within
+ * ~1e-6 of the net's size, README "Embedding"); in double, rounding the
+ * result, in a real=double build. No allocation, no double arithmetic in
+ * a real=float build; stack: README "Embedding". */
+CCS_API ccs_status ccs_patch_evaluatef(const ccs_scheme *scheme, int valence,
+                                       const float *ctrl, float u, float v,
+                                       float *out);
 
 /* As ccs_patch_evaluate() with an explicit table (static or computed);
  * the valence is the table's. */
@@ -213,6 +254,11 @@ CCS_API ccs_status ccs_patch_evaluate_table(const ccs_table *table,
 CCS_API ccs_status ccs_patch_normal(const ccs_scheme *scheme, int valence,
                                     const double *ctrl, double u, double v,
                                     double *out_normal);
+
+/* ccs_patch_normal() in float, as ccs_patch_evaluatef(). */
+CCS_API ccs_status ccs_patch_normalf(const ccs_scheme *scheme, int valence,
+                                     const float *ctrl, float u, float v,
+                                     float *out_normal);
 
 /* Gaussian (K) and mean (H) curvature of the patch at (u,v) != (0,0),
  * computed robustly near the extraordinary vertex: the eigen coefficients

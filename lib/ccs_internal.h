@@ -16,6 +16,20 @@
 #define CCS_NET45 45
 
 #define CCS_TABLE_MAGIC 0x43435354u   /* "CCST" */
+/* Static tables of a real=float build ("CCSt"): float data, never handed
+ * out through the public (double) table API. */
+#define CCS_TABLE_MAGIC_FLOAT 0x43435374u
+
+/* The working precision of the static tables and the patch-level
+ * evaluator (Meson option real; ccs_config.h). The mesh level and
+ * run-time tables are double in every build. */
+#if CCS_REAL_FLOAT
+typedef float ccs_real;
+#  define CCS_STATIC_MAGIC CCS_TABLE_MAGIC_FLOAT
+#else
+typedef double ccs_real;
+#  define CCS_STATIC_MAGIC CCS_TABLE_MAGIC
+#endif
 #define CCS_SURFACE_MAGIC 0x43435346u /* "CCSF" */
 
 /* ---- rules (rules.c) ---------------------------------------------------- */
@@ -100,15 +114,18 @@ struct ccs_table {
     int c1_spectrum;       /* lambda1 strictly above every other j >= 3 */
     int reserved;
     size_t size;           /* bytes of the table including its data */
-    const double *data;    /* static tables: the data; run-time: NULL */
+    const void *data;      /* static tables: the data (ccs_real); run-time: NULL */
     size_t data_offset;    /* run-time tables: data at (char*)table + offset */
 };
 
-/* Data layout (doubles): lambda[K] | proj[K*K] | phi45[45*K] | w1[45*K]. */
+/* Data layout (doubles, or ccs_real in static tables):
+ * lambda[K] | proj[K*K] | phi45[45*K] | w1[45*K]. */
 #define CCS_TABLE_DOUBLES(K) ((size_t)(K) * (K) + 91u * (size_t)(K))
 
+/* The data of a double table: run-time, or static in a real=double build
+ * (the only kinds the double paths and the mesh level ever see). */
 static inline const double *ccs__table_data(const ccs_table *t) {
-    return t->data ? t->data : (const double *)((const char *)t + t->data_offset);
+    return t->data ? (const double *)t->data : (const double *)((const char *)t + t->data_offset);
 }
 
 /* Computes the table data of (params) into data (CCS_TABLE_DOUBLES(K)) with
@@ -124,8 +141,16 @@ ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
 #define CCS_TABLE_TOL_RUNTIME 1e-10
 size_t ccs__table_scratch(int n);
 
-/* Static table directory (generated): [rule][n]; NULL where absent. */
+/* Static table of (rule, n) in ccs_real (CCS_STATIC_MAGIC), or NULL where
+ * the build has none (rule not in static_rules, n outside
+ * 3..max_valence, n = 4). */
 const ccs_table *ccs__static_lookup(int rule, int n);
+/* Static table of (scheme, n) in ccs_real, resolving the scheme as
+ * ccs_static_table() does; NULL where absent. */
+const ccs_table *ccs__static_find(const ccs_scheme *scheme, int n);
+/* The status ccs__rule_params() would give (scheme, n), without computing
+ * anything in floating point. */
+ccs_status ccs__scheme_check(const ccs_scheme *scheme, int n);
 
 /* ---- evaluation kernels (patch_eval.c) ---------------------------------- */
 

@@ -14,8 +14,11 @@
  * they meet, and the lambda = 1 term is left out of derivatives (SPEC §4
  * Numerics).
  *
- * The macro layer (the only difference between the two compilations):
- *   ccsk_real   double in C; float in OpenCL C (double with CCSK_REAL)
+ * The macro layer (the only difference between the compilations):
+ *   ccsk_real   double in C (float with CCSK_C_FLOAT: the patch level of
+ *               real=float builds, lib/patch_evalf.c, math through
+ *               <tgmath.h> so that no double operation is left); float in
+ *               OpenCL C (double with CCSK_REAL)
  *   CCSK_G      address space of surface data and tables: empty / __global
  *   CCSK_C      address space of constant tables: empty / __constant
  *   CCSK_K(x)   a real literal: x / x##f
@@ -42,10 +45,20 @@
 #  define CCSK_C __constant
 #  define CCSK_CELL_POINTS ccsk_cell_points
 #else
-#  include <math.h>
+#  ifdef CCSK_C_FLOAT
+#    include <tgmath.h>
+/* <tgmath.h> brings <complex.h>, whose I and complex C99 lets a program
+ * undefine; the kernels have a variable named I. */
+#    undef I
+#    undef complex
+#    define CCSK_REAL float
+#    define CCSK_K(x) x##f
+#  else
+#    include <math.h>
+#    define CCSK_REAL double
+#    define CCSK_K(x) x
+#  endif
 #  include <string.h>
-#  define CCSK_REAL double
-#  define CCSK_K(x) x
 #  define CCSK_G
 #  define CCSK_C
 #  define CCSK_CELL_POINTS ccs__cell_points
@@ -56,8 +69,13 @@
 #  define CCSK_TINY 1e-19f
 #else
 #  include <float.h>
-#  define FLT_OR_DBL_MAX DBL_MAX
-#  define CCSK_TINY 1e-150
+#  ifdef CCSK_C_FLOAT
+#    define FLT_OR_DBL_MAX FLT_MAX
+#    define CCSK_TINY 1e-19f
+#  else
+#    define FLT_OR_DBL_MAX DBL_MAX
+#    define CCSK_TINY 1e-150
+#  endif
 #endif
 
 typedef CCSK_REAL ccsk_real;

@@ -1,102 +1,100 @@
 /* Patch-level public entry points: one patch from its 2n+8 control points
- * (SPEC §2 order), with a static or a run-time table. */
+ * (SPEC §2 order), with a static or a run-time table, in double. The
+ * evaluation itself is patch_body.h. In a real=float build the static
+ * tables are float and their entry points live in patch_evalf.c; here
+ * remains the double path for run-time tables. */
 #include "ccs_internal.h"
+#include "surface.h"
+#include "eval_kernels.h"
+#include "patch_body.h"
 
 #include <math.h>
 #include <string.h>
 
-/* SPEC §2 order of a valence-4 net -> index in the 4x4 grid (row-major in
- * v, grid (-1..2)^2). */
-static const unsigned char regular_grid[16] = {5, 6, 9, 4, 1, 10, 8, 0, 2, 3, 7, 11, 15, 14, 13, 12};
-
-static int uv_ok(double u, double v) { return u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0; }
-
-/* Evaluates with a table (NULL for valence 4); nrm may be NULL. */
-static ccs_status patch_eval(const ccs_table *t, int n, const double *ctrl,
-                             double u, double v, double *out, double *nrm)
+/* Evaluates with a double table (NULL for valence 4); out, nrm may be NULL.
+ * c: 3 (2n+8) doubles. */
+static ccs_status patch_eval(const ccs_table *t, int n, const double *ctrl, double u, double v, double *out,
+                             double *nrm, double *c)
 {
-    double res[18];
-    if (n == 4) {
-        double pts[48];
-        for (int k = 0; k < 16; ++k) memcpy(pts + 3 * regular_grid[k], ctrl + 3 * k, sizeof(double) * 3);
-        ccs__bspline16(pts, u, v, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, res);
-        if (nrm) { ccs__cross3(res + 3, res + 6, nrm); ccs__normalize3(nrm); }
-        if (out) memcpy(out, res, sizeof res);
-        return ccs_status_ok;
-    }
-    int K = t->K;
-    double c[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
-    if (u == 0.0 && v == 0.0) {
-        ccs__coefficients(t, ctrl, c);
-        memset(res, 0, sizeof res);
-        ccs__ev_corner(c, res, nrm);
-        if (out) memcpy(out, res, sizeof res);
-        return ccs_status_ok_corner;
-    }
-    int cu, cv;
-    double s, tt, dir[3];
-    int m = ccs__locate(u, v, &cu, &cv, &s, &tt);
-    if (m == 1) {
-        const double *w1 = ccs__table_data(t) + K + (size_t)K * K + 45u * K;
-        double net[3 * CCS_NET45];
-        const signed char *idx = ccs__cell_points[cv][cu];
-        memset(net, 0, sizeof net);
-        for (int k = 0; k < 16; ++k) {
-            const double *row = w1 + (size_t)idx[k] * K;
-            double *p = net + 3 * idx[k];
-            for (int q = 0; q < K; ++q) {
-                p[0] += row[q] * ctrl[3 * q];
-                p[1] += row[q] * ctrl[3 * q + 1];
-                p[2] += row[q] * ctrl[3 * q + 2];
-            }
-        }
-        ccs__ev_net45(net, 1, cu, cv, s, tt, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, res, dir);
-    } else {
-        ccs__coefficients(t, ctrl, c);
-        ccs__ev_deep(t, c, m, cu, cv, s, tt, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, res, dir);
-    }
-    if (nrm) { memcpy(nrm, dir, sizeof dir); ccs__normalize3(nrm); }
-    if (out) memcpy(out, res, sizeof res);
-    return ccs_status_ok;
+    if (n == 4) return ccsk_patch_eval(4, NULL, 0.0, ctrl, u, v, out, nrm, c);
+    return ccsk_patch_eval(n, ccs__table_data(t), t->lambda_max, ctrl, u, v, out, nrm, c);
 }
 
+ccs_status ccs_patch_evaluate_table(const ccs_table *table, const double *ctrl,
+                                    double u, double v, double *out)
+{
+    double c[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
+    if (!table || table->magic != CCS_TABLE_MAGIC || !ctrl || !out) return ccs_status_invalid_argument;
+    if (!ccsk_uv_ok(u, v)) return ccs_status_uv_out_of_range;
+    return patch_eval(table, table->valence, ctrl, u, v, out, NULL, c);
+}
+
+#if !CCS_REAL_FLOAT
 /* The table for (scheme, n), or the error explaining why there is none. */
 static ccs_status find_table(const ccs_scheme *scheme, int n, const ccs_table **t)
 {
     *t = NULL;
-    if (n >= 3 && n != 4 && (*t = ccs_static_table(scheme, n)) != NULL) return ccs_status_ok;
+    if (n >= 3 && n != 4 && (*t = ccs__static_find(scheme, n)) != NULL) return ccs_status_ok;
     ccs_rule_params p;
     ccs_status st = ccs__rule_params(scheme, n, &p);
     if (st != ccs_status_ok) return st;
     return n == 4 ? ccs_status_ok : ccs_status_no_static_table;
 }
 
+/* Static tables cover n <= CCS_MAX_STATIC_VALENCE: scratch sized for that. */
+#define STATIC_C (3 * CCS_NET_SIZE(CCS_MAX_STATIC_VALENCE > 4 ? CCS_MAX_STATIC_VALENCE : 4))
+
 ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,
                               const double *ctrl, double u, double v, double *out)
 {
     const ccs_table *t;
+    double c[STATIC_C];
     if (!ctrl || !out) return ccs_status_invalid_argument;
     ccs_status st = find_table(scheme, valence, &t);
     if (st != ccs_status_ok) return st;
-    if (!uv_ok(u, v)) return ccs_status_uv_out_of_range;
-    return patch_eval(t, valence, ctrl, u, v, out, NULL);
-}
-
-ccs_status ccs_patch_evaluate_table(const ccs_table *table, const double *ctrl,
-                                    double u, double v, double *out)
-{
-    if (!table || table->magic != CCS_TABLE_MAGIC || !ctrl || !out) return ccs_status_invalid_argument;
-    if (!uv_ok(u, v)) return ccs_status_uv_out_of_range;
-    return patch_eval(table, table->valence, ctrl, u, v, out, NULL);
+    if (!ccsk_uv_ok(u, v)) return ccs_status_uv_out_of_range;
+    return patch_eval(t, valence, ctrl, u, v, out, NULL, c);
 }
 
 ccs_status ccs_patch_normal(const ccs_scheme *scheme, int valence,
                             const double *ctrl, double u, double v, double *out_normal)
 {
     const ccs_table *t;
+    double c[STATIC_C];
     if (!ctrl || !out_normal) return ccs_status_invalid_argument;
     ccs_status st = find_table(scheme, valence, &t);
     if (st != ccs_status_ok) return st;
-    if (!uv_ok(u, v)) return ccs_status_uv_out_of_range;
-    return patch_eval(t, valence, ctrl, u, v, NULL, out_normal);
+    if (!ccsk_uv_ok(u, v)) return ccs_status_uv_out_of_range;
+    return patch_eval(t, valence, ctrl, u, v, NULL, out_normal, c);
 }
+
+/* The float twins of a double build: float in and out, double inside. */
+static ccs_status evalf(const ccs_scheme *scheme, int valence, const float *ctrl, float u, float v, float *out,
+                        float *nrm)
+{
+    const ccs_table *t;
+    double g[STATIC_C], c[STATIC_C], o[18], d[3];
+    ccs_status st = find_table(scheme, valence, &t);
+    if (st != ccs_status_ok) return st;
+    if (!ccsk_uv_ok(u, v)) return ccs_status_uv_out_of_range;
+    for (int k = 0; k < 3 * CCS_NET_SIZE(valence); ++k) g[k] = ctrl[k];
+    st = patch_eval(t, valence, g, u, v, out ? o : NULL, nrm ? d : NULL, c);
+    for (int k = 0; out && k < 18; ++k) out[k] = (float)o[k];
+    for (int k = 0; nrm && k < 3; ++k) nrm[k] = (float)d[k];
+    return st;
+}
+
+ccs_status ccs_patch_evaluatef(const ccs_scheme *scheme, int valence, const float *ctrl, float u, float v,
+                               float *out)
+{
+    if (!ctrl || !out) return ccs_status_invalid_argument;
+    return evalf(scheme, valence, ctrl, u, v, out, NULL);
+}
+
+ccs_status ccs_patch_normalf(const ccs_scheme *scheme, int valence, const float *ctrl, float u, float v,
+                             float *out_normal)
+{
+    if (!ctrl || !out_normal) return ccs_status_invalid_argument;
+    return evalf(scheme, valence, ctrl, u, v, NULL, out_normal);
+}
+#endif

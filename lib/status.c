@@ -12,7 +12,7 @@ const char *ccs_status_string(ccs_status status)
         "inconsistent_orientation", "non_manifold_vertex",
         "boundary_not_supported", "non_finite_coordinate", "mesh_too_large",
     };
-    if ((int)status < 0 || status >= ccs_status_count_)
+    if ((unsigned)status >= (unsigned)ccs_status_count_)
         return "unknown";
     return names[status];
 }
