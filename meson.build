@@ -45,6 +45,7 @@ endif
 if build_tests
   subdir('tests')
 endif
+subdir('embedded')
 
 summary({
   'max_valence': max_valence,
