@@ -148,7 +148,11 @@ typedef struct ccs_scheme {
 
 /* The default delta*(n) of SPEC §8 for valence n (3 <= n <= hard cap):
  * the delta in [0,1] bringing mu/lambda1^2 closest to 1 while lambda1 stays
- * strictly subdominant. Returns -1 for an invalid valence; 1 for n = 4. */
+ * strictly subdominant. Returns -1 for an invalid valence; 1 for n = 4.
+ * Where the paper's static table of n is baked in, its delta (the same
+ * search, run at build time): a lookup, equal to the table's delta even
+ * where this machine's double arithmetic differs from the build
+ * machine's. */
 CCS_API double ccs_default_delta(int valence);
 
 /* Parameters of the tuned rule at valence n (TUNED.md): vertex rule

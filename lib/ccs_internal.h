@@ -44,6 +44,14 @@ typedef struct ccs_rule_params {
 
 #define CCS_RULE_COUNT 3
 
+/* delta*(n) by its search (SPEC §8). The public ccs_default_delta()
+ * (static_lookup.c) answers the baked paper table's delta where there is
+ * one, so that the default and the static tables agree even when this
+ * machine's double arithmetic differs from the build machine's that ran
+ * the generator (x87 against SSE2 in a -m32 cross build moves the search's
+ * result by ~1e-14); the generator's own ccs_default_delta() is this. */
+double ccs__default_delta_search(int valence);
+
 /* Resolves a public scheme at valence n (NULL = default); checks it. */
 ccs_status ccs__rule_params(const ccs_scheme *scheme, int n, ccs_rule_params *out);
 

@@ -17,6 +17,10 @@
 
 static const char *const rule_names[CCS_RULE_COUNT] = {"cc", "paper", "tuned"};
 
+/* The library answers delta*(n) from the tables made here (static_lookup.c);
+ * the generator computes it. */
+double ccs_default_delta(int valence) { return ccs__default_delta_search(valence); }
+
 /* TUNED.md's promise, checked on the computed spectrum: lambda1 as the
  * closed form says, cup and saddle (three eigenvalues) equal to lambda1^2
  * within 1e-13, every other one below lambda1^2 - 1e-3. */

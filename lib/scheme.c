@@ -59,7 +59,7 @@ static double delta_cost(int n, double delta)
     return fabs(mu / (l1 * l1) - 1.0);
 }
 
-double ccs_default_delta(int valence)
+double ccs__default_delta_search(int valence)
 {
     if (valence < 3 || valence > CCS_VALENCE_HARD_CAP)
         return -1.0;

@@ -99,6 +99,14 @@ int ccs_has_static_table(const ccs_scheme *scheme, int valence)
     return ccs__static_find(scheme, valence) != NULL;
 }
 
+double ccs_default_delta(int valence)
+{
+    /* The generator's delta*(n), where the paper's table is baked in: a
+     * lookup instead of a search, and the very delta of the table. */
+    const ccs_table *t = ccs__static_lookup(ccs_rule_paper, valence);
+    return t ? t->delta : ccs__default_delta_search(valence);
+}
+
 int ccs_max_static_valence(void) { return CCS_MAX_STATIC_VALENCE; }
 
 int ccs_real_bytes(void) { return (int)sizeof(ccs_real); }
