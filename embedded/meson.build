@@ -27,6 +27,39 @@ if not bare_metal
     suite: 'embedded', timeout: 60)
 endif
 
+if bare_metal
+  # Own start-up code and memory map (no newlib start-up, heap or stdio);
+  # newlib supplies memcpy/memset and the float libm.
+  ld_script = files('mps2.ld')
+  emb_link_args = ['-nostartfiles', '-Wl,-T,' + meson.current_source_dir() / 'mps2.ld',
+                   '-Wl,--gc-sections', '--specs=nano.specs']
+  platform_src = 'target_mps2.c'
+else
+  ld_script = []
+  emb_link_args = []
+  platform_src = 'target_hosted.c'
+endif
+
+if bare_metal
+  # Size probes: the patch level linked into a minimal firmware, and the
+  # same firmware without the call.
+  probe_args = get_option('real') == 'float' ? ['-DPROBE_FLOAT'] : []
+  foreach p : [['size_probe', probe_args], ['size_base', probe_args + ['-DPROBE_BASE']]]
+    exe = executable(p[0], 'size_probe.c', 'target_mps2.c',
+      c_args: p[1],
+      include_directories: emb_inc,
+      link_with: libccsmooth_static,
+      dependencies: libm,
+      link_args: emb_link_args + ['-Wl,-Map,' + meson.current_build_dir() / p[0] + '.map'],
+      link_depends: ld_script)
+    if p[0] == 'size_probe' and nm_prog.found()
+      test('probe_symbols', check_symbols,
+        args: ['--nm', nm_prog.full_path()] + (get_option('real') == 'float' ? ['--no-double'] : []) + [exe],
+        suite: 'embedded', timeout: 30)
+    endif
+  endforeach
+endif
+
 # The on-target test needs valences 3, 4, 5, 8 under every rule.
 if max_valence < 8 or get_option('static_rules').length() < 3
   message('embedded: test_target needs max_valence >= 8 and every rule in static_rules; not built')
@@ -42,19 +75,6 @@ gen_expected = executable('ccs_gen_expected', 'gen_expected.c',
 expected_h = custom_target('expected_h',
   output: 'expected.h',
   command: [gen_expected, '@OUTPUT@'])
-
-if bare_metal
-  # Own start-up code and memory map (no newlib start-up, heap or stdio);
-  # newlib supplies memcpy/memset and the float libm.
-  ld_script = files('mps2.ld')
-  emb_link_args = ['-nostartfiles', '-Wl,-T,' + meson.current_source_dir() / 'mps2.ld',
-                   '-Wl,--gc-sections', '--specs=nano.specs']
-  platform_src = 'target_mps2.c'
-else
-  ld_script = []
-  emb_link_args = []
-  platform_src = 'target_hosted.c'
-endif
 
 test_target = executable('test_target', 'test_target.c', platform_src, expected_h,
   include_directories: emb_inc,
@@ -73,24 +93,6 @@ if bare_metal
              '-semihosting-config', 'enable=on,target=native', '-kernel', test_target],
       suite: 'embedded', timeout: 300)
   endif
-
-  # Size probes: the patch level linked into a minimal firmware, and the
-  # same firmware without the call.
-  probe_args = get_option('real') == 'float' ? ['-DPROBE_FLOAT'] : []
-  foreach p : [['size_probe', probe_args], ['size_base', probe_args + ['-DPROBE_BASE']]]
-    exe = executable(p[0], 'size_probe.c', 'target_mps2.c',
-      c_args: p[1],
-      include_directories: emb_inc,
-      link_with: libccsmooth_static,
-      dependencies: libm,
-      link_args: emb_link_args + ['-Wl,-Map,' + meson.current_build_dir() / p[0] + '.map'],
-      link_depends: ld_script)
-    if p[0] == 'size_probe' and nm_prog.found()
-      test('probe_symbols', check_symbols,
-        args: ['--nm', nm_prog.full_path()] + (get_option('real') == 'float' ? ['--no-double'] : []) + [exe],
-        suite: 'embedded', timeout: 30)
-    endif
-  endforeach
 else
   test('target', test_target, suite: 'embedded', timeout: 120)
 endif

@@ -132,6 +132,14 @@ int main(void)
         }
     if (failures) { emb_write("FAIL\n"); emb_exit(1); }
 
+    /* One call first, so that a hosted run's lazy symbol binding (the
+     * dynamic loader's first call into libm) is not measured as ours. */
+    memset(&jb, 0, sizeof jb);
+    jb.rule = 0; jb.net = EXP_NNETS - 1; jb.use_float = 1;
+    run_job(&jb);
+    jb.use_float = 0;
+    run_job(&jb);
+
     /* Worst errors per entry point, and the stack high-water mark. */
     errs worst[2] = {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
     size_t stack[2] = {0, 0};
@@ -155,9 +163,9 @@ int main(void)
                 }
                 int ok = within(&e, tol);
                 failures += !ok;
-                OUT("%s %s n=%d %s: P %g  D1 %g  D2 %g  N %g  status %s  stack %zu B  %s\n", ok ? "ok  " : "FAIL",
-                    rule_names[r], exp_valence[i], use_float ? "ccs_patch_evaluatef" : "ccs_patch_evaluate ", e.p,
-                    e.d1, e.d2, e.n, e.status_bad ? "MISMATCH" : "ok", used, ok ? "" : "<-- over the limit");
+                OUT("%s %s n=%d %s: P %g  D1 %g  D2 %g  N %g  status %s  stack %zu B%s\n", ok ? "ok  " : "FAIL",
+                    rule_names[r], exp_valence[i], use_float ? "ccs_patch_evaluatef" : "ccs_patch_evaluate", e.p,
+                    e.d1, e.d2, e.n, e.status_bad ? "MISMATCH" : "ok", used, ok ? "" : "  <-- over the limit");
                 worst[api].p = fmax(worst[api].p, e.p); worst[api].d1 = fmax(worst[api].d1, e.d1);
                 worst[api].d2 = fmax(worst[api].d2, e.d2); worst[api].n = fmax(worst[api].n, e.n);
                 if (used > stack[api]) { stack[api] = used; stack_n[api] = exp_valence[i]; }
@@ -165,7 +173,7 @@ int main(void)
     }
     for (int api = 0; api < 2; ++api)
         OUT("worst %s: P %g  D1 %g  D2 %g  N %g (limits %g, D2 %g)\n",
-            api == 0 ? "ccs_patch_evaluatef" : "ccs_patch_evaluate ", worst[api].p, worst[api].d1, worst[api].d2,
+            api == 0 ? "ccs_patch_evaluatef" : "ccs_patch_evaluate", worst[api].p, worst[api].d1, worst[api].d2,
             worst[api].n, (api == 0 || real == 4) ? TOL_FLOAT : TOL_DOUBLE,
             (api == 0 || real == 4) ? TOL_FLOAT_D2 : TOL_DOUBLE);
     OUT("stack high-water: ccs_patch_evaluatef + normalf %zu bytes (n=%d), ccs_patch_evaluate + normal %zu bytes (n=%d)\n",

@@ -230,16 +230,19 @@ CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
  * untouched. NULL scheme = library default (paper at delta*(n)). Needs a
  * static table (ccs_status_no_static_table otherwise; see
  * ccs_patch_evaluate_table). In a real=float build it computes in float
- * (see the top of this header). No allocation; stack below 4 KiB. */
+ * (see the top of this header). No allocation; stack sized by the Meson
+ * option max_valence: 4.7 KB on x86-64 at the default 32, 1.5 KB on a
+ * Cortex-M4F at 8 (README "Embedding"). */
 CCS_API ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,
                                       const double *ctrl, double u, double v,
                                       double *out);
 
 /* ccs_patch_evaluate() in float: ctrl 3*(2n+8) floats, out 18 floats.
  * Computes in float with float tables in a real=float build (P within
- * ~1e-6 of the net's size, README "Embedding"); in double, rounding the
- * result, in a real=double build. No allocation, no double arithmetic in
- * a real=float build; stack: README "Embedding". */
+ * 1e-7 of the net's size, derivatives within 2e-5 relative, README
+ * "Embedding"); in double, rounding the result, in a real=double build.
+ * No allocation, and no double arithmetic in a real=float build; stack
+ * 1.1 KB on a Cortex-M4F at max_valence 8. */
 CCS_API ccs_status ccs_patch_evaluatef(const ccs_scheme *scheme, int valence,
                                        const float *ctrl, float u, float v,
                                        float *out);
