@@ -37,8 +37,25 @@ static __attribute__((noinline)) void paint(uint32_t *lo, uint32_t *hi)
     for (volatile uint32_t *p = lo; p < hi; ++p) *p = PATTERN;
 }
 
+/* Painting below the stack pointer is what memcheck and ASan rightly
+ * report: under them (tools/ci-hardening.sh) the probe is skipped. */
+#if defined(__SANITIZE_ADDRESS__)
+#  define EMB_SANITIZED 1
+#elif defined(__has_feature)
+#  if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#    define EMB_SANITIZED 1
+#  endif
+#endif
+#ifndef EMB_SANITIZED
+#  define EMB_SANITIZED 0
+#endif
+
 size_t emb_stack_used(void (*fn)(void *), void *arg)
 {
+    if (EMB_SANITIZED || getenv("CCS_UNDER_VALGRIND")) {
+        fn(arg);
+        return 0;
+    }
     touch_stack();
     /* The probe window: PROBE_BYTES below this frame, past a margin for
      * paint()'s own frame. */

@@ -15,7 +15,8 @@ void emb_exit(int status);
 
 /* Paints the unused stack below the caller's frame, calls fn(arg) and
  * returns the bytes of stack it used (its deepest write below the
- * caller's stack pointer). */
+ * caller's stack pointer); 0 where it cannot measure (hosted under a
+ * sanitizer or valgrind). */
 size_t emb_stack_used(void (*fn)(void *), void *arg);
 
 /* Name of the platform for the report. */

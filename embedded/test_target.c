@@ -176,8 +176,11 @@ int main(void)
             api == 0 ? "ccs_patch_evaluatef" : "ccs_patch_evaluate", worst[api].p, worst[api].d1, worst[api].d2,
             worst[api].n, (api == 0 || real == 4) ? TOL_FLOAT : TOL_DOUBLE,
             (api == 0 || real == 4) ? TOL_FLOAT_D2 : TOL_DOUBLE);
-    OUT("stack high-water: ccs_patch_evaluatef + normalf %zu bytes (n=%d), ccs_patch_evaluate + normal %zu bytes (n=%d)\n",
-        stack[0], stack_n[0], stack[1], stack_n[1]);
+    if (stack[0] || stack[1])
+        OUT("stack high-water: ccs_patch_evaluatef + normalf %zu bytes (n=%d), ccs_patch_evaluate + normal %zu bytes"
+            " (n=%d)\n", stack[0], stack_n[0], stack[1], stack_n[1]);
+    else
+        emb_write("stack high-water: not measured here (sanitizer or valgrind)\n");
 
     /* Negative control: V moved by 1e-3 of a unit net must be caught. */
     memset(&jb, 0, sizeof jb);
