@@ -28,8 +28,7 @@ static __attribute__((noinline)) void touch_stack(void)
 
 static __attribute__((noinline)) uintptr_t stack_pointer(void)
 {
-    volatile unsigned char here = 0;
-    return (uintptr_t)&here;
+    return (uintptr_t)__builtin_frame_address(0);
 }
 
 static __attribute__((noinline)) void paint(uint32_t *lo, uint32_t *hi)
