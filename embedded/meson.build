@@ -21,6 +21,7 @@ endif
 
 if not bare_metal
   test('format', executable('test_format', 'test_format.c',
+      c_args: ['-DCCS_SOURCE_DIR="' + meson.project_source_root() + '"'],
       include_directories: emb_inc,
       link_with: libccsmooth_static,
       dependencies: libm),

@@ -2,10 +2,14 @@
  * snprintf: every message format the core uses, integers at their limits,
  * truncation at every buffer size, and %g over decades, random doubles
  * and exact ties (identical text required); values within ~1e-16 of a tie
- * may differ by one unit in the last digit. */
+ * may differ by one unit in the last digit. It also reads every
+ * ccs__set_error / ccs__format call in the .c files of lib/ and fails on
+ * a conversion the formatter does not know (a new message must not print
+ * "%.3g"). */
 #include "ccs_internal.h"
 #include "testutil.h"
 
+#include <dirent.h>
 #include <float.h>
 #include <limits.h>
 #include <string.h>
@@ -35,8 +39,85 @@ static int near_g(double x, int *differ)
     return 0;
 }
 
+/* The conversions of one format literal (text between the quotes, C
+ * escapes left in) that ccs__vformat does not support; returns their
+ * number and names the first. */
+static int unsupported(const char *lit, size_t len, const char *where)
+{
+    static const char *const ok[] = {"%d", "%i", "%u", "%c", "%s", "%g", "%%", "%zu", "%lld"};
+    int bad = 0;
+    for (size_t i = 0; i < len; ++i) {
+        if (lit[i] != '%') continue;
+        int found = 0;
+        for (size_t k = 0; k < sizeof ok / sizeof ok[0] && !found; ++k) {
+            size_t n = strlen(ok[k]);
+            if (i + n <= len && strncmp(lit + i, ok[k], n) == 0) { found = 1; i += n - 1; }
+        }
+        if (!found) {
+            fprintf(stderr, "%s: unsupported conversion in \"%.*s\"\n", where, (int)len, lit);
+            ++bad;
+        }
+    }
+    return bad;
+}
+
+/* Every string literal inside the argument lists of ccs__set_error( and
+ * ccs__format( calls in one source file. */
+static int scan_file(const char *path, int *literals)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) { fprintf(stderr, "%s: cannot open\n", path); return 1; }
+    static char text[1 << 20];
+    size_t len = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[len] = 0;
+    int bad = 0;
+    static const char *const calls[] = {"ccs__set_error(", "ccs__format("};
+    for (size_t c = 0; c < 2; ++c)
+        for (const char *p = strstr(text, calls[c]); p; p = strstr(p + 1, calls[c])) {
+            const char *q = p + strlen(calls[c]);
+            int depth = 1;
+            while (*q && depth) {
+                if (*q == '(') ++depth;
+                else if (*q == ')') --depth;
+                else if (*q == '\'' && q[1]) { q += q[1] == '\\' ? 3 : 2; }
+                else if (*q == '"') {
+                    const char *e = q + 1;
+                    while (*e && *e != '"') e += (*e == '\\' && e[1]) ? 2 : 1;
+                    bad += unsupported(q + 1, (size_t)(e - q - 1), path);
+                    ++*literals;
+                    q = e;
+                }
+                if (*q) ++q;
+            }
+        }
+    return bad;
+}
+
+static void check_core_formats(void)
+{
+    char dir[1024], path[2048];
+    snprintf(dir, sizeof dir, "%s/lib", CCS_SOURCE_DIR);
+    DIR *d = opendir(dir);
+    CHECK_MSG(d != NULL, "cannot list %s", dir);
+    if (!d) return;
+    int literals = 0, bad = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        size_t n = strlen(e->d_name);
+        if (n < 3 || strcmp(e->d_name + n - 2, ".c") != 0 || strcmp(e->d_name, "gen_tables.c") == 0) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        bad += scan_file(path, &literals);
+    }
+    closedir(d);
+    printf("core messages: %d format literals in lib/*.c, %d unsupported conversions\n", literals, bad);
+    CHECK(bad == 0);
+    CHECK(literals >= 20);
+}
+
 int main(void)
 {
+    check_core_formats();
     char a[200], b[200];
     /* The core's messages, with representative arguments. */
 #define BOTH(...) do { \
