@@ -255,13 +255,14 @@ static inline int ccs__dest(const ccs_hemesh *m, int h) { return m->vert[ccs__ne
 ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *out,
                             int *ptex_first, ccs_error *err);
 /* Bytes of scratch ccs__mesh_level0 takes for these counts. */
-size_t ccs__level0_bytes(size_t V, size_t F, size_t H);
+unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H);
 
 /* One plain Catmull–Clark step of a closed mesh (any polygons) into quads.
  * ptex_first: first ptex face of each input face (for sub-faces of n-gons). */
 ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out);
 /* Bytes of scratch ccs__refine takes for the refined counts. */
-size_t ccs__refine_bytes(size_t V, size_t E, size_t F, size_t H);
+unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
+                                     unsigned long long H);
 
 void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
                     int v0, int v1, const char *fmt, ...);

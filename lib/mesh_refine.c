@@ -10,9 +10,11 @@
 
 #include <string.h>
 
-size_t ccs__refine_bytes(size_t V, size_t E, size_t F, size_t H)
+/* In 64 bits: on a 32-bit target the figure may exceed size_t. */
+unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
+                                     unsigned long long H)
 {
-    size_t V1 = V + E + F, F1 = H, H1 = 4 * H;
+    unsigned long long V1 = V + E + F, F1 = H, H1 = 4 * H;
     return 8 * 3 * V1 + 4 * (F1 + 1) + 4 * H1 * 3 + 4 * V1 * 2 + V1 + sizeof(ccs_ptexinfo) * F1
          + 4 * H /* edge ids */ + 9 * 8;
 }

@@ -25,14 +25,14 @@ void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
     va_end(ap);
 }
 
-static size_t hash_size(size_t H)
+static unsigned long long hash_size(unsigned long long H)
 {
-    size_t t = 16;
+    unsigned long long t = 16;
     while (t < 2 * H) t <<= 1;
     return t;
 }
 
-size_t ccs__level0_bytes(size_t V, size_t F, size_t H)
+unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H)
 {
     /* pos, face_start, face_of, twin, valence, out_he, pinfo, hash; each
      * rounded up to 8 bytes by the arena. */
@@ -102,7 +102,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     m->out_he = ccs__back(a, sizeof(int) * (size_t)V);
     m->vflags = ccs__back(a, (size_t)V);
     m->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F);
-    size_t T = hash_size((size_t)H), mask = T - 1;
+    size_t T = (size_t)hash_size((unsigned long long)H), mask = T - 1;
     int *table = ccs__back(a, sizeof(int) * T);
     if (a->failed) return ccs_status_workspace_too_small;
     m->vert = fv;

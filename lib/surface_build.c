@@ -10,6 +10,7 @@
 #include "eval_kernels.h"
 
 #include <limits.h>
+#include <stdint.h>
 #include <string.h>
 
 #define ALIGN8(x) (((x) + 7u) & ~(size_t)7u)
@@ -67,10 +68,11 @@ static int has_static(const ccs_scheme *scheme, int n)
     return n <= CCS_MAX_STATIC_VALENCE && ccs_static_table(scheme, n) != NULL;
 }
 
-static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
+/* In 64 bits: on a 32-bit target the figure may exceed size_t. */
+static unsigned long long bound_bytes(const counts *c, const ccs_scheme *scheme)
 {
     int L = c->all_quads ? 1 : 2;
-    size_t V = c->V, F = c->F, H = c->H, sum = 0;
+    unsigned long long V = c->V, F = c->F, H = c->H, sum = 0;
     sum += ccs__level0_bytes(V, F, H);
     for (int l = 0; l < L; ++l) {
         /* At most H edges (all of them on the boundary). */
@@ -82,26 +84,26 @@ static size_t bound_bytes(const counts *c, const ccs_scheme *scheme)
     if (nmax > CCS_VALENCE_HARD_CAP) nmax = CCS_VALENCE_HARD_CAP;
     if (nmax < 3) nmax = 3;
     /* Table scratch only for the largest valence without a static table. */
-    size_t scratch_tab = 0;
+    unsigned long long scratch_tab = 0;
     for (int n = (int)nmax; n >= 3; --n)
-        if (n != 4 && !has_static(scheme, n)) { scratch_tab = 8 * ccs__table_scratch(n); break; }
-    size_t gather = (8 * 6 + 4) * CCS_NET_SIZE(nmax) + 16;
+        if (n != 4 && !has_static(scheme, n)) { scratch_tab = 8ull * ccs__table_scratch(n); break; }
+    unsigned long long gather = (8 * 6 + 4) * (unsigned long long)CCS_NET_SIZE(nmax) + 16;
     sum += (scratch_tab > gather ? scratch_tab : gather) + 8 * V /* ring offsets */ + 64;
     /* Persistent part. EV patches: at most the sum of valences of vertices
      * and face centres, 2 * H0. */
-    size_t F_L = F, evp = 2 * c->H < F_L ? 2 * c->H : F_L;
+    unsigned long long H0 = c->H, F_L = F, evp = 2 * H0 < F_L ? 2 * H0 : F_L;
     sum += ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
-    sum += 4 * (c->F + 1) + 9 * c->P + 4 + 6 * 8;
+    sum += 4 * ((unsigned long long)c->F + 1) + 9 * (unsigned long long)c->P + 4 + 6 * 8;
     sum += sizeof(ccs_patch) * F_L;
-    sum += 8 * (48 * (F_L - evp) + (size_t)CCS_EV_DOUBLES * evp);
-    sum += 8 * (6 * V + 3 * (2 * 2 * c->H + V)); /* ring records */
-    sum += 8 * (CCSK_FAN_DOUBLES(0) * c->V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * c->H); /* fans */
+    sum += 8 * (48 * (F_L - evp) + (unsigned long long)CCS_EV_DOUBLES * evp);
+    sum += 8 * (6 * V + 3 * (2 * 2 * H0 + V)); /* ring records */
+    sum += 8 * (CCSK_FAN_DOUBLES(0) * (unsigned long long)c->V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * H0); /* fans */
     /* Run-time tables: distinct valences n_i with sum n_i <= 2 H0. */
-    size_t budget = 2 * c->H;
-    for (int n = (int)nmax; n >= 3 && budget >= (size_t)n; --n) {
+    unsigned long long budget = 2 * H0;
+    for (int n = (int)nmax; n >= 3 && budget >= (unsigned long long)n; --n) {
         if (n == 4 || has_static(scheme, n)) continue;
         sum += table_total(n);
-        budget -= (size_t)n;
+        budget -= (unsigned long long)n;
     }
     return sum + 1024;
 }
@@ -114,7 +116,9 @@ ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *sche
     if ((st = read_counts(mesh, &c)) != ccs_status_ok) return st;
     ccs_rule_params p;
     if ((st = ccs__rule_params(scheme, 5, &p)) != ccs_status_ok) return st;
-    *out_bytes = bound_bytes(&c, scheme);
+    unsigned long long b = bound_bytes(&c, scheme);
+    if (b > (unsigned long long)SIZE_MAX) return ccs_status_mesh_too_large;
+    *out_bytes = (size_t)b;
     return ccs_status_ok;
 }
 
@@ -152,19 +156,19 @@ static size_t fan_scratch(int k) { return (2 + CCSK_FAN_CELL_LEVELS + 1) * 3 * (
  * boundary, whose half-edges double each step), and the special vertices
  * at the patch level are the level-0 ones plus, after a step, the centres
  * of non-quads, with valences unchanged. */
-static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, const ccs_scheme *scheme)
+static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, const ccs_scheme *scheme)
 {
-#define A8(x) ALIGN8((size_t)(x))
-    size_t V = (size_t)m0->V, F = (size_t)m0->F, H = (size_t)m0->H, B = boundary_half_edges(m0);
-    size_t P = 0, front = 0, back = 0;
-    for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (size_t)mesh->face_sizes[f];
+#define A8(x) (((unsigned long long)(x) + 7u) & ~7ull)
+    unsigned long long V = (unsigned long long)m0->V, F = (unsigned long long)m0->F, H = (unsigned long long)m0->H;
+    unsigned long long B = boundary_half_edges(m0), P = 0, front = 0, back = 0;
+    for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
     front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
     back += A8(24 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(V) + A8(sizeof(ccs_ptexinfo) * F);
-    size_t T = 16;
+    unsigned long long T = 16;
     while (T < 2 * H) T <<= 1;
     back += A8(4 * T);
     for (int l = 0; l < L; ++l) {
-        size_t V1 = V + (H + B) / 2 + F, F1 = H, H1 = 4 * H;
+        unsigned long long V1 = V + (H + B) / 2 + F, F1 = H, H1 = 4 * H;
         back += A8(4 * H) + A8(24 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1) + A8(V1)
               + A8(sizeof(ccs_ptexinfo) * F1);
         V = V1; F = F1; H = H1; B = 2 * B;
@@ -172,7 +176,7 @@ static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, con
     front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
     back += A8(sizeof(size_t) * V);
     /* Special vertices at the patch level. */
-    size_t evp = 0, fanp = 0, ndata = 0, table_scratch = 0;
+    unsigned long long evp = 0, fanp = 0, ndata = 0, table_scratch = 0;
     int maxn = 4, maxk = 0;
     char used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int pass = 0; pass < 2; ++pass) {
@@ -182,28 +186,28 @@ static size_t exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, con
             if (n == 0) continue;
             int kind = pass == 0 ? vertex_kind(m0, i) : (n == 4 ? VK_REGULAR : VK_EV);
             if (kind == VK_FAN) {
-                fanp += (size_t)n;
+                fanp += (unsigned long long)n;
                 ndata += CCSK_FAN_DOUBLES(n);
                 if (n > maxk) maxk = n;
                 continue;
             }
             if (kind != VK_EV || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
-            evp += (size_t)n;
+            evp += (unsigned long long)n;
             ndata += CCS_RING_DOUBLES(n);
             if (n > maxn) maxn = n;
             if (!used[n]) {
                 used[n] = 1;
                 if (!ccs_static_table(scheme, n)) {
                     front += table_total(n);
-                    size_t ts = A8(8 * ccs__table_scratch(n));
+                    unsigned long long ts = A8(8ull * ccs__table_scratch(n));
                     if (ts > table_scratch) table_scratch = ts;
                 }
             }
         }
     }
-    ndata += 48 * (F - evp - fanp) + (size_t)CCS_EV_DOUBLES * evp;
+    ndata += 48 * (F - evp - fanp) + (unsigned long long)CCS_EV_DOUBLES * evp;
     front += A8(8 * ndata);
-    size_t gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8 * fan_scratch(maxk)) : 0);
+    unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * fan_scratch(maxk)) : 0);
     return front + back + (table_scratch > gather ? table_scratch : gather);
 #undef A8
 }
@@ -457,7 +461,13 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
             return ccs_status_invalid_valence;
         }
     int L = isolation_level(&lv[0]);
-    size_t need = exact_bytes(mesh, &lv[0], L, scheme);
+    unsigned long long need64 = exact_bytes(mesh, &lv[0], L, scheme);
+    if (need64 > (unsigned long long)SIZE_MAX) {
+        ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
+                       "this mesh needs more bytes than size_t can hold");
+        return ccs_status_mesh_too_large;
+    }
+    size_t need = (size_t)need64;
     if (need > a->cap) {
         ccs__set_error(err, ccs_status_workspace_too_small, -1, -1, -1, -1,
                        "workspace of %zu bytes is too small: this mesh needs %zu", a->cap, need);
@@ -665,9 +675,11 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
     ccs_arena a = {(char *)memory, memory ? bytes & ~(size_t)7u : 0, 0, 0, 0};
     st = build(mesh, scheme, &a, out_surface, err);
     if (st == ccs_status_workspace_too_small && !(err && err->bytes_needed)) {
+        unsigned long long b = bound_bytes(&c, scheme);
+        size_t bs = b > (unsigned long long)SIZE_MAX ? SIZE_MAX : (size_t)b;
         ccs__set_error(err, st, -1, -1, -1, -1, "workspace of %zu bytes is too small (ccs_surface_memory_bound gives %zu)",
-                       bytes, bound_bytes(&c, scheme));
-        if (err) err->bytes_needed = bound_bytes(&c, scheme);
+                       bytes, bs);
+        if (err) err->bytes_needed = bs;
     }
     return st;
 }
@@ -676,8 +688,9 @@ size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh)
 {
     counts c;
     if (read_counts(mesh, &c) != ccs_status_ok) return 0;
-    return ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
-         + ALIGN8(4 * (c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H);
+    unsigned long long b = ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
+                         + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H);
+    return b > (unsigned long long)SIZE_MAX ? 0 : (size_t)b;
 }
 
 size_t ccs_surface_bytes(const ccs_surface *s) { return s ? s->bytes : 0; }

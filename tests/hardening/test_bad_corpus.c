@@ -92,7 +92,7 @@ static void run_case(const char *dir, expect *x)
     void *mem = NULL;
     ccs_surface *s = NULL, *const sentinel = (ccs_surface *)&e;
     if (st == ccs_status_ok) {
-        CHECK_MSG(bound > 0 && bound < ((size_t)1 << 32), "%s: bound %zu", x->file, bound);
+        CHECK_MSG(bound > 0 && (unsigned long long)bound < (1ull << 32), "%s: bound %zu", x->file, bound);
         mem = malloc(bound);
         s = sentinel;
         st = ccs_surface_build(&m, NULL, mem, bound, &s, &e);
