@@ -17,11 +17,8 @@
 #   m4f-default   real=float, the default rules and valences: symbol checks,
 #                 sizes
 #   m32           gcc -m32 (cross/i686-linux-m32.ini), double, default
-#                 rules and valences: the C suites unit, oracle, fuzz and
-#                 embedded (hardening is left out: on 32 bits
-#                 ccs_surface_memory_bound wraps instead of answering
-#                 mesh_too_large, and test_bad_corpus shifts a 32-bit size_t
-#                 by 32)
+#                 rules and valences: the C suites unit, oracle, fuzz,
+#                 hardening and embedded
 #   float-host    real=float on the build machine: the embedded suite
 #
 # Then the size table of these builds and ./build (tools/embedded_sizes.py).
@@ -100,13 +97,13 @@ if has m4f-default; then
     embedded m4f-default build-m4f-default $M4F -Dreal=float
 fi
 if has m32; then
-    stage "m32 (gcc -m32, double, default rules and valences: suites unit, oracle, fuzz, embedded)"
+    stage "m32 (gcc -m32, double, default rules and valences: suites unit, oracle, fuzz, hardening, embedded)"
     t=$(date +%s)
     log=$(mktemp)
     if setup build-m32 --cross-file cross/i686-linux-m32.ini $CORE >"$log" 2>&1 \
         && ninja -C build-m32 -j"$JOBS" >/dev/null; then
         meson test -C build-m32 --no-rebuild --print-errorlogs --suite unit --suite oracle --suite fuzz \
-            --suite embedded || fail m32
+            --suite hardening --suite embedded || fail m32
         build-m32/embedded/test_target | grep -E '^(worst|stack high|PASS|FAIL)' || true
     else
         cat "$log"; fail m32-build
