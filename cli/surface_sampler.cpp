@@ -260,8 +260,9 @@ size_t block_points(const PointBlock &blk)
 }
 
 // Blocks per work item: consecutive blocks give one contiguous range of
-// points, handed to a streaming sink in one write.
-constexpr size_t kGroup = 16;
+// points, handed to a streaming sink in one write (fewer, larger writes:
+// two threads writing one file contend for its lock).
+constexpr size_t kGroup = 64;
 
 }  // namespace
 

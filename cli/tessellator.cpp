@@ -244,6 +244,14 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
     fv.nu = nu;
     fv.nv = nv;
     fv.inner.clear();
+    if (opt_.tex == TexMode::none && !local) {
+        // Points are vertices and the inner grid is numbered in order.
+        const size_t count = static_cast<size_t>(nu - 1) * static_cast<size_t>(nv - 1);
+        const uint32_t p0 = static_cast<uint32_t>(out_.point_count);
+        out_.point_count += count;
+        fv.inner.resize(count);
+        for (size_t q = 0; q < count; ++q) fv.inner[q] = p0 + static_cast<uint32_t>(q);
+    } else
     for (int j = 1; j < nv; ++j)
         for (int i = 1; i < nu; ++i) {
             double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;

@@ -57,19 +57,30 @@ static void grid_regular(const double *pts, int res, int r, int i0, int i1, int 
                     o[15 + x] = Ns[0] * c2[0][x] + Ns[1] * c2[1][x] + Ns[2] * c2[2][x] + Ns[3] * c2[3][x];
                 }
             }
-            ccsk_cross3(o + 3, o + 6, n);
-            ccsk_normalize3(n);
-            for (int k = 3; k < 9; ++k) o[k] *= scale;
-            if (want & CCS_WANT_D2)
-                for (int k = 9; k < 18; ++k) o[k] *= scale * scale;
             size_t q = (size_t)j * (size_t)(res + 1) + (size_t)i;
-            put3(out->P, q, o);
-            put3(out->Su, q, o + 3);
-            put3(out->Sv, q, o + 6);
-            put3(out->Suu, q, o + 9);
-            put3(out->Suv, q, o + 12);
-            put3(out->Svv, q, o + 15);
-            put3(out->N, q, n);
+            if (out->N) {
+                ccsk_cross3(o + 3, o + 6, n);
+                double l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+                if (l2 > 1e-280 && l2 < 1e280) {
+                    double inv = 1.0 / sqrt(l2);
+                    n[0] *= inv; n[1] *= inv; n[2] *= inv;
+                } else {
+                    ccsk_normalize3(n);
+                }
+                memcpy(out->N + 3 * q, n, sizeof n);
+            }
+            if (out->P) memcpy(out->P + 3 * q, o, sizeof(double) * 3);
+            if (out->Su || out->Sv) {
+                for (int k = 3; k < 9; ++k) o[k] *= scale;
+                put3(out->Su, q, o + 3);
+                put3(out->Sv, q, o + 6);
+            }
+            if (want & CCS_WANT_D2) {
+                for (int k = 9; k < 18; ++k) o[k] *= scale * scale;
+                put3(out->Suu, q, o + 9);
+                put3(out->Suv, q, o + 12);
+                put3(out->Svv, q, o + 15);
+            }
             if (out->flags) out->flags[q] = 0;
         }
     }
