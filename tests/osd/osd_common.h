@@ -5,6 +5,7 @@
 #ifndef CCS_OSD_COMMON_H
 #define CCS_OSD_COMMON_H
 
+#include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
 #include <opensubdiv/far/topologyLevel.h>
@@ -159,6 +160,31 @@ struct Pt {
         p[0] += w * s.p[0]; p[1] += w * s.p[1]; p[2] += w * s.p[2];
     }
 };
+
+// Refines uniformly to `level` (full topology there), interpolates the
+// nv input positions (xyz) to it and takes OpenSubdiv's exact limit:
+// refined = the last level's points, lp/ldu/ldv = Limit's positions and
+// tangents there.
+inline void refine_and_limit(Far::TopologyRefiner &ref, int level, int nv, const double *pos,
+                             std::vector<Pt> &refined, std::vector<Pt> &lp, std::vector<Pt> &ldu,
+                             std::vector<Pt> &ldv) {
+    Far::TopologyRefiner::UniformOptions uo(level);
+    uo.fullTopologyInLastLevel = true;
+    ref.RefineUniform(uo);
+    std::vector<Pt> verts(ref.GetNumVerticesTotal());
+    for (int i = 0; i < nv; ++i) for (int c = 0; c < 3; ++c) verts[i].p[c] = pos[3 * i + c];
+    Far::PrimvarRefinerReal<double> pr(ref);
+    Pt *src = &verts[0];
+    for (int lev = 1; lev <= level; ++lev) {
+        Pt *dst = src + ref.GetLevel(lev - 1).GetNumVertices();
+        pr.Interpolate(lev, src, dst);
+        src = dst;
+    }
+    int nl = ref.GetLevel(level).GetNumVertices();
+    refined.assign(src, src + nl);
+    lp.resize(nl); ldu.resize(nl); ldv.resize(nl);
+    pr.Limit(src, lp, ldu, ldv);
+}
 
 }  // namespace ccs_osd
 

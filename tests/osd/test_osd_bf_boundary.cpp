@@ -105,22 +105,9 @@ static void check_mesh(const MeshIn &mi, int mode, int K, double diag) {
         bb_mesh_free(&mk);
         return;
     }
-    Far::TopologyRefiner::UniformOptions uo(K);
-    uo.fullTopologyInLastLevel = true;
-    ref->RefineUniform(uo);
-    std::vector<Pt> verts(ref->GetNumVerticesTotal());
-    for (int i = 0; i < mi.nv; ++i)
-        for (int c = 0; c < 3; ++c) verts[i].p[c] = mi.pos[3 * i + c];
-    Far::PrimvarRefinerReal<double> pr(*ref);
-    Pt *src = &verts[0];
-    for (int lev = 1; lev <= K; ++lev) {
-        Pt *dst = src + ref->GetLevel(lev - 1).GetNumVertices();
-        pr.Interpolate(lev, src, dst);
-        src = dst;
-    }
-    int nl = ref->GetLevel(K).GetNumVertices();
-    std::vector<Pt> lp(nl), ldu(nl), ldv(nl);
-    pr.Limit(src, lp, ldu, ldv);
+    std::vector<Pt> refined, lp, ldu, ldv;
+    ccs_osd::refine_and_limit(*ref, K, mi.nv, mi.pos, refined, lp, ldu, ldv);
+    int nl = (int)lp.size();
     std::vector<PtexLoc> loc;
     if (!ccs_osd::map_vertices_ptex(*ref, mi.nf, mi.sizes, loc)) {
         std::printf("%s: vertex mapping failed\n", mi.name.c_str());
@@ -140,7 +127,7 @@ static void check_mesh(const MeshIn &mi, int mode, int K, double diag) {
             if (missing++ < 3) std::printf("  %s: no oracle vertex at ptex %d (%g,%g)\n", mi.name.c_str(), loc[i].ptex, loc[i].u, loc[i].v);
             continue;
         }
-        double e_ref = dist3(mk.pos + 3 * ov, src[i].p) / diag;
+        double e_ref = dist3(mk.pos + 3 * ov, refined[i].p) / diag;
         bb_result res;
         if (!bb_eval(&mk, &cc, K, loc[i].ptex, loc[i].u, loc[i].v, 8, &res)) {
             if (missing++ < 3) std::printf("  %s: oracle cannot evaluate ptex %d (%g,%g)\n", mi.name.c_str(), loc[i].ptex, loc[i].u, loc[i].v);
@@ -167,7 +154,7 @@ static void check_mesh(const MeshIn &mi, int mode, int K, double diag) {
                             "%.15g %.15g); normal angle %.3g\n",
                             mi.name.c_str(), ec ? "edge+corner" : "edge-only", i, loc[i].ptex, loc[i].u,
                             loc[i].v, res.at_vertex ? bb_class_name(res.vclass) : "B-spline",
-                            src[i].p[0], src[i].p[1], src[i].p[2], mk.pos[3 * ov], mk.pos[3 * ov + 1],
+                            refined[i].p[0], refined[i].p[1], refined[i].p[2], mk.pos[3 * ov], mk.pos[3 * ov + 1],
                             mk.pos[3 * ov + 2], lp[i].p[0], lp[i].p[1], lp[i].p[2], res.out[0],
                             res.out[1], res.out[2], e_n);
         }

@@ -102,21 +102,9 @@ static bool check_mesh(const MeshIn &mi, bool ec, int level, double diag) {
     }
     Far::TopologyRefiner *ref = ccs_osd::make_refiner_open(mi.nv, mi.nf, mi.sizes, mi.verts, ec, mi.ncorners, mi.corners);
     if (!ref) { std::printf("%s: OpenSubdiv refiner failed\n", mi.name.c_str()); ++failures; return true; }
-    Far::TopologyRefiner::UniformOptions uo(level);
-    uo.fullTopologyInLastLevel = true;
-    ref->RefineUniform(uo);
-    std::vector<Pt> verts(ref->GetNumVerticesTotal());
-    for (int i = 0; i < mi.nv; ++i) for (int c = 0; c < 3; ++c) verts[i].p[c] = mi.pos[3 * i + c];
-    Far::PrimvarRefinerReal<double> pr(*ref);
-    Pt *src = &verts[0];
-    for (int lev = 1; lev <= level; ++lev) {
-        Pt *dst = src + ref->GetLevel(lev - 1).GetNumVertices();
-        pr.Interpolate(lev, src, dst);
-        src = dst;
-    }
-    int nl = ref->GetLevel(level).GetNumVertices();
-    std::vector<Pt> lp(nl), ldu(nl), ldv(nl);
-    pr.Limit(src, lp, ldu, ldv);
+    std::vector<Pt> refined, lp, ldu, ldv;
+    ccs_osd::refine_and_limit(*ref, level, mi.nv, mi.pos, refined, lp, ldu, ldv);
+    int nl = (int)lp.size();
     std::vector<PtexLoc> loc;
     if (!ccs_osd::map_vertices_ptex(*ref, mi.nf, mi.sizes, loc)) {
         std::printf("%s: vertex mapping failed\n", mi.name.c_str()); ++failures; delete ref; return true;

@@ -45,100 +45,12 @@ using ccs_osd::Pt;
 static int failures = 0;
 static double pos_tol = 1e-12, nrm_tol = 1e-9;
 
-struct Loc { int ptex; double u, v; };
+typedef ccs_osd::PtexLoc Loc;
 
-// (ptex, u, v) of every vertex of the last level; each face of every level
-// carries its corners' coordinates in one ptex face.
+// (ptex, u, v) of every vertex of the last level (osd_common.h); here,
+// closed meshes, every vertex must get one.
 static bool map_vertices(const Far::TopologyRefiner &ref, const ccs_obj &o, std::vector<Loc> &out) {
-    int L = ref.GetMaxLevel();
-    const Far::TopologyLevel &l0 = ref.GetLevel(0);
-    std::vector<std::vector<Loc> > corners(l0.GetNumFaces());  // per face of the current level
-    // level 0 -> 1 handled like any other level, but non-quads split into
-    // sub-faces: the corners of a level-0 face are only defined for quads.
-    int ptex = 0;
-    std::vector<int> ptex_first(o.face_count);
-    for (int f = 0; f < o.face_count; ++f) {
-        ptex_first[f] = ptex;
-        ptex += o.face_sizes[f] == 4 ? 1 : o.face_sizes[f];
-    }
-    std::vector<std::vector<Loc> > next;
-    for (int lev = 0; lev < L; ++lev) {
-        const Far::TopologyLevel &pl = ref.GetLevel(lev);
-        const Far::TopologyLevel &cl = ref.GetLevel(lev + 1);
-        next.assign(cl.GetNumFaces(), std::vector<Loc>());
-        for (int f = 0; f < pl.GetNumFaces(); ++f) {
-            Far::ConstIndexArray fv = pl.GetFaceVertices(f);
-            int n = fv.size();
-            // coordinates of the parent's corner children, edge children and face child
-            std::vector<std::pair<int, Loc> > known;
-            Far::ConstIndexArray kids = pl.GetFaceChildFaces(f);
-            Far::Index fc = pl.GetFaceChildVertex(f);
-            if (lev == 0 && n != 4) {
-                // sub-face k: corner k (0,0), mid(k,k+1) (1,0), centre (1,1), mid(k-1,k) (0,1)
-                for (int c = 0; c < kids.size(); ++c) {
-                    Far::ConstIndexArray cv = cl.GetFaceVertices(kids[c]);
-                    int k = -1;
-                    for (int j = 0; j < n && k < 0; ++j)
-                        for (int q = 0; q < cv.size(); ++q)
-                            if (cv[q] == pl.GetVertexChildVertex(fv[j])) k = j;
-                    if (k < 0) return false;
-                    Far::Index en = pl.GetEdgeChildVertex(pl.FindEdge(fv[k], fv[(k + 1) % n]));
-                    Far::Index ep = pl.GetEdgeChildVertex(pl.FindEdge(fv[(k + n - 1) % n], fv[k]));
-                    Far::Index vc = pl.GetVertexChildVertex(fv[k]);
-                    int p = ptex_first[f] + k;
-                    std::vector<Loc> cc(cv.size());
-                    for (int q = 0; q < cv.size(); ++q) {
-                        Loc lc = {p, -1, -1};
-                        if (cv[q] == vc) { lc.u = 0; lc.v = 0; }
-                        else if (cv[q] == en) { lc.u = 1; lc.v = 0; }
-                        else if (cv[q] == fc) { lc.u = 1; lc.v = 1; }
-                        else if (cv[q] == ep) { lc.u = 0; lc.v = 1; }
-                        else return false;
-                        cc[q] = lc;
-                    }
-                    next[kids[c]] = cc;
-                }
-                continue;
-            }
-            std::vector<Loc> pc;
-            if (lev == 0) {
-                int p = ptex_first[f];
-                static const double cu[4] = {0, 1, 1, 0}, cvv[4] = {0, 0, 1, 1};
-                for (int k = 0; k < 4; ++k) { Loc lc = {p, cu[k], cvv[k]}; pc.push_back(lc); }
-            } else {
-                pc = corners[f];
-            }
-            if ((int)pc.size() != n) return false;
-            Loc centre = {pc[0].ptex, 0, 0};
-            for (int k = 0; k < n; ++k) {
-                centre.u += pc[k].u / n; centre.v += pc[k].v / n;
-                known.push_back(std::make_pair((int)pl.GetVertexChildVertex(fv[k]), pc[k]));
-                Loc mid = {pc[0].ptex, 0.5 * (pc[k].u + pc[(k + 1) % n].u), 0.5 * (pc[k].v + pc[(k + 1) % n].v)};
-                known.push_back(std::make_pair((int)pl.GetEdgeChildVertex(pl.FindEdge(fv[k], fv[(k + 1) % n])), mid));
-            }
-            known.push_back(std::make_pair((int)fc, centre));
-            for (int c = 0; c < kids.size(); ++c) {
-                Far::ConstIndexArray cv = cl.GetFaceVertices(kids[c]);
-                std::vector<Loc> cc;
-                for (int q = 0; q < cv.size(); ++q) {
-                    bool found = false;
-                    for (size_t t = 0; t < known.size(); ++t)
-                        if (known[t].first == cv[q]) { cc.push_back(known[t].second); found = true; break; }
-                    if (!found) return false;
-                }
-                next[kids[c]] = cc;
-            }
-        }
-        corners.swap(next);
-    }
-    const Far::TopologyLevel &ll = ref.GetLevel(L);
-    Loc none = {-1, 0, 0};
-    out.assign(ll.GetNumVertices(), none);
-    for (int f = 0; f < ll.GetNumFaces(); ++f) {
-        Far::ConstIndexArray fv = ll.GetFaceVertices(f);
-        for (int q = 0; q < fv.size(); ++q)
-            if (out[fv[q]].ptex < 0) out[fv[q]] = corners[f][q];
-    }
+    if (!ccs_osd::map_vertices_ptex(ref, o.face_count, o.face_sizes, out)) return false;
     for (size_t i = 0; i < out.size(); ++i) if (out[i].ptex < 0) return false;
     return true;
 }
@@ -167,21 +79,9 @@ static bool check_mesh(const std::string &name, const ccs_obj &o, int level) {
     }
     Far::TopologyRefiner *ref = ccs_osd::make_refiner(o.vertex_count, o.face_count, o.face_sizes, o.face_vertices);
     if (!ref) { std::printf("%s: OpenSubdiv refiner failed\n", name.c_str()); ++failures; return true; }
-    Far::TopologyRefiner::UniformOptions uo(level);
-    uo.fullTopologyInLastLevel = true;
-    ref->RefineUniform(uo);
-    std::vector<Pt> verts(ref->GetNumVerticesTotal());
-    for (int i = 0; i < o.vertex_count; ++i) for (int c = 0; c < 3; ++c) verts[i].p[c] = o.positions[3 * i + c];
-    Far::PrimvarRefinerReal<double> pr(*ref);
-    Pt *src = &verts[0];
-    for (int lev = 1; lev <= level; ++lev) {
-        Pt *dst = src + ref->GetLevel(lev - 1).GetNumVertices();
-        pr.Interpolate(lev, src, dst);
-        src = dst;
-    }
-    int nl = ref->GetLevel(level).GetNumVertices();
-    std::vector<Pt> lp(nl), ldu(nl), ldv(nl);
-    pr.Limit(src, lp, ldu, ldv);
+    std::vector<Pt> refined, lp, ldu, ldv;
+    ccs_osd::refine_and_limit(*ref, level, o.vertex_count, o.positions, refined, lp, ldu, ldv);
+    int nl = (int)lp.size();
 
     std::vector<Loc> loc;
     if (!map_vertices(*ref, o, loc)) { std::printf("%s: vertex mapping failed\n", name.c_str()); ++failures; delete ref; return true; }
