@@ -224,6 +224,7 @@ enum { PK_REGULAR, PK_EV, PK_FAN, PK_NOT_ISOLATED };
 static int patch_kind(const ccs_hemesh *m, int g, int *corner)
 {
     int q = -1, kind = VK_REGULAR;
+    *corner = -1;
     for (int k = 0; k < 4; ++k) {
         int vk = vertex_kind(m, m->vert[4 * g + k]);
         if (vk == VK_REGULAR) continue;
@@ -599,16 +600,14 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         gather_net(m, h0, n, ids);
         for (int k = 0; k < K; ++k) memcpy(G + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
         pt->valence = n;
+        ccs__coefficients(t, G, C);
         /* The vertex's ring record starts at the first patch seen, in the
          * order of its ring from out_he. */
         if (ring_of[ev] == counted) {
             ring_of[ev] = at;
             double *r = data + at;
-            int hs = m->out_he[ev];
-            gather_net(m, hs, n, ids);
+            gather_net(m, m->out_he[ev], n, ids);
             for (int k = 0; k < 2 * n + 1; ++k) memcpy(r + 6 + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-            gather_net(m, h0, n, ids);
-            ccs__coefficients(t, G, C);
             ccs__ev_corner(C, r, r + 3);
             at += CCS_RING_DOUBLES(n);
         }
@@ -617,7 +616,6 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         double *e = data + at;
         const double *td = ccs__table_data(t);
         const double *phi45 = td + K + (size_t)K * K, *w1 = phi45 + 45u * K;
-        ccs__coefficients(t, G, C);
         const double *lambda = td;
         for (int r = 0; r < CCS_NET45; ++r)
             for (int x = 0; x < 3; ++x) {
