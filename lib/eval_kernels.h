@@ -103,14 +103,18 @@ CCSK_FN void ccsk_cross3(const ccsk_real *a, const ccsk_real *b, ccsk_real *c)
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* 1/6 rounded: a product instead of four divisions per basis (a division
+ * costs ~4x a multiply here); the basis moves by at most an ulp. */
+#define CCSK_SIXTH (CCSK_K(1.0) / CCSK_K(6.0))
+
 /* Cubic B-spline basis N_0..N_3 of SPEC §2 and its first two derivatives. */
 CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
 {
     ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
-    N[0] = s * s * s / CCSK_K(6.0);
-    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) / CCSK_K(6.0);
-    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) / CCSK_K(6.0);
-    N[3] = t3 / CCSK_K(6.0);
+    N[0] = s * s * s * CCSK_SIXTH;
+    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) * CCSK_SIXTH;
+    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) * CCSK_SIXTH;
+    N[3] = t3 * CCSK_SIXTH;
     D[0] = CCSK_K(-0.5) * s * s;
     D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
     D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
@@ -126,10 +130,10 @@ CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
 CCSK_FN void ccsk_basis1(ccsk_real t, ccsk_real *N, ccsk_real *D)
 {
     ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
-    N[0] = s * s * s / CCSK_K(6.0);
-    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) / CCSK_K(6.0);
-    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) / CCSK_K(6.0);
-    N[3] = t3 / CCSK_K(6.0);
+    N[0] = s * s * s * CCSK_SIXTH;
+    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) * CCSK_SIXTH;
+    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) * CCSK_SIXTH;
+    N[3] = t3 * CCSK_SIXTH;
     D[0] = CCSK_K(-0.5) * s * s;
     D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
     D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
@@ -145,20 +149,18 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
     if (!(want & CCS_WANT_D2)) {
         ccsk_basis1(s, Ns, Ds);
         ccsk_basis1(t, Nt, Dt);
-        /* Rows first with xyz innermost (contiguous, so the compiler can
-         * pair components), then the columns. */
-        ccsk_real r0[4][3], r1[4][3];
-        for (int b = 0; b < 4; ++b) {
-            const ccsk_real *p = pts + 12 * b;
-            for (int x = 0; x < 3; ++x) {
-                r0[b][x] = Ns[0] * p[x] + Ns[1] * p[3 + x] + Ns[2] * p[6 + x] + Ns[3] * p[9 + x];
-                r1[b][x] = Ds[0] * p[x] + Ds[1] * p[3 + x] + Ds[2] * p[6 + x] + Ds[3] * p[9 + x];
-            }
+        /* Along v first, over the 12 contiguous reals of a row (vector
+         * friendly), then along u over the 4 points of the contracted
+         * rows. */
+        ccsk_real q0[12], q1[12];
+        for (int k = 0; k < 12; ++k) {
+            q0[k] = Nt[0] * pts[k] + Nt[1] * pts[12 + k] + Nt[2] * pts[24 + k] + Nt[3] * pts[36 + k];
+            q1[k] = Dt[0] * pts[k] + Dt[1] * pts[12 + k] + Dt[2] * pts[24 + k] + Dt[3] * pts[36 + k];
         }
         for (int x = 0; x < 3; ++x) {
-            out[x] = Nt[0] * r0[0][x] + Nt[1] * r0[1][x] + Nt[2] * r0[2][x] + Nt[3] * r0[3][x];
-            out[3 + x] = Nt[0] * r1[0][x] + Nt[1] * r1[1][x] + Nt[2] * r1[2][x] + Nt[3] * r1[3][x];
-            out[6 + x] = Dt[0] * r0[0][x] + Dt[1] * r0[1][x] + Dt[2] * r0[2][x] + Dt[3] * r0[3][x];
+            out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
+            out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
+            out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
             out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
         }
         return;

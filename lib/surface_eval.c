@@ -35,6 +35,54 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     return fl ? CCS_FLAG_CORNER : 0u;
 }
 
+/* Random samples spend most of their time waiting for patch data (a
+ * 10k-patch surface is ~20 MB, beyond L2): the batch loop prefetches two
+ * stages ahead, the patch record of sample i + 2D and the data of sample
+ * i + D, whose record is then already near. Hints only: no effect on
+ * results. */
+#if defined(__GNUC__) || defined(__clang__)
+#  define CCS_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
+#else
+#  define CCS_PREFETCH(p) ((void)(p))
+#endif
+#define CCS_PF_DIST 4
+
+static const ccs_patch *sample_patch(const ccs_surface *s, const ccs_sample *q, double *a, double *b)
+{
+    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face];
+    int ci, cj;
+    ccsk_ptex_cell(d, q->u, q->v, &ci, &cj, a, b);
+    return CCS_CAT(s, s->off_patches, ccs_patch) + CCS_CAT(s, s->off_ptex_patch, int)[q->face] + (cj << d) + ci;
+}
+
+/* The lines a sample will read: a regular patch's 384 bytes, or the four
+ * rows of its cell in the 45-point net of an EV sample's level (levels
+ * 1..3 hold 63/64 of the patch). */
+static void prefetch_data(const ccs_surface *s, const ccs_sample *q)
+{
+    double a, b;
+    const ccs_patch *pt = sample_patch(s, q, &a, &b);
+    const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
+    if (pt->valence == 4) {
+        for (int k = 0; k < 48; k += 8) CCS_PREFETCH(p + k);
+        CCS_PREFETCH(p + 47);
+        return;
+    }
+    if (pt->valence < 0) return;
+    double ps, pq, ss, tt;
+    int cu, cv;
+    ccsk_to_patch(pt->rot, a, b, &ps, &pq);
+    if (ps == 0.0 && pq == 0.0) return;
+    int m = ccsk_locate(ps, pq, &cu, &cv, &ss, &tt);
+    if (m > 3) return;
+    p += m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3;
+    const signed char *idx = ccs__cell_points[cv][cu];
+    for (int r = 0; r < 4; ++r) {
+        CCS_PREFETCH(p + 3 * idx[4 * r]);
+        CCS_PREFETCH(p + 3 * idx[4 * r + 3] + 2);
+    }
+}
+
 ccs_status ccs_surface_evaluate(const ccs_surface *s, const ccs_sample *samples, size_t count,
                                 const ccs_outputs *out, ccs_error *err)
 {
@@ -61,6 +109,11 @@ ccs_status ccs_surface_evaluate(const ccs_surface *s, const ccs_sample *samples,
                ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0) | (out->N ? CCS_WANT_N : 0);
     for (size_t i = 0; i < count; ++i) {
         double o[18], nrm[3];
+        if (i + 2 * CCS_PF_DIST < count) {
+            double a, b;
+            CCS_PREFETCH(sample_patch(s, samples + i + 2 * CCS_PF_DIST, &a, &b));
+        }
+        if (i + CCS_PF_DIST < count) prefetch_data(s, samples + i + CCS_PF_DIST);
         unsigned fl = eval_one(s, samples[i].face, samples[i].u, samples[i].v, want, o, nrm);
         if (out->P) memcpy(out->P + 3 * i, o, sizeof(double) * 3);
         if (out->Su) memcpy(out->Su + 3 * i, o + 3, sizeof(double) * 3);
