@@ -64,17 +64,44 @@ bool min_max(const float *p, size_t n, size_t nc, float *lo, float *hi)
 {
     bool finite = true;
     if (nc == 3) {
-        float l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];
-        for (size_t i = 0; i < n; ++i) {
-            float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-            finite &= std::isfinite(x) & std::isfinite(y) & std::isfinite(z);
-            l0 = x < l0 ? x : l0; h0 = x > h0 ? x : h0;
-            l1 = y < l1 ? y : l1; h1 = y > h1 ? y : h1;
-            l2 = z < l2 ? z : l2; h2 = z > h2 ? z : h2;
+        size_t i = 0;
+        float L[12], H[12], Z[12];
+        for (int c = 0; c < 12; ++c) { L[c] = lo[c % 3]; H[c] = hi[c % 3]; Z[c] = 0.0f; }
+#if defined(__GNUC__) || defined(__clang__)
+        // Four points (three 4-float vectors: xyzx yzxy zxyz) per step, by
+        // lane: the selects become min/max vector instructions. x * 0 is 0
+        // for finite x and NaN otherwise, so one sum checks finiteness.
+        typedef float v4 __attribute__((vector_size(16)));
+        v4 vl[3], vh[3], vz[3];
+        std::memcpy(vl, L, sizeof vl);
+        std::memcpy(vh, H, sizeof vh);
+        std::memcpy(vz, Z, sizeof vz);
+        for (; i + 4 <= n; i += 4)
+            for (int k = 0; k < 3; ++k) {
+                v4 x;
+                std::memcpy(&x, p + 3 * i + 4 * k, sizeof x);
+                vl[k] = x < vl[k] ? x : vl[k];
+                vh[k] = x > vh[k] ? x : vh[k];
+                vz[k] += x * 0.0f;
+            }
+        std::memcpy(L, vl, sizeof vl);
+        std::memcpy(H, vh, sizeof vh);
+        std::memcpy(Z, vz, sizeof vz);
+#endif
+        for (; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                const float x = p[3 * i + c];
+                L[c] = x < L[c] ? x : L[c];
+                H[c] = x > H[c] ? x : H[c];
+                Z[c] += x * 0.0f;
+            }
+        float z = 0.0f;
+        for (int c = 0; c < 12; ++c) {
+            z += Z[c];
+            lo[c % 3] = L[c] < lo[c % 3] ? L[c] : lo[c % 3];
+            hi[c % 3] = H[c] > hi[c % 3] ? H[c] : hi[c % 3];
         }
-        lo[0] = l0; lo[1] = l1; lo[2] = l2;
-        hi[0] = h0; hi[1] = h1; hi[2] = h2;
-        return finite;
+        return z == 0.0f;
     }
     for (size_t c = 0; c < nc; ++c) {
         float l = std::numeric_limits<float>::infinity(), h = -l;
@@ -370,9 +397,23 @@ void GltfOutput::stream_begin(const std::string &name, const std::string &genera
 bool GltfOutput::stream_indices(uint64_t first, const uint32_t *v, size_t n)
 {
     uint32_t lo = stream_imin_, hi = stream_imax_;
+    // As signed 32-bit values first: SSE2 vectorises signed min/max, not
+    // unsigned. Indices below 2^31 give the same answer; a negative
+    // minimum means one was not, and the unsigned loop decides.
+    int32_t slo = INT32_MAX, shi = INT32_MIN;
     for (size_t i = 0; i < n; ++i) {
-        lo = std::min(lo, v[i]);
-        hi = std::max(hi, v[i]);
+        const int32_t x = static_cast<int32_t>(v[i]);
+        slo = x < slo ? x : slo;
+        shi = x > shi ? x : shi;
+    }
+    if (n && slo >= 0) {
+        lo = std::min(lo, static_cast<uint32_t>(slo));
+        hi = std::max(hi, static_cast<uint32_t>(shi));
+    } else {
+        for (size_t i = 0; i < n; ++i) {
+            lo = std::min(lo, v[i]);
+            hi = std::max(hi, v[i]);
+        }
     }
     stream_imin_ = lo;
     stream_imax_ = hi;

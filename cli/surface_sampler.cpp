@@ -187,7 +187,7 @@ ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, co
             b.S[off_grid++] = ccs_sample{blk.face, u, v};
         }
     }
-    for (size_t q = 0; q < inner; ++q) {
+    for (size_t q = 0; q < inner && req.curvature; ++q) {
         size_t i = q % static_cast<size_t>(res - 1) + 1, j = q / static_cast<size_t>(res - 1) + 1;
         at[blk.explicit_count + q] = j * static_cast<size_t>(res + 1) + i;
     }
@@ -216,7 +216,22 @@ ccs_status eval_grid_block(const ccs_surface *surface, const PointBlock &blk, co
     }
     const size_t first = blk.first;
     size_t xi = 0;
-    for (size_t k = 0; k < n; ++k) {
+    // Without curvature the inner grid converts row by row (contiguous,
+    // vectorised); the side points below go one by one.
+    const size_t nk = req.curvature ? n : blk.explicit_count;
+    if (!req.curvature) {
+        const size_t w = static_cast<size_t>(res - 1);
+        for (size_t j = 1; j < static_cast<size_t>(res); ++j) {
+            const size_t src = 3 * (j * static_cast<size_t>(res + 1) + 1), dst = 3 * (blk.explicit_count + (j - 1) * w);
+            const double *gp = &g.P[src], *gn = &g.N[src];
+            float *fp = pos + dst, *fn = nrm + dst;
+            for (size_t c = 0; c < 3 * w; ++c) {
+                fp[c] = static_cast<float>(gp[c]);
+                fn[c] = static_cast<float>(gn[c]);
+            }
+        }
+    }
+    for (size_t k = 0; k < nk; ++k) {
         const double *p, *nn, *d[5];
         unsigned char fl;
         size_t stride;
@@ -353,8 +368,11 @@ void PointEvaluator::work(int t, bool report)
                 float *pos, *nrm;
                 if (req_.sink) {
                     if (run_n == 0) run_first = blk.first;
-                    gp.resize(3 * (run_n + n));
-                    gn.resize(3 * (run_n + n));
+                    // Grow only: a shrink and regrow would zero-fill again.
+                    if (gp.size() < 3 * (run_n + n)) {
+                        gp.resize(3 * (run_n + n));
+                        gn.resize(3 * (run_n + n));
+                    }
                     pos = gp.data() + 3 * run_n;
                     nrm = gn.data() + 3 * run_n;
                     run_n += n;

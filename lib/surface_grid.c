@@ -22,11 +22,34 @@ static void put3(double *dst, size_t i, const double *v)
     if (dst) memcpy(dst + 3 * i, v, sizeof(double) * 3);
 }
 
+/* Unit normals of m points from their Su, Sv (3 reals each, contiguous):
+ * a pass of its own, so that consecutive points' square roots and
+ * divisions overlap instead of each waiting on the last. */
+static void unit_normals(int m, const double *Su, const double *Sv, double *N)
+{
+    for (int k = 0; k < m; ++k) {
+        const double *a = Su + 3 * k, *b = Sv + 3 * k;
+        double n0 = a[1] * b[2] - a[2] * b[1], n1 = a[2] * b[0] - a[0] * b[2], n2 = a[0] * b[1] - a[1] * b[0];
+        double l2 = n0 * n0 + n1 * n1 + n2 * n2;
+        N[3 * k] = n0; N[3 * k + 1] = n1; N[3 * k + 2] = n2;
+        if (l2 > 1e-280 && l2 < 1e280) {
+            double inv = 1.0 / sqrt(l2);
+            N[3 * k] *= inv; N[3 * k + 1] *= inv; N[3 * k + 2] *= inv;
+        } else {
+            ccsk_normalize3(N + 3 * k);  /* rescales, or (0,0,1) for 0 */
+        }
+    }
+}
+
+/* Points of one grid row handled together (stack: 3 x 64 x 24 bytes). */
+#define ROW_CHUNK 64
+
 /* Points (i0..i1) x (j0..j1) of a regular patch whose local coordinates
  * are (i - base_i) / r, (j - base_j) / r. */
 static void grid_regular(const double *pts, int res, int r, int i0, int i1, int j0, int j1, int base_i, int base_j,
                          double scale, int want, const ccs_outputs *out, const double *bs)
 {
+    const int d2 = (want & CCS_WANT_D2) != 0;
     for (int j = j0; j <= j1; ++j) {
         double t = (double)(j - base_j) / r, Nt[4], Dt[4], DDt[4];
         ccsk_basis(t, Nt, Dt, DDt);
@@ -37,51 +60,47 @@ static void grid_regular(const double *pts, int res, int r, int i0, int i1, int 
                 double p0 = pts[3 * a + x], p1 = pts[12 + 3 * a + x], p2 = pts[24 + 3 * a + x], p3 = pts[36 + 3 * a + x];
                 c0[a][x] = Nt[0] * p0 + Nt[1] * p1 + Nt[2] * p2 + Nt[3] * p3;
                 c1[a][x] = Dt[0] * p0 + Dt[1] * p1 + Dt[2] * p2 + Dt[3] * p3;
-                c2[a][x] = DDt[0] * p0 + DDt[1] * p1 + DDt[2] * p2 + DDt[3] * p3;
+                c2[a][x] = d2 ? DDt[0] * p0 + DDt[1] * p1 + DDt[2] * p2 + DDt[3] * p3 : 0.0;
             }
-        for (int i = i0; i <= i1; ++i) {
-            double o[18], n[3], Nb[4], Db[4], DDb[4];
-            const double *Ns = Nb, *Ds = Db, *DDs = DDb;
-            if (bs) {
-                Ns = bs + 12 * (i - base_i); Ds = Ns + 4; DDs = Ns + 8;
-            } else {
-                ccsk_basis((double)(i - base_i) / r, Nb, Db, DDb);
-            }
-            for (int x = 0; x < 3; ++x) {
-                o[x] = Ns[0] * c0[0][x] + Ns[1] * c0[1][x] + Ns[2] * c0[2][x] + Ns[3] * c0[3][x];
-                o[3 + x] = Ds[0] * c0[0][x] + Ds[1] * c0[1][x] + Ds[2] * c0[2][x] + Ds[3] * c0[3][x];
-                o[6 + x] = Ns[0] * c1[0][x] + Ns[1] * c1[1][x] + Ns[2] * c1[2][x] + Ns[3] * c1[3][x];
-                if (want & CCS_WANT_D2) {
-                    o[9 + x] = DDs[0] * c0[0][x] + DDs[1] * c0[1][x] + DDs[2] * c0[2][x] + DDs[3] * c0[3][x];
-                    o[12 + x] = Ds[0] * c1[0][x] + Ds[1] * c1[1][x] + Ds[2] * c1[2][x] + Ds[3] * c1[3][x];
-                    o[15 + x] = Ns[0] * c2[0][x] + Ns[1] * c2[1][x] + Ns[2] * c2[2][x] + Ns[3] * c2[3][x];
-                }
-            }
-            size_t q = (size_t)j * (size_t)(res + 1) + (size_t)i;
-            if (out->N) {
-                ccsk_cross3(o + 3, o + 6, n);
-                double l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-                if (l2 > 1e-280 && l2 < 1e280) {
-                    double inv = 1.0 / sqrt(l2);
-                    n[0] *= inv; n[1] *= inv; n[2] *= inv;
+        for (int c0i = i0; c0i <= i1; c0i += ROW_CHUNK) {
+            const int m = i1 - c0i + 1 < ROW_CHUNK ? i1 - c0i + 1 : ROW_CHUNK;
+            double P[3 * ROW_CHUNK], Su[3 * ROW_CHUNK], Sv[3 * ROW_CHUNK];
+            const size_t q0 = (size_t)j * (size_t)(res + 1) + (size_t)c0i;
+            for (int k = 0; k < m; ++k) {
+                const int i = c0i + k;
+                double Nb[4], Db[4], DDb[4];
+                const double *Ns = Nb, *Ds = Db, *DDs = DDb;
+                if (bs) {
+                    Ns = bs + 12 * (i - base_i); Ds = Ns + 4; DDs = Ns + 8;
                 } else {
-                    ccsk_normalize3(n);
+                    ccsk_basis((double)(i - base_i) / r, Nb, Db, DDb);
                 }
-                memcpy(out->N + 3 * q, n, sizeof n);
+                for (int x = 0; x < 3; ++x) {
+                    P[3 * k + x] = Ns[0] * c0[0][x] + Ns[1] * c0[1][x] + Ns[2] * c0[2][x] + Ns[3] * c0[3][x];
+                    Su[3 * k + x] = Ds[0] * c0[0][x] + Ds[1] * c0[1][x] + Ds[2] * c0[2][x] + Ds[3] * c0[3][x];
+                    Sv[3 * k + x] = Ns[0] * c1[0][x] + Ns[1] * c1[1][x] + Ns[2] * c1[2][x] + Ns[3] * c1[3][x];
+                }
+                if (d2) {
+                    double o[9];
+                    const double s2 = scale * scale;
+                    for (int x = 0; x < 3; ++x) {
+                        o[x] = DDs[0] * c0[0][x] + DDs[1] * c0[1][x] + DDs[2] * c0[2][x] + DDs[3] * c0[3][x];
+                        o[3 + x] = Ds[0] * c1[0][x] + Ds[1] * c1[1][x] + Ds[2] * c1[2][x] + Ds[3] * c1[3][x];
+                        o[6 + x] = Ns[0] * c2[0][x] + Ns[1] * c2[1][x] + Ns[2] * c2[2][x] + Ns[3] * c2[3][x];
+                    }
+                    for (int x = 0; x < 9; ++x) o[x] *= s2;
+                    put3(out->Suu, q0 + (size_t)k, o);
+                    put3(out->Suv, q0 + (size_t)k, o + 3);
+                    put3(out->Svv, q0 + (size_t)k, o + 6);
+                }
             }
-            if (out->P) memcpy(out->P + 3 * q, o, sizeof(double) * 3);
-            if (out->Su || out->Sv) {
-                for (int k = 3; k < 9; ++k) o[k] *= scale;
-                put3(out->Su, q, o + 3);
-                put3(out->Sv, q, o + 6);
-            }
-            if (want & CCS_WANT_D2) {
-                for (int k = 9; k < 18; ++k) o[k] *= scale * scale;
-                put3(out->Suu, q, o + 9);
-                put3(out->Suv, q, o + 12);
-                put3(out->Svv, q, o + 15);
-            }
-            if (out->flags) out->flags[q] = 0;
+            if (out->N) unit_normals(m, Su, Sv, out->N + 3 * q0);
+            if (out->P) memcpy(out->P + 3 * q0, P, sizeof(double) * 3 * (size_t)m);
+            if (out->Su || out->Sv)
+                for (int k = 0; k < 3 * m; ++k) { Su[k] *= scale; Sv[k] *= scale; }
+            if (out->Su) memcpy(out->Su + 3 * q0, Su, sizeof(double) * 3 * (size_t)m);
+            if (out->Sv) memcpy(out->Sv + 3 * q0, Sv, sizeof(double) * 3 * (size_t)m);
+            if (out->flags) memset(out->flags + q0, 0, (size_t)m);
         }
     }
 }
