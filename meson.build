@@ -8,7 +8,10 @@ cc = meson.get_compiler('c')
 libm = cc.find_library('m', required: false)
 add_project_arguments(cc.get_supported_arguments(
   '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes',
-  '-Wno-unused-parameter'), language: 'c')
+  '-Wno-unused-parameter',
+  # sqrt never needs to set errno here (its arguments are >= 0): without
+  # this flag GCC keeps a scalar call path and cannot vectorise it.
+  '-fno-math-errno'), language: 'c')
 
 max_valence = get_option('max_valence')
 inc = include_directories('include')

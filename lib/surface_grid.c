@@ -22,27 +22,32 @@ static void put3(double *dst, size_t i, const double *v)
     if (dst) memcpy(dst + 3 * i, v, sizeof(double) * 3);
 }
 
+/* Points of one grid row handled together (stack: 3 x 64 x 24 bytes). */
+#define ROW_CHUNK 64
+
 /* Unit normals of m points from their Su, Sv (3 reals each, contiguous):
  * a pass of its own, so that consecutive points' square roots and
  * divisions overlap instead of each waiting on the last. */
 static void unit_normals(int m, const double *Su, const double *Sv, double *N)
 {
+    double l2[ROW_CHUNK], inv[ROW_CHUNK];
     for (int k = 0; k < m; ++k) {
         const double *a = Su + 3 * k, *b = Sv + 3 * k;
         double n0 = a[1] * b[2] - a[2] * b[1], n1 = a[2] * b[0] - a[0] * b[2], n2 = a[0] * b[1] - a[1] * b[0];
-        double l2 = n0 * n0 + n1 * n1 + n2 * n2;
         N[3 * k] = n0; N[3 * k + 1] = n1; N[3 * k + 2] = n2;
-        if (l2 > 1e-280 && l2 < 1e280) {
-            double inv = 1.0 / sqrt(l2);
-            N[3 * k] *= inv; N[3 * k + 1] *= inv; N[3 * k + 2] *= inv;
+        l2[k] = n0 * n0 + n1 * n1 + n2 * n2;
+    }
+    /* Its own loop, so that it vectorises (-fno-math-errno: sqrt of a
+     * negative would only set errno, and l2 >= 0). */
+    for (int k = 0; k < m; ++k) inv[k] = 1.0 / sqrt(l2[k]);
+    for (int k = 0; k < m; ++k) {
+        if (l2[k] > 1e-280 && l2[k] < 1e280) {
+            N[3 * k] *= inv[k]; N[3 * k + 1] *= inv[k]; N[3 * k + 2] *= inv[k];
         } else {
             ccsk_normalize3(N + 3 * k);  /* rescales, or (0,0,1) for 0 */
         }
     }
 }
-
-/* Points of one grid row handled together (stack: 3 x 64 x 24 bytes). */
-#define ROW_CHUNK 64
 
 /* Points (i0..i1) x (j0..j1) of a regular patch whose local coordinates
  * are (i - base_i) / r, (j - base_j) / r. */
