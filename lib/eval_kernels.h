@@ -168,22 +168,21 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
     ccsk_real DDs[4], DDt[4];
     ccsk_basis(s, Ns, Ds, DDs);
     ccsk_basis(t, Nt, Dt, DDt);
+    /* The same order as above, so that P, Su and Sv do not depend on
+     * whether second derivatives were asked for (bit for bit). */
+    ccsk_real q0[12], q1[12], q2[12];
+    for (int k = 0; k < 12; ++k) {
+        q0[k] = Nt[0] * pts[k] + Nt[1] * pts[12 + k] + Nt[2] * pts[24 + k] + Nt[3] * pts[36 + k];
+        q1[k] = Dt[0] * pts[k] + Dt[1] * pts[12 + k] + Dt[2] * pts[24 + k] + Dt[3] * pts[36 + k];
+        q2[k] = DDt[0] * pts[k] + DDt[1] * pts[12 + k] + DDt[2] * pts[24 + k] + DDt[3] * pts[36 + k];
+    }
     for (int x = 0; x < 3; ++x) {
-        ccsk_real P = 0, Su = 0, Sv = 0, Suu = 0, Suv = 0, Svv = 0;
-        for (int b = 0; b < 4; ++b) {
-            const ccsk_real *p = pts + 12 * b + x;
-            ccsk_real r0 = Ns[0] * p[0] + Ns[1] * p[3] + Ns[2] * p[6] + Ns[3] * p[9];
-            ccsk_real r1 = Ds[0] * p[0] + Ds[1] * p[3] + Ds[2] * p[6] + Ds[3] * p[9];
-            ccsk_real r2 = DDs[0] * p[0] + DDs[1] * p[3] + DDs[2] * p[6] + DDs[3] * p[9];
-            P += Nt[b] * r0;
-            Su += Nt[b] * r1;
-            Sv += Dt[b] * r0;
-            Suu += Nt[b] * r2;
-            Suv += Dt[b] * r1;
-            Svv += DDt[b] * r0;
-        }
-        out[x] = P; out[3 + x] = Su; out[6 + x] = Sv;
-        out[9 + x] = Suu; out[12 + x] = Suv; out[15 + x] = Svv;
+        out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
+        out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
+        out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
+        out[9 + x] = DDs[0] * q0[x] + DDs[1] * q0[3 + x] + DDs[2] * q0[6 + x] + DDs[3] * q0[9 + x];
+        out[12 + x] = Ds[0] * q1[x] + Ds[1] * q1[3 + x] + Ds[2] * q1[6 + x] + Ds[3] * q1[9 + x];
+        out[15 + x] = Ns[0] * q2[x] + Ns[1] * q2[3 + x] + Ns[2] * q2[6 + x] + Ns[3] * q2[9 + x];
     }
 }
 
@@ -193,21 +192,23 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
 CCSK_FN void ccsk_bspline16_at(const ccsk_real *base, CCSK_C const signed char *idx, ccsk_real s, ccsk_real t,
                                ccsk_real *out)
 {
-    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], r0[4][3], r1[4][3];
+    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], q0[12], q1[12];
     ccsk_basis1(s, Ns, Ds);
     ccsk_basis1(t, Nt, Dt);
-    for (int b = 0; b < 4; ++b) {
-        const ccsk_real *p0 = base + 3 * idx[4 * b], *p1 = base + 3 * idx[4 * b + 1];
-        const ccsk_real *p2 = base + 3 * idx[4 * b + 2], *p3 = base + 3 * idx[4 * b + 3];
+    /* Along v first, as ccsk_bspline16 (the same bits as its gathered
+     * copy). */
+    for (int a = 0; a < 4; ++a) {
+        const ccsk_real *p0 = base + 3 * idx[a], *p1 = base + 3 * idx[4 + a];
+        const ccsk_real *p2 = base + 3 * idx[8 + a], *p3 = base + 3 * idx[12 + a];
         for (int x = 0; x < 3; ++x) {
-            r0[b][x] = Ns[0] * p0[x] + Ns[1] * p1[x] + Ns[2] * p2[x] + Ns[3] * p3[x];
-            r1[b][x] = Ds[0] * p0[x] + Ds[1] * p1[x] + Ds[2] * p2[x] + Ds[3] * p3[x];
+            q0[3 * a + x] = Nt[0] * p0[x] + Nt[1] * p1[x] + Nt[2] * p2[x] + Nt[3] * p3[x];
+            q1[3 * a + x] = Dt[0] * p0[x] + Dt[1] * p1[x] + Dt[2] * p2[x] + Dt[3] * p3[x];
         }
     }
     for (int x = 0; x < 3; ++x) {
-        out[x] = Nt[0] * r0[0][x] + Nt[1] * r0[1][x] + Nt[2] * r0[2][x] + Nt[3] * r0[3][x];
-        out[3 + x] = Nt[0] * r1[0][x] + Nt[1] * r1[1][x] + Nt[2] * r1[2][x] + Nt[3] * r1[3][x];
-        out[6 + x] = Dt[0] * r0[0][x] + Dt[1] * r0[1][x] + Dt[2] * r0[2][x] + Dt[3] * r0[3][x];
+        out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
+        out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
+        out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
         out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
     }
 }

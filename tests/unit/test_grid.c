@@ -4,7 +4,10 @@
  * resolutions 1..32, all outputs. Regular patches sum in another order, so
  * the tolerance is 1e-13 relative (to the bounding-box diagonal for P, to
  * max(diag, |D|) x scale for derivatives); every other point and all flags
- * must be identical. Also: bad arguments. */
+ * must be identical. The batch call's values must not depend on which
+ * outputs are requested: P + Su + Sv alone (the fast path, no second
+ * derivatives) equal the all-outputs values bit for bit. Also: bad
+ * arguments. */
 #define UU_WITH_OBJ 1
 #include "unit_util.h"
 
@@ -41,6 +44,13 @@ static void check(const uu_mesh *m, const ccs_scheme *sch, int boundary, const c
                     q[(size_t)j * (res + 1) + i] = x;
                 }
             CHECK(CCS_SUCCEEDED(ccs_surface_evaluate(s, q, n, &ob, &e)));
+            ccs_outputs o3 = {g, g + 3 * n, g + 6 * n, NULL, NULL, NULL, NULL, NULL};
+            CHECK(CCS_SUCCEEDED(ccs_surface_evaluate(s, q, n, &o3, &e)));
+            for (int k = 0; k < 3; ++k)
+                if (memcmp(g + 3 * k * n, b + 3 * k * n, sizeof(double) * 3 * n) != 0 && bad++ < 5)
+                    fprintf(stderr, "%s: face %d res %d: output %d with P+Su+Sv only differs from all outputs\n",
+                            what, f, res, k);
+            CHECK(ccs_surface_evaluate_grid(s, f, res, &og, &e) == ccs_status_ok);
             for (size_t p = 0; p < n; ++p) {
                 if (gf[p] != bf[p] && bad++ < 5) fprintf(stderr, "%s: face %d res %d point %zu: flags differ\n", what, f, res, p);
                 for (int k = 0; k < 7; ++k) {
