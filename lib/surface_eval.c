@@ -8,16 +8,25 @@
 #include <math.h>
 #include <string.h>
 
+/* The patch of sample (face, u, v) and the cell coordinates (a, b) in it;
+ * *depth = the ptex face's isolation depth d. */
+static const ccs_patch *sample_patch(const ccs_surface *s, int face, double u, double v, int *depth, double *a,
+                                     double *b)
+{
+    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[face];
+    int ci, cj;
+    ccsk_ptex_cell(d, u, v, &ci, &cj, a, b);
+    *depth = d;
+    return CCS_CAT(s, s->off_patches, ccs_patch) + CCS_CAT(s, s->off_ptex_patch, int)[face] + (cj << d) + ci;
+}
+
 /* One sample into o[18] (ptex-scaled) and nrm[3] (unit); returns the flags. */
 static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int want,
                          double *o, double *nrm)
 {
-    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[face];
-    int ci, cj;
+    int d;
     double a, b;
-    ccsk_ptex_cell(d, u, v, &ci, &cj, &a, &b);
-    const ccs_patch *pt = CCS_CAT(s, s->off_patches, ccs_patch)
-                        + CCS_CAT(s, s->off_ptex_patch, int)[face] + (cj << d) + ci;
+    const ccs_patch *pt = sample_patch(s, face, u, v, &d, &a, &b);
     const double *data = CCS_CAT(s, s->off_data, double);
     ccsk_patchv pv;
     ccsk_tablev tv;
@@ -47,21 +56,14 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
 #endif
 #define CCS_PF_DIST 4
 
-static const ccs_patch *sample_patch(const ccs_surface *s, const ccs_sample *q, double *a, double *b)
-{
-    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face];
-    int ci, cj;
-    ccsk_ptex_cell(d, q->u, q->v, &ci, &cj, a, b);
-    return CCS_CAT(s, s->off_patches, ccs_patch) + CCS_CAT(s, s->off_ptex_patch, int)[q->face] + (cj << d) + ci;
-}
-
 /* The lines a sample will read: a regular patch's 384 bytes, or the four
  * rows of its cell in the 45-point net of an EV sample's level (levels
  * 1..3 hold 63/64 of the patch). */
 static void prefetch_data(const ccs_surface *s, const ccs_sample *q)
 {
+    int d;
     double a, b;
-    const ccs_patch *pt = sample_patch(s, q, &a, &b);
+    const ccs_patch *pt = sample_patch(s, q->face, q->u, q->v, &d, &a, &b);
     const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
     if (pt->valence == 4) {
         for (int k = 0; k < 48; k += 8) CCS_PREFETCH(p + k);
@@ -110,8 +112,10 @@ ccs_status ccs_surface_evaluate(const ccs_surface *s, const ccs_sample *samples,
     for (size_t i = 0; i < count; ++i) {
         double o[18], nrm[3];
         if (i + 2 * CCS_PF_DIST < count) {
+            const ccs_sample *q = samples + i + 2 * CCS_PF_DIST;
+            int d;
             double a, b;
-            CCS_PREFETCH(sample_patch(s, samples + i + 2 * CCS_PF_DIST, &a, &b));
+            CCS_PREFETCH(sample_patch(s, q->face, q->u, q->v, &d, &a, &b));
         }
         if (i + CCS_PF_DIST < count) prefetch_data(s, samples + i + CCS_PF_DIST);
         unsigned fl = eval_one(s, samples[i].face, samples[i].u, samples[i].v, want, o, nrm);
