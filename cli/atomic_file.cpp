@@ -82,6 +82,22 @@ bool AtomicFile::write_at(const void *data, size_t bytes, uint64_t offset)
     return true;
 }
 
+bool AtomicFile::preallocate(uint64_t bytes)
+{
+    if (!file_ || failed_) return false;
+#if defined(__linux__)
+    if (bytes > 0 && fallocate(fileno(file_), 0, 0, static_cast<off_t>(bytes)) != 0 &&
+        (errno == ENOSPC || errno == EFBIG || errno == EDQUOT)) {
+        errno_ = errno;
+        failed_ = true;
+        return false;
+    }
+#else
+    (void)bytes;
+#endif
+    return true;
+}
+
 std::string AtomicFile::error() const
 {
     if (!failed_) return "";

@@ -26,6 +26,11 @@ public:
     // Writes at a byte offset (pwrite), not through the stream: safe from
     // several threads at once; do not mix with write() on one file.
     bool write_at(const void *data, size_t bytes, uint64_t offset);
+    // Reserves the file's final size on disk up front where the file system
+    // can (Linux fallocate): the kernel's writes then skip delayed block
+    // allocation, and a full disk fails here, before the work. Unsupported
+    // file systems are not an error; a full disk fails the file.
+    bool preallocate(uint64_t bytes);
     // Flushes, closes and renames onto the target.
     bool commit(std::string &err);
     void discard();

@@ -425,7 +425,11 @@ void GltfOutput::stream_counts(size_t vertex_count, size_t index_count)
 {
     stream_in_.vertex_count = vertex_count;
     stream_in_.index_count = index_count;
-    stream_layout_offsets_ = make_layout(vertex_count, index_count, false, stream_in_.components).offset;
+    const Layout l = make_layout(vertex_count, index_count, false, stream_in_.components);
+    stream_layout_offsets_ = l.offset;
+    // The final sizes are known now (stream_finish pads a .glb to 4 bytes).
+    if (binary_) main_.preallocate(stream_base_ + ((l.buffer_length + 3) & ~uint64_t(3)));
+    else bin_.preallocate(l.buffer_length);
 }
 
 bool GltfOutput::stream_attribute(size_t k, size_t first, const float *v, size_t n)
