@@ -1,7 +1,9 @@
 // `ccsmooth tessellate`: the limit surface as a glTF 2.0 triangle mesh.
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "args.h"
@@ -247,11 +249,37 @@ int run_tessellate(int argc, char **argv)
         return kExitFailure;
     }
     LoadedMesh mesh;
-    if (!mesh.load(input, err, boundary) || !mesh.build(scheme, err)) {
+    if (!mesh.load(input, err, boundary)) {
         std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
         return kExitFailure;
     }
-    const double t_surface = progress.seconds(), c_surface = process_cpu_seconds();
+    const double t_read = progress.seconds(), c_read = process_cpu_seconds();
+    // The surface is built on a thread of its own while the topology, the
+    // rates and the triangles (which need only the OBJ) are made; its error,
+    // if any, is the one reported.
+    std::string build_err;
+    double t_build = 0;
+    auto build = [&]() -> const ccs_surface * {
+        const double t = progress.seconds();
+        const bool ok = mesh.build(scheme, build_err);
+        t_build = progress.seconds() - t;
+        return ok ? mesh.surface() : nullptr;
+    };
+    SurfaceFuture surface;
+    try {
+        if (opt.threads == 1) throw std::system_error(std::make_error_code(std::errc::operation_not_permitted));
+        surface = std::async(std::launch::async, build).share();
+    } catch (const std::system_error &) {
+        // One thread asked for, or none to be had: build it here.
+        std::promise<const ccs_surface *> p;
+        p.set_value(build());
+        surface = p.get_future().share();
+    }
+    auto build_failed = [&]() {
+        if (surface.get()) return false;
+        std::fprintf(stderr, "ccsmooth: %s\n", build_err.c_str());
+        return true;
+    };
     if (!quiet) std::fputs(mesh.tag_warnings().c_str(), stderr);
 
     opt.tex = ptex_uv ? TexMode::ptex : (mesh.obj().face_texcoords ? TexMode::obj : TexMode::none);
@@ -272,8 +300,9 @@ int run_tessellate(int argc, char **argv)
     StreamSink sink(out, name, generator, extras + "}}");
     opt.sink = &sink;
     TessMesh tm;
-    if (!tessellate(mesh.obj(), mesh.surface(), opt, tm, err)) {
+    if (!tessellate(mesh.obj(), surface, opt, tm, err)) {
         progress.finish();
+        if (build_failed()) return kExitFailure;
         if (!out.write_error().empty())
             std::fprintf(stderr, "ccsmooth: %s\n", out.write_error().c_str());
         else
@@ -301,16 +330,16 @@ int run_tessellate(int argc, char **argv)
     if (timings) {
         const double t_end = progress.seconds(), c_end = process_cpu_seconds();
         std::fprintf(stderr,
-                     "ccsmooth: timings, wall / cpu seconds: read and build surface %.3f / %.3f, topology and "
-                     "rates %.3f / %.3f, points and triangles (%d evaluation threads alongside) %.3f / %.3f, "
-                     "rest of the evaluation (%d threads) %.3f / %.3f, attributes and write %.3f / %.3f, "
-                     "total %.3f / %.3f%s\n",
-                     t_surface, c_surface, tm.seconds_rates, tm.cpu_rates,
+                     "ccsmooth: timings, wall / cpu seconds: read %.3f / %.3f, topology and rates %.3f / %.3f "
+                     "(surface built alongside in %.3f), points and triangles (%d evaluation threads alongside) "
+                     "%.3f / %.3f, rest of the evaluation (%d threads) %.3f / %.3f, attributes and write %.3f / "
+                     "%.3f, total %.3f / %.3f%s\n",
+                     t_read, c_read, tm.seconds_rates, tm.cpu_rates, t_build,
                      eval_threads(opt.threads, tm.point_count) - 1, tm.seconds_build, tm.cpu_build,
                      eval_threads(opt.threads, tm.point_count), tm.seconds_evaluate, tm.cpu_evaluate,
-                     t_end - t_write0 + (t_write0 - t_surface - tm.seconds_rates - tm.seconds_build -
+                     t_end - t_write0 + (t_write0 - t_read - tm.seconds_rates - tm.seconds_build -
                                          tm.seconds_evaluate),
-                     c_end - c_write0 + (c_write0 - c_surface - tm.cpu_rates - tm.cpu_build - tm.cpu_evaluate),
+                     c_end - c_write0 + (c_write0 - c_read - tm.cpu_rates - tm.cpu_build - tm.cpu_evaluate),
                      t_end, c_end, tm.streamed ? " (streamed: written during the phases)" : "");
     }
     if (!quiet)

@@ -281,8 +281,23 @@ constexpr size_t kGroup = 64;
 
 }  // namespace
 
+namespace {
+SurfaceFuture ready_surface(const ccs_surface *surface)
+{
+    std::promise<const ccs_surface *> p;
+    p.set_value(surface);
+    return p.get_future().share();
+}
+}  // namespace
+
 PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
                                const std::function<void(const char *, long long, long long)> &progress)
+    : PointEvaluator(ready_surface(surface), ccs_surface_ptex_face_count(surface), req, out, total, progress)
+{
+}
+
+PointEvaluator::PointEvaluator(const SurfaceFuture &surface, int ptex_faces, const SampleRequest &req, TessMesh &out,
+                               size_t total, const std::function<void(const char *, long long, long long)> &progress)
     : surface_(surface), req_(req), out_(out), total_(total), progress_(progress)
 {
     if (!req.sink) {
@@ -293,13 +308,48 @@ PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &
         out.mean_curvature.resize(total);
         out.gaussian_curvature.resize(total);
     }
-    // Work items: one block (a ptex face's points) each; the count is the
-    // ptex face count.
-    nblocks_ = static_cast<size_t>(ccs_surface_ptex_face_count(surface));
+    // Work items: groups of kGroup blocks (a block is a ptex face's points).
+    nblocks_ = static_cast<size_t>(ptex_faces);
     batches_ = (nblocks_ + kGroup - 1) / kGroup;
     threads_ = eval_threads(req.threads, total);
     fail_batch_ = batches_;
     corners_.resize(static_cast<size_t>(threads_));
+}
+
+// The surface once built (each thread through its own copy of the future),
+// or null after failing the evaluation.
+const ccs_surface *PointEvaluator::wait_surface()
+{
+    SurfaceFuture f = surface_;
+    const ccs_surface *s = f.get();
+    if (!s) {
+        fail(0, "the surface could not be built");
+        return nullptr;
+    }
+    if (static_cast<size_t>(ccs_surface_ptex_face_count(s)) != nblocks_) {
+        fail(0, "the surface has " + std::to_string(ccs_surface_ptex_face_count(s)) + " ptex faces, the mesh " +
+                    std::to_string(nblocks_));
+        return nullptr;
+    }
+    return s;
+}
+
+// Records the failure of work item `batch` (the earliest one's message is
+// kept, so the report does not depend on the threads) and stops the rest.
+void PointEvaluator::fail(size_t batch, const std::string &message)
+{
+    {
+        std::lock_guard<std::mutex> lock(fail_mutex_);
+        if (batch < fail_batch_ || fail_message_.empty()) {
+            fail_batch_ = batch;
+            fail_message_ = message;
+        }
+        failed_ = true;
+    }
+    {
+        std::lock_guard<std::mutex> lock(ready_mutex_);
+    }
+    ready_cv_.notify_all();
 }
 
 PointEvaluator::~PointEvaluator()
@@ -336,7 +386,9 @@ void PointEvaluator::work(int t, bool report)
     GridBuffers g;
     ccs_error e;
     std::vector<float> gp, gn;  // a group's points, when streaming
-    const long long total_faces = ccs_surface_ptex_face_count(surface_);
+    const ccs_surface *const surface = wait_surface();
+    if (!surface) return;
+    const long long total_faces = static_cast<long long>(nblocks_);
     std::vector<size_t> &corners = corners_[static_cast<size_t>(t)];
     for (;;) {
         if (failed_.load(std::memory_order_relaxed)) return;
@@ -380,7 +432,7 @@ void PointEvaluator::work(int t, bool report)
                     pos = out_.position.data() + 3 * blk.first;
                     nrm = out_.normal.data() + 3 * blk.first;
                 }
-                st = eval_grid_block(surface_, blk, out_.explicit_uv.data(), req_, out_, g, b, corners, e, pos, nrm);
+                st = eval_grid_block(surface, blk, out_.explicit_uv.data(), req_, out_, g, b, corners, e, pos, nrm);
                 if (!CCS_SUCCEEDED(st) && g.S.size() == 1) b.S[0] = g.S[0];
                 continue;
             }
@@ -393,20 +445,14 @@ void PointEvaluator::work(int t, bool report)
                 b.D.resize(std::max(b.D.size(), 15 * kBatch));
                 b.flags.resize(std::max(b.flags.size(), kBatch));
                 out_.expand_samples(at, m, b.S.data(), nblocks);
-                st = eval_batch(surface_, at, m, req_, out_, b, corners, e);
+                st = eval_batch(surface, at, m, req_, out_, b, corners, e);
             }
         }
         if (CCS_SUCCEEDED(st)) flush_run();
         if (!CCS_SUCCEEDED(st)) {
-            std::lock_guard<std::mutex> lock(fail_mutex_);
-            if (k < fail_batch_) {
-                fail_batch_ = k;
-                fail_message_ = std::strcmp(e.message, "writing the output failed") == 0
-                                    ? std::string(e.message)
-                                    : evaluation_error(surface_, b.S.data(), st, e);
-            }
-            failed_ = true;
-            ready_cv_.notify_all();
+            fail(k, std::strcmp(e.message, "writing the output failed") == 0
+                        ? std::string(e.message)
+                        : evaluation_error(surface, b.S.data(), st, e));
             return;
         }
         if (report && progress_) progress_("evaluating", out_.blocks[b1 - 1].face + 1, total_faces);
@@ -423,7 +469,7 @@ bool PointEvaluator::finish(std::string &err)
         err = fail_message_.empty() ? "evaluation stopped" : fail_message_;
         return false;
     }
-    return fix_corners(err);
+    return fix_corners(surface_.get(), err);
 }
 
 bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessMesh &out,
@@ -435,10 +481,9 @@ bool evaluate_points(const ccs_surface *surface, const SampleRequest &req, TessM
     return ev.finish(err);
 }
 
-bool PointEvaluator::fix_corners(std::string &err)
+bool PointEvaluator::fix_corners(const ccs_surface *surface, std::string &err)
 {
     TessMesh &out = out_;
-    const ccs_surface *surface = surface_;
     const std::vector<std::vector<size_t>> &corners = corners_;
     // Curvature is not defined at an extraordinary vertex: take it just
     // inside the owning face.

@@ -50,6 +50,11 @@ class PointEvaluator {
 public:
     PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
                    const std::function<void(const char *, long long, long long)> &progress);
+    // The surface may still be being built: the threads wait for it (a null
+    // one fails the evaluation). ptex_faces: the mesh's count, checked
+    // against the surface's.
+    PointEvaluator(const SurfaceFuture &surface, int ptex_faces, const SampleRequest &req, TessMesh &out,
+                   size_t total, const std::function<void(const char *, long long, long long)> &progress);
     ~PointEvaluator();
     PointEvaluator(const PointEvaluator &) = delete;
     PointEvaluator &operator=(const PointEvaluator &) = delete;
@@ -57,12 +62,16 @@ public:
     void publish(size_t points_ready, size_t blocks_ready);
     bool finish(std::string &err);
     int threads() const { return threads_; }
+    // Whether the evaluation has failed (the building thread may stop).
+    bool failed() const { return failed_.load(std::memory_order_relaxed); }
 
 private:
     void work(int t, bool report);
-    bool fix_corners(std::string &err);
+    const ccs_surface *wait_surface();
+    void fail(size_t batch, const std::string &message);
+    bool fix_corners(const ccs_surface *surface, std::string &err);
 
-    const ccs_surface *surface_;
+    SurfaceFuture surface_;
     SampleRequest req_;
     TessMesh &out_;
     size_t total_, batches_ = 0, nblocks_ = 0;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <limits>
 
 #include <sys/resource.h>
@@ -385,6 +386,7 @@ void Builder::run(const std::vector<InnerRate> &inner)
         }
         process_face(pf, r, nu, nv, fv);
         if (evaluator && out_.point_count >= published_ + 4096) {
+            if (evaluator->failed()) return;  // its error is the one to report
             published_ = out_.point_count;
             evaluator->publish(out_.point_count, out_.blocks.size());
         }
@@ -473,6 +475,14 @@ double process_cpu_seconds()
 bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOptions &opt,
                 TessMesh &out, std::string &err)
 {
+    std::promise<const ccs_surface *> p;
+    p.set_value(surface);
+    return tessellate(obj, p.get_future().share(), opt, out, err);
+}
+
+bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOptions &opt,
+                TessMesh &out, std::string &err)
+{
     out = TessMesh();
     using clock = std::chrono::steady_clock;
     auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
@@ -481,15 +491,21 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
     PtexTopology topo;
     if (!topo.build(obj, err)) return false;
     out.ptex_faces = static_cast<int>(topo.faces.size());
-    if (ccs_surface_ptex_face_count(surface) != out.ptex_faces) {
-        err = "the surface has " + std::to_string(ccs_surface_ptex_face_count(surface)) +
-              " ptex faces, the mesh " + std::to_string(out.ptex_faces);
-        return false;
-    }
 
     std::vector<InnerRate> inner;
     if (opt.tolerance > 0) {
-        if (!assign_adaptive_rates(topo, surface, opt.tolerance, opt.max_rate, inner,
+        // Adaptive rates measure the surface.
+        const ccs_surface *s = surface.get();
+        if (!s) {
+            err = "the surface could not be built";
+            return false;
+        }
+        if (ccs_surface_ptex_face_count(s) != out.ptex_faces) {
+            err = "the surface has " + std::to_string(ccs_surface_ptex_face_count(s)) +
+                  " ptex faces, the mesh " + std::to_string(out.ptex_faces);
+            return false;
+        }
+        if (!assign_adaptive_rates(topo, s, opt.tolerance, opt.max_rate, inner,
                                    &out.rate_capped_sides, opt.progress, err))
             return false;
     } else {
@@ -522,12 +538,13 @@ bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOption
     req.threads = opt.threads;
     if (out.streamed) req.sink = opt.sink;
     // The points are evaluated while they are made.
-    PointEvaluator ev(surface, req, out, points, opt.progress);
+    PointEvaluator ev(surface, out.ptex_faces, req, out, points, opt.progress);
     b.evaluator = &ev;
     ev.start();
     b.run(inner);
     out.seconds_build = since(t0);
     out.cpu_build = process_cpu_seconds() - c0;
+    if (ev.failed()) return ev.finish(err);  // the builder stopped early
     if (out.point_count != points || out.index_count != indices) {
         err = "internal error: made " + std::to_string(out.point_count) + " points and " +
               std::to_string(out.index_count) + " indices, counted " + std::to_string(points) + " and " +

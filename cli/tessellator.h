@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstddef>
 #include <functional>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -109,9 +110,19 @@ struct TessMesh {
 // CPU seconds used so far by the process (user + system, all threads).
 double process_cpu_seconds();
 
+// The surface, perhaps still being built on another thread: it yields the
+// surface, or null when the build failed (whoever built it says why).
+using SurfaceFuture = std::shared_future<const ccs_surface *>;
+
 // Tessellates. The mesh must be the one `surface` was built from. On
 // failure `err` says why (evaluation errors name the ptex face).
 bool tessellate(const ccs_obj &obj, const ccs_surface *surface,
+                const TessOptions &opt, TessMesh &out, std::string &err);
+// The same with the surface still being built: the topology, the uniform
+// rates and the triangles (which need only the OBJ) are made meanwhile, and
+// evaluation starts when it is ready. A failed build returns false
+// (err: "the surface could not be built").
+bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface,
                 const TessOptions &opt, TessMesh &out, std::string &err);
 
 }  // namespace ccs_cli
