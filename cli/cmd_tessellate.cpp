@@ -266,10 +266,13 @@ int run_tessellate(int argc, char **argv)
         return ok ? mesh.surface() : nullptr;
     };
     SurfaceFuture surface;
-    try {
-        if (opt.threads == 1) throw std::system_error(std::make_error_code(std::errc::operation_not_permitted));
-        surface = std::async(std::launch::async, build).share();
-    } catch (const std::system_error &) {
+    if (opt.threads != 1) {
+        try {
+            surface = std::async(std::launch::async, build).share();
+        } catch (const std::system_error &) {
+        }
+    }
+    if (!surface.valid()) {
         // One thread asked for, or none to be had: build it here.
         std::promise<const ccs_surface *> p;
         p.set_value(build());
