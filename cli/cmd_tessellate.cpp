@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "curvature.h"
 #include "gltf_writer.h"
+#include "huge_pages.h"
 #include "progress.h"
 #include "surface_loader.h"
 #include "surface_sampler.h"
@@ -239,6 +240,7 @@ int run_tessellate(int argc, char **argv)
             return usage_error(cmd, "output name must end in .glb or .gltf: '" + output + "'");
     }
 
+    use_huge_page_heap();  // the big arrays are touched once: fewer page faults
     Progress progress(!quiet);
     std::string err;
     // Create the output's temporary files first: an unwritable target fails

@@ -28,6 +28,7 @@ if have_cpp and not cli_opt.disabled()
     'curvature.cpp',
     'face_triangulation.cpp',
     'gltf_writer.cpp',
+    'huge_pages.cpp',
     'mesh_boundary.cpp',
     'obj_tags.cpp',
     'progress.cpp',

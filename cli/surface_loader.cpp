@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "huge_pages.h"
 #include "mesh_boundary.h"
 
 namespace ccs_cli {
@@ -110,6 +111,7 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
             err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)";
             return false;
         }
+        advise_huge_pages(memory_, bound);  // the build touches what it uses once
         surface = nullptr;
         std::memset(&e, 0, sizeof e);
         st = ccs_surface_build(&mesh, scheme.get(), memory_, bound, &surface, &e);
