@@ -186,10 +186,11 @@ CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int 
     }
 }
 
-#ifndef __OPENCL_VERSION__
 /* ccsk_bspline16 for P + Su + Sv on the 16 points base + 3 idx[k] of a
- * 45-point net, read in place (no gather copy). */
-CCSK_FN void ccsk_bspline16_at(const ccsk_real *base, CCSK_C const signed char *idx, ccsk_real s, ccsk_real t,
+ * 45-point net (or a patch's own 16, idx the identity), read in place: no
+ * gather copy, which on OpenCL CPU devices also keeps the points out of
+ * private memory (PoCL: 1.5x faster for regular patches). */
+CCSK_FN void ccsk_bspline16_at(CCSK_G const ccsk_real *base, CCSK_C const signed char *idx, ccsk_real s, ccsk_real t,
                                ccsk_real *out)
 {
     ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], q0[12], q1[12];
@@ -198,8 +199,8 @@ CCSK_FN void ccsk_bspline16_at(const ccsk_real *base, CCSK_C const signed char *
     /* Along v first, as ccsk_bspline16 (the same bits as its gathered
      * copy). */
     for (int a = 0; a < 4; ++a) {
-        const ccsk_real *p0 = base + 3 * idx[a], *p1 = base + 3 * idx[4 + a];
-        const ccsk_real *p2 = base + 3 * idx[8 + a], *p3 = base + 3 * idx[12 + a];
+        CCSK_G const ccsk_real *p0 = base + 3 * idx[a], *p1 = base + 3 * idx[4 + a];
+        CCSK_G const ccsk_real *p2 = base + 3 * idx[8 + a], *p3 = base + 3 * idx[12 + a];
         for (int x = 0; x < 3; ++x) {
             q0[3 * a + x] = Nt[0] * p0[x] + Nt[1] * p1[x] + Nt[2] * p2[x] + Nt[3] * p3[x];
             q1[3 * a + x] = Dt[0] * p0[x] + Dt[1] * p1[x] + Dt[2] * p2[x] + Dt[3] * p3[x];
@@ -212,6 +213,10 @@ CCSK_FN void ccsk_bspline16_at(const ccsk_real *base, CCSK_C const signed char *
         out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
     }
 }
+
+#ifdef __OPENCL_VERSION__
+/* A regular patch's 16 points in their own order, for ccsk_bspline16_at. */
+__constant signed char ccsk_identity16[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
 #endif
 
 /* x * 2^e for 0 <= e < 64 (exact): cheaper than ldexp's library call. */
@@ -271,12 +276,9 @@ CCSK_FN void ccsk_ev_net45(CCSK_G const ccsk_real *net45, int m, int cu, int cv,
                            ccsk_real t, int want, ccsk_real *out, ccsk_real *nrm)
 {
     CCSK_C const signed char *idx = CCSK_CELL_POINTS[cv][cu];
-#ifndef __OPENCL_VERSION__
     if (!(want & CCS_WANT_D2)) {
         ccsk_bspline16_at(net45, idx, s, t, out);
-    } else
-#endif
-    {
+    } else {
         ccsk_real pts[48];
         for (int k = 0; k < 16; ++k)
             for (int x = 0; x < 3; ++x) pts[3 * k + x] = net45[3 * idx[k] + x];
@@ -432,9 +434,13 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
     int side = 1 << d;
     if (pv->valence == 4) {
 #ifdef __OPENCL_VERSION__
-        ccsk_real pts[48];
-        for (int k = 0; k < 48; ++k) pts[k] = pv->data[k];
-        ccsk_bspline16(pts, a, b, want, o);
+        if (!(want & CCS_WANT_D2)) {
+            ccsk_bspline16_at(pv->data, ccsk_identity16, a, b, o);
+        } else {
+            ccsk_real pts[48];
+            for (int k = 0; k < 48; ++k) pts[k] = pv->data[k];
+            ccsk_bspline16(pts, a, b, want, o);
+        }
 #else
         ccsk_bspline16(pv->data, a, b, want, o);
 #endif
