@@ -38,6 +38,7 @@ struct ccs_cl_context {
     size_t local_size;    /* work-group size of the launches */
     cl_ulong global_mem;
     int from_cache;
+    int is_cpu;           /* host memory is device memory: outputs go straight to the caller's arrays */
     char name[512];
     char options[512];
 };
@@ -373,8 +374,14 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     if (o.max_alloc_bytes && o.max_alloc_bytes < c->max_alloc) c->max_alloc = o.max_alloc_bytes;
     size_t env = env_size("CCSMOOTH_CL_MAX_ALLOC");
     if (env && env < c->max_alloc) c->max_alloc = env;
-    snprintf(c->options, sizeof c->options, "%s%s%s", base_options, o.build_options ? " " : "",
-             o.build_options ? o.build_options : "");
+    /* CPU devices get software prefetching (the kernel's CCSK_CPU_DEVICE):
+     * their work-items run one after another on a core, which then waits
+     * on each sample's patch unless told ahead where the next ones are. */
+    cl_device_type dt = 0;
+    clGetDeviceInfo(c->device, CL_DEVICE_TYPE, sizeof dt, &dt, NULL);
+    c->is_cpu = (dt & CL_DEVICE_TYPE_CPU) != 0;
+    snprintf(c->options, sizeof c->options, "%s%s%s%s", base_options, (dt & CL_DEVICE_TYPE_CPU) ? " -DCCSK_CPU_DEVICE" : "",
+             o.build_options ? " " : "", o.build_options ? o.build_options : "");
     ccs_cl_status bs = build_program(c, cache, err);
     if (bs != ccs_cl_status_ok) { ccs_cl_context_destroy(c); return bs; }
     c->kernel = clCreateKernel(c->program, "ccs_eval", &st);
@@ -559,6 +566,12 @@ static ccs_cl_status ensure_batch(ccs_cl_surface *s, size_t cap, const void *con
     return ccs_cl_status_ok;
 }
 
+static void release_all(cl_mem m[7])
+{
+    for (int k = 0; k < 7; ++k)
+        if (m[k]) { clReleaseMemObject(m[k]); m[k] = NULL; }
+}
+
 ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size_t count, const ccs_cl_outputs *out,
                               ccs_cl_timing *timing, ccs_cl_error *err)
 {
@@ -587,7 +600,11 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     if (batch > (size_t)UINT32_MAX) batch = UINT32_MAX;
     if (batch < 1) return fail(err, ccs_cl_status_out_of_device_memory, 0, "allocation limit below one sample");
     if (batch > count) batch = count;
-    ccs_cl_status st = ensure_batch(s, batch, (const void *const *)outs, out->flags != NULL, err);
+    /* f32 outputs on a CPU device: the kernel writes into the caller's
+     * arrays (buffers over them, CL_MEM_USE_HOST_PTR), no copy after it. */
+    const int direct = s->c->is_cpu && out->precision == ccs_cl_f32;
+    const void *const no_outs[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+    ccs_cl_status st = ensure_batch(s, batch, direct ? no_outs : (const void *const *)outs, out->flags != NULL, err);
     if (st != ccs_cl_status_ok) return st;
     cl_command_queue q = s->c->queue;
     cl_kernel kr = s->c->kernel;
@@ -601,7 +618,8 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     e |= clSetKernelArg(kr, 5, sizeof(cl_mem), &s->in);
     cl_int cwant = want;
     e |= clSetKernelArg(kr, 7, sizeof cwant, &cwant);
-    for (int k = 0; k < 7; ++k) e |= clSetKernelArg(kr, 8 + (cl_uint)k, sizeof(cl_mem), outs[k] ? &s->outb[k] : &none);
+    for (int k = 0; k < 7; ++k)
+        e |= clSetKernelArg(kr, 8 + (cl_uint)k, sizeof(cl_mem), outs[k] && !direct ? &s->outb[k] : &none);
     e |= clSetKernelArg(kr, 15, sizeof(cl_mem), out->flags ? &s->flags : &none);
     if (e != CL_SUCCESS) return cl_fail(err, e, "clSetKernelArg");
     double kernel_s = 0;
@@ -621,21 +639,40 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
         if (e != CL_SUCCESS) return cl_fail(err, e, "clEnqueueUnmapMemObject (samples)");
         cl_uint cn = (cl_uint)n;
         clSetKernelArg(kr, 6, sizeof cn, &cn);
+        cl_mem dout[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+        for (int k = 0; k < 7 && direct; ++k) {
+            if (!outs[k]) continue;
+            dout[k] = clCreateBuffer(s->c->ctx, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, 12 * n,
+                                     (float *)outs[k] + 3 * base, &e);
+            if (e == CL_SUCCESS) e = clSetKernelArg(kr, 8 + (cl_uint)k, sizeof(cl_mem), &dout[k]);
+            if (e != CL_SUCCESS) {
+                release_all(dout);
+                return cl_fail(err, e, "clCreateBuffer (outputs over the caller's arrays)");
+            }
+        }
         /* An explicit work-group size with the range rounded up (the kernel
          * checks the count): left to itself a runtime may pick a tiny group
          * for an odd count (PoCL takes a divisor of the range). */
         size_t lsz = s->c->local_size, gsz = (n + lsz - 1) / lsz * lsz;
         cl_event ev;
         e = clEnqueueNDRangeKernel(q, kr, 1, NULL, &gsz, &lsz, 0, NULL, &ev);
-        if (e != CL_SUCCESS) return cl_fail(err, e, "clEnqueueNDRangeKernel");
+        if (e != CL_SUCCESS) { release_all(dout); return cl_fail(err, e, "clEnqueueNDRangeKernel"); }
         e = clWaitForEvents(1, &ev);
-        if (e != CL_SUCCESS) { clReleaseEvent(ev); return cl_fail(err, e, "kernel execution"); }
+        if (e != CL_SUCCESS) { clReleaseEvent(ev); release_all(dout); return cl_fail(err, e, "kernel execution"); }
         cl_ulong ts = 0, te = 0;
         if (clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_START, sizeof ts, &ts, NULL) == CL_SUCCESS &&
             clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_END, sizeof te, &te, NULL) == CL_SUCCESS && te >= ts)
             kernel_s += 1e-9 * (double)(te - ts);
         clReleaseEvent(ev);
-        for (int k = 0; k < 7; ++k) {
+        for (int k = 0; k < 7 && direct; ++k) {
+            if (!dout[k]) continue;
+            /* Mapping makes the results visible in the caller's array. */
+            void *m = clEnqueueMapBuffer(q, dout[k], CL_TRUE, CL_MAP_READ, 0, 12 * n, 0, NULL, NULL, &e);
+            if (e == CL_SUCCESS) e = clEnqueueUnmapMemObject(q, dout[k], m, 0, NULL, NULL);
+            if (e != CL_SUCCESS) { release_all(dout); return cl_fail(err, e, "clEnqueueMapBuffer (outputs)"); }
+        }
+        release_all(dout);
+        for (int k = 0; k < 7 && !direct; ++k) {
             if (!outs[k]) continue;
             float *src = clEnqueueMapBuffer(q, s->outb[k], CL_TRUE, CL_MAP_READ, 0, 12 * n, 0, NULL, NULL, &e);
             if (e != CL_SUCCESS) return cl_fail(err, e, "clEnqueueMapBuffer (outputs)");
