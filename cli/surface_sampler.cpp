@@ -403,9 +403,13 @@ void PointEvaluator::work(int t, bool report)
             nblocks = blocks_ready_;
         }
         if (failed_) return;
+        // The blocks never move (reserved before the first was published),
+        // but the builder appends to the vector meanwhile: read them through
+        // its data pointer, never through size-checked operator[].
+        const PointBlock *const blocks = out_.blocks.data();
         ccs_status st = ccs_status_ok;
         // A run of grid blocks [run_first, here) collected in gp/gn.
-        size_t run_first = out_.blocks[b0].first, run_n = 0;
+        size_t run_first = blocks[b0].first, run_n = 0;
         auto flush_run = [&]() {
             if (req_.sink && run_n && !req_.sink->points(run_first, run_n, gp.data(), gn.data())) {
                 std::strncpy(e.message, "writing the output failed", sizeof e.message - 1);
@@ -414,7 +418,7 @@ void PointEvaluator::work(int t, bool report)
             run_n = 0;
         };
         for (size_t q = b0; q < b1 && CCS_SUCCEEDED(st); ++q) {
-            const PointBlock &blk = out_.blocks[q];
+            const PointBlock &blk = blocks[q];
             const size_t n = block_points(blk);
             if (grid_block(blk)) {
                 float *pos, *nrm;
@@ -455,7 +459,7 @@ void PointEvaluator::work(int t, bool report)
                         : evaluation_error(surface, b.S.data(), st, e));
             return;
         }
-        if (report && progress_) progress_("evaluating", out_.blocks[b1 - 1].face + 1, total_faces);
+        if (report && progress_) progress_("evaluating", blocks[b1 - 1].face + 1, total_faces);
     }
 }
 

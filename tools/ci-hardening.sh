@@ -129,11 +129,26 @@ fi
 # ---- 3. ThreadSanitizer ----------------------------------------------------
 if has tsan; then
     stage "tsan (gcc, -Db_sanitize=thread)"
-    if setup build-tsan -Db_sanitize=thread -Db_lundef=false -Dcli=disabled -Dopensubdiv=disabled \
+    if setup build-tsan -Db_sanitize=thread -Db_lundef=false -Dcli=auto -Dopensubdiv=disabled \
             -Dopencl=disabled >/dev/null \
         && ninja -C build-tsan -j"$JOBS" tests/hardening/test_hard_threads tests/unit/test_threads; then
         TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
             meson test -C build-tsan --no-rebuild --print-errorlogs hard_threads test_threads || fail tsan
+        # The tool's threads: the surface built alongside the topology and
+        # triangles, evaluation threads streaming into the file (a race in
+        # them was found this way), in memory with curvature, adaptive.
+        if ninja -C build-tsan -j"$JOBS" cli/ccsmooth >/dev/null 2>&1; then
+            tdir=$(mktemp -d)
+            for opts in "--level 4 --threads 3" "--level 3 --curvature" "--tolerance 0.001"; do
+                # shellcheck disable=SC2086
+                TSAN_OPTIONS=halt_on_error=1:exitcode=66 build-tsan/cli/ccsmooth tessellate \
+                    examples/cage.obj -o "$tdir/t.glb" $opts --quiet || fail "tsan cli ($opts)"
+            done
+            rm -rf "$tdir"
+            echo "tsan cli: 3 tessellations clean"
+        else
+            echo "tsan cli: ccsmooth not built (no tinygltf/C++), skipped"
+        fi
     else
         fail tsan-build
     fi
