@@ -40,20 +40,12 @@ static inline size_t ccsk_record_of(__global const int2 *ptex, __global const fl
 #error "build failure requested by CCS_CL_TEST_BUILD_ERROR (tests/opencl)"
 #endif
 
-__kernel void ccs_eval(__global const int2 *ptex,
-                       __global const int4 *patches,
-                       __global const float *data,
-                       __global const float *tables,
-                       __global const int *taboff,
-                       __global const float *samples,
-                       unsigned count,
-                       int want,
-                       __global float *P, __global float *Su, __global float *Sv,
-                       __global float *Suu, __global float *Suv, __global float *Svv,
-                       __global float *N, __global uchar *flags)
+/* Sample i into o[18] and nrm[3]; returns its flags. */
+__attribute__((always_inline)) static inline unsigned ccsk_sample(
+    __global const int2 *ptex, __global const int4 *patches, __global const float *data,
+    __global const float *tables, __global const int *taboff, __global const float *samples, unsigned count,
+    int want, size_t i, float *o, float *nrm)
 {
-    size_t i = get_global_id(0);
-    if (i >= count) return;
 #ifdef CCSK_CPU_DEVICE
     /* Two stages ahead, as the C core's batch loop: the record of sample
      * i + 16, and the first 256 bytes of sample i + 8's points (a regular
@@ -96,17 +88,40 @@ __kernel void ccs_eval(__global const int2 *ptex,
         tv.lambda = t + 1;
         tv.phi = t + 1 + tv.K;
     }
-    float o[18], nrm[3];
-    unsigned fl = ccsk_eval_patch(&pv, &tv, d, a, b, want, o, nrm);
-    size_t k = 3 * i;
-    for (int x = 0; x < 3; ++x) {
-        if (P) P[k + x] = o[x];
-        if (Su) Su[k + x] = o[3 + x];
-        if (Sv) Sv[k + x] = o[6 + x];
-        if (Suu) Suu[k + x] = o[9 + x];
-        if (Suv) Suv[k + x] = o[12 + x];
-        if (Svv) Svv[k + x] = o[15 + x];
-        if (N) N[k + x] = nrm[x];
-    }
-    if (flags) flags[i] = (uchar)fl;
+    return ccsk_eval_patch(&pv, &tv, d, a, b, want, o, nrm);
 }
+
+/* The kernel for output type T (float; double where the host asks for it):
+ * 3 reals per sample into each non-NULL output. */
+#define CCSK_EVAL_KERNEL(name, T)                                                                                   \
+    __kernel void name(__global const int2 *ptex, __global const int4 *patches, __global const float *data,         \
+                       __global const float *tables, __global const int *taboff, __global const float *samples,     \
+                       unsigned count, int want, __global T *P, __global T *Su, __global T *Sv, __global T *Suu,    \
+                       __global T *Suv, __global T *Svv, __global T *N, __global uchar *flags)                      \
+    {                                                                                                               \
+        size_t i = get_global_id(0);                                                                                \
+        if (i >= count) return;                                                                                     \
+        float o[18], nrm[3];                                                                                        \
+        unsigned fl = ccsk_sample(ptex, patches, data, tables, taboff, samples, count, want, i, o, nrm);           \
+        size_t k = 3 * i;                                                                                           \
+        for (int x = 0; x < 3; ++x) {                                                                               \
+            if (P) P[k + x] = o[x];                                                                                 \
+            if (Su) Su[k + x] = o[3 + x];                                                                           \
+            if (Sv) Sv[k + x] = o[6 + x];                                                                           \
+            if (Suu) Suu[k + x] = o[9 + x];                                                                         \
+            if (Suv) Suv[k + x] = o[12 + x];                                                                        \
+            if (Svv) Svv[k + x] = o[15 + x];                                                                        \
+            if (N) N[k + x] = nrm[x];                                                                               \
+        }                                                                                                           \
+        if (flags) flags[i] = (uchar)fl;                                                                            \
+    }
+
+CCSK_EVAL_KERNEL(ccs_eval, float)
+
+/* f64 outputs written by the device itself (CPU devices with cl_khr_fp64:
+ * the results go straight into the caller's double arrays, no host
+ * conversion pass). The computation is the same float32 one. */
+#ifdef CCSK_F64_OUTPUTS
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+CCSK_EVAL_KERNEL(ccs_eval_f64, double)
+#endif

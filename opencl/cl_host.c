@@ -34,11 +34,14 @@ struct ccs_cl_context {
     cl_command_queue queue;
     cl_program program;
     cl_kernel kernel;
+    cl_kernel kernel_f64; /* CPU devices with fp64: writes double outputs itself, else NULL */
     size_t max_alloc;     /* effective cap on one buffer */
     size_t local_size;    /* work-group size of the launches */
     cl_ulong global_mem;
     int from_cache;
-    int is_cpu;           /* host memory is device memory: outputs go straight to the caller's arrays */
+    int is_cpu;           /* a CPU device (prefetching kernel) */
+    int direct;           /* CPU device: outputs go straight to the caller's arrays, unless
+                             $CCSMOOTH_CL_COPY_OUTPUTS=1 (the GPU path: device buffers, host copy) */
     char name[512];
     char options[512];
 };
@@ -328,6 +331,7 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
 {
     if (!c) return;
     if (c->kernel) clReleaseKernel(c->kernel);
+    if (c->kernel_f64) clReleaseKernel(c->kernel_f64);
     if (c->program) clReleaseProgram(c->program);
     if (c->queue) clReleaseCommandQueue(c->queue);
     if (c->ctx) clReleaseContext(c->ctx);
@@ -380,12 +384,21 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     cl_device_type dt = 0;
     clGetDeviceInfo(c->device, CL_DEVICE_TYPE, sizeof dt, &dt, NULL);
     c->is_cpu = (dt & CL_DEVICE_TYPE_CPU) != 0;
-    snprintf(c->options, sizeof c->options, "%s%s%s%s", base_options, (dt & CL_DEVICE_TYPE_CPU) ? " -DCCSK_CPU_DEVICE" : "",
-             o.build_options ? " " : "", o.build_options ? o.build_options : "");
+    const char *copy = getenv("CCSMOOTH_CL_COPY_OUTPUTS");
+    c->direct = c->is_cpu && !(copy && strcmp(copy, "1") == 0);
+    /* ... and, with fp64, a second kernel that stores double outputs. */
+    cl_device_fp_config fp64 = 0;
+    if (c->is_cpu) clGetDeviceInfo(c->device, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof fp64, &fp64, NULL);
+    snprintf(c->options, sizeof c->options, "%s%s%s%s%s", base_options, c->is_cpu ? " -DCCSK_CPU_DEVICE" : "",
+             fp64 ? " -DCCSK_F64_OUTPUTS" : "", o.build_options ? " " : "", o.build_options ? o.build_options : "");
     ccs_cl_status bs = build_program(c, cache, err);
     if (bs != ccs_cl_status_ok) { ccs_cl_context_destroy(c); return bs; }
     c->kernel = clCreateKernel(c->program, "ccs_eval", &st);
     if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel"); }
+    if (fp64) {
+        c->kernel_f64 = clCreateKernel(c->program, "ccs_eval_f64", &st);
+        if (st != CL_SUCCESS) c->kernel_f64 = NULL;  /* f64 outputs then convert on the host */
+    }
     size_t wg = 0;
     clGetKernelWorkGroupInfo(c->kernel, c->device, CL_KERNEL_WORK_GROUP_SIZE, sizeof wg, &wg, NULL);
     c->local_size = wg >= 64 || wg == 0 ? 64 : wg;
@@ -594,20 +607,25 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     int want = ((out->P || out->N) ? CCS_WANT_P : 0) | CCS_WANT_D1 |
                ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0) | (out->N ? CCS_WANT_N : 0);
     if (count == 0) { if (timing) timing->total_s = now_s() - t0; return ccs_cl_status_ok; }
-    size_t batch = s->c->max_alloc / 12 / s->c->local_size * s->c->local_size;
-    if (batch == 0) batch = s->c->max_alloc / 12;
+    /* On a CPU device the kernel writes into the caller's arrays (buffers
+     * over them, CL_MEM_USE_HOST_PTR): f32, and f64 through ccs_eval_f64;
+     * no copy or conversion after it. */
+    const int f64 = out->precision == ccs_cl_f64;
+    const int direct = s->c->direct && (!f64 || s->c->kernel_f64);
+    const size_t esz = f64 ? sizeof(double) : sizeof(float);
+    /* Bytes per sample of the largest per-batch buffer. */
+    const size_t per = direct ? 3 * esz : 12;
+    size_t batch = s->c->max_alloc / per / s->c->local_size * s->c->local_size;
+    if (batch == 0) batch = s->c->max_alloc / per;
     if (batch > CCS_CL_BATCH_DEFAULT) batch = CCS_CL_BATCH_DEFAULT;
     if (batch > (size_t)UINT32_MAX) batch = UINT32_MAX;
     if (batch < 1) return fail(err, ccs_cl_status_out_of_device_memory, 0, "allocation limit below one sample");
     if (batch > count) batch = count;
-    /* f32 outputs on a CPU device: the kernel writes into the caller's
-     * arrays (buffers over them, CL_MEM_USE_HOST_PTR), no copy after it. */
-    const int direct = s->c->is_cpu && out->precision == ccs_cl_f32;
     const void *const no_outs[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     ccs_cl_status st = ensure_batch(s, batch, direct ? no_outs : (const void *const *)outs, out->flags != NULL, err);
     if (st != ccs_cl_status_ok) return st;
     cl_command_queue q = s->c->queue;
-    cl_kernel kr = s->c->kernel;
+    cl_kernel kr = direct && f64 ? s->c->kernel_f64 : s->c->kernel;
     cl_int e = CL_SUCCESS;
     cl_mem none = NULL;
     e |= clSetKernelArg(kr, 0, sizeof(cl_mem), &s->ptex);
@@ -642,8 +660,8 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
         cl_mem dout[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
         for (int k = 0; k < 7 && direct; ++k) {
             if (!outs[k]) continue;
-            dout[k] = clCreateBuffer(s->c->ctx, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, 12 * n,
-                                     (float *)outs[k] + 3 * base, &e);
+            dout[k] = clCreateBuffer(s->c->ctx, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, 3 * esz * n,
+                                     (char *)outs[k] + 3 * esz * base, &e);
             if (e == CL_SUCCESS) e = clSetKernelArg(kr, 8 + (cl_uint)k, sizeof(cl_mem), &dout[k]);
             if (e != CL_SUCCESS) {
                 release_all(dout);
@@ -667,7 +685,7 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
         for (int k = 0; k < 7 && direct; ++k) {
             if (!dout[k]) continue;
             /* Mapping makes the results visible in the caller's array. */
-            void *m = clEnqueueMapBuffer(q, dout[k], CL_TRUE, CL_MAP_READ, 0, 12 * n, 0, NULL, NULL, &e);
+            void *m = clEnqueueMapBuffer(q, dout[k], CL_TRUE, CL_MAP_READ, 0, 3 * esz * n, 0, NULL, NULL, &e);
             if (e == CL_SUCCESS) e = clEnqueueUnmapMemObject(q, dout[k], m, 0, NULL, NULL);
             if (e != CL_SUCCESS) { release_all(dout); return cl_fail(err, e, "clEnqueueMapBuffer (outputs)"); }
         }

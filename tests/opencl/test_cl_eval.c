@@ -381,6 +381,31 @@ static void test_batches(const mesh *m)
     size_t diff = 0;
     for (size_t i = 0; i < 9 * N; ++i) diff += (double)f[i] != a[i];
     CHECK_MSG(diff == 0, "%zu f32 values differ from the f64 ones", diff);
+    /* The copy path (device output buffers, then a host copy or conversion:
+     * what GPUs take; CPU devices write into these arrays directly) gives
+     * the same bits, split into the same batches. */
+    {
+        setenv("CCSMOOTH_CL_COPY_OUTPUTS", "1", 1);
+        ccs_cl_context *cc = NULL;
+        ccs_cl_surface *ccs = NULL;
+        CHECK(ccs_cl_context_create(&opt, &cc, &ce) == ccs_cl_status_ok);
+        unsetenv("CCSMOOTH_CL_COPY_OUTPUTS");
+        CHECK(cc && ccs_cl_surface_upload(cc, s, &ccs, &ce) == ccs_cl_status_ok);
+        double *c64 = malloc(sizeof(double) * 9 * N);
+        float *c32 = malloc(sizeof(float) * 9 * N);
+        ccs_cl_outputs oc = o;
+        oc.P = c64; oc.Su = c64 + 3 * N; oc.Sv = c64 + 6 * N;
+        CHECK(ccs && ccs_cl_evaluate(ccs, q, N, &oc, &tm, &ce) == ccs_cl_status_ok);
+        CHECK(memcmp(c64, a, sizeof(double) * 9 * N) == 0);
+        oc = of;
+        oc.P = c32; oc.Su = c32 + 3 * N; oc.Sv = c32 + 6 * N;
+        CHECK(ccs && ccs_cl_evaluate(ccs, q, N, &oc, &tm, &ce) == ccs_cl_status_ok);
+        CHECK(memcmp(c32, f, sizeof(float) * 9 * N) == 0);
+        printf("copy path: %zu samples in %zu batches, f64 and f32 equal to the direct path's\n", N, tm.batches);
+        free(c64); free(c32);
+        ccs_cl_surface_release(ccs);
+        ccs_cl_context_destroy(cc);
+    }
     /* Invalid samples: status, index, nothing written. */
     ccs_sample bad[4] = {{0, 0.5, 0.5}, {np, 0.5, 0.5}, {0, NAN, 0.1}, {0, 0.1, 1.5}};
     for (int k = 1; k < 4; ++k) {
