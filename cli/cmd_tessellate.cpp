@@ -274,12 +274,7 @@ int run_tessellate(int argc, char **argv)
         } catch (const std::system_error &) {
         }
     }
-    if (!surface.valid()) {
-        // One thread asked for, or none to be had: build it here.
-        std::promise<const ccs_surface *> p;
-        p.set_value(build());
-        surface = p.get_future().share();
-    }
+    if (!surface.valid()) surface = ready_surface(build());  // one thread asked for, or none to be had
     auto build_failed = [&]() {
         if (surface.get()) return false;
         std::fprintf(stderr, "ccsmooth: %s\n", build_err.c_str());

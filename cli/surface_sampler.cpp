@@ -281,15 +281,6 @@ constexpr size_t kGroup = 64;
 
 }  // namespace
 
-namespace {
-SurfaceFuture ready_surface(const ccs_surface *surface)
-{
-    std::promise<const ccs_surface *> p;
-    p.set_value(surface);
-    return p.get_future().share();
-}
-}  // namespace
-
 PointEvaluator::PointEvaluator(const ccs_surface *surface, const SampleRequest &req, TessMesh &out, size_t total,
                                const std::function<void(const char *, long long, long long)> &progress)
     : PointEvaluator(ready_surface(surface), ccs_surface_ptex_face_count(surface), req, out, total, progress)
@@ -322,13 +313,9 @@ const ccs_surface *PointEvaluator::wait_surface()
 {
     SurfaceFuture f = surface_;
     const ccs_surface *s = f.get();
-    if (!s) {
-        fail(0, "the surface could not be built");
-        return nullptr;
-    }
-    if (static_cast<size_t>(ccs_surface_ptex_face_count(s)) != nblocks_) {
-        fail(0, "the surface has " + std::to_string(ccs_surface_ptex_face_count(s)) + " ptex faces, the mesh " +
-                    std::to_string(nblocks_));
+    std::string why;
+    if (!surface_usable(s, static_cast<int>(nblocks_), why)) {
+        fail(0, why);
         return nullptr;
     }
     return s;
@@ -346,6 +333,8 @@ void PointEvaluator::fail(size_t batch, const std::string &message)
         }
         failed_ = true;
     }
+    // Through the mutex the waiters check failed_ under, so that none can
+    // miss the wake-up between its check and its wait.
     {
         std::lock_guard<std::mutex> lock(ready_mutex_);
     }

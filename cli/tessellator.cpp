@@ -472,12 +472,31 @@ double process_cpu_seconds()
            1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
-bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOptions &opt,
-                TessMesh &out, std::string &err)
+SurfaceFuture ready_surface(const ccs_surface *surface)
 {
     std::promise<const ccs_surface *> p;
     p.set_value(surface);
-    return tessellate(obj, p.get_future().share(), opt, out, err);
+    return p.get_future().share();
+}
+
+bool surface_usable(const ccs_surface *surface, int ptex_faces, std::string &err)
+{
+    if (!surface) {
+        err = "the surface could not be built";
+        return false;
+    }
+    if (ccs_surface_ptex_face_count(surface) != ptex_faces) {
+        err = "the surface has " + std::to_string(ccs_surface_ptex_face_count(surface)) + " ptex faces, the mesh " +
+              std::to_string(ptex_faces);
+        return false;
+    }
+    return true;
+}
+
+bool tessellate(const ccs_obj &obj, const ccs_surface *surface, const TessOptions &opt,
+                TessMesh &out, std::string &err)
+{
+    return tessellate(obj, ready_surface(surface), opt, out, err);
 }
 
 bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOptions &opt,
@@ -496,15 +515,7 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
     if (opt.tolerance > 0) {
         // Adaptive rates measure the surface.
         const ccs_surface *s = surface.get();
-        if (!s) {
-            err = "the surface could not be built";
-            return false;
-        }
-        if (ccs_surface_ptex_face_count(s) != out.ptex_faces) {
-            err = "the surface has " + std::to_string(ccs_surface_ptex_face_count(s)) +
-                  " ptex faces, the mesh " + std::to_string(out.ptex_faces);
-            return false;
-        }
+        if (!surface_usable(s, out.ptex_faces, err)) return false;
         if (!assign_adaptive_rates(topo, s, opt.tolerance, opt.max_rate, inner,
                                    &out.rate_capped_sides, opt.progress, err))
             return false;

@@ -114,6 +114,13 @@ double process_cpu_seconds();
 // surface, or null when the build failed (whoever built it says why).
 using SurfaceFuture = std::shared_future<const ccs_surface *>;
 
+// A future already holding `surface`.
+SurfaceFuture ready_surface(const ccs_surface *surface);
+
+// Whether `surface` (from a SurfaceFuture) is there and has the mesh's
+// ptex_faces; else false with err saying why.
+bool surface_usable(const ccs_surface *surface, int ptex_faces, std::string &err);
+
 // Tessellates. The mesh must be the one `surface` was built from. On
 // failure `err` says why (evaluation errors name the ptex face).
 bool tessellate(const ccs_obj &obj, const ccs_surface *surface,

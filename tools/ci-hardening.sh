@@ -139,13 +139,14 @@ if has tsan; then
         # them was found this way), in memory with curvature, adaptive.
         if ninja -C build-tsan -j"$JOBS" cli/ccsmooth >/dev/null 2>&1; then
             tdir=$(mktemp -d)
+            tclean=yes
             for opts in "--level 4 --threads 3" "--level 3 --curvature" "--tolerance 0.001"; do
                 # shellcheck disable=SC2086
                 TSAN_OPTIONS=halt_on_error=1:exitcode=66 build-tsan/cli/ccsmooth tessellate \
-                    examples/cage.obj -o "$tdir/t.glb" $opts --quiet || fail "tsan cli ($opts)"
+                    examples/cage.obj -o "$tdir/t.glb" $opts --quiet || { fail "tsan cli ($opts)"; tclean=no; }
             done
             rm -rf "$tdir"
-            echo "tsan cli: 3 tessellations clean"
+            [ "$tclean" = yes ] && echo "tsan cli: 3 tessellations clean"
         else
             echo "tsan cli: ccsmooth not built (no tinygltf/C++), skipped"
         fi
