@@ -14,3 +14,8 @@ subdir('cl')
 bench_boundary = executable('bench_boundary', 'bench_boundary.c',
   dependencies: ccsmooth_dep,
   build_by_default: true)
+# build/tests/bench/bench_gather [mb] [bytes] [threads]: the machine's rate
+# of random block reads, the bound the two evaluators' random samples meet.
+bench_gather = executable('bench_gather', 'bench_gather.c',
+  dependencies: dependency('threads'),
+  build_by_default: true)
