@@ -377,9 +377,9 @@ typedef struct ccsk_patchv {
     int flags;     /* fan: CCSK_FAN_OPEN | CCSK_FAN_CORNER */
     int rot;       /* EV at cell corner rot */
     int sector;    /* EV: E_1 is the ring's E_sector */
-    CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES (nets, I) */
+    CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES(n) (nets, I, c) */
     CCSK_G const ccsk_real *ring;  /* EV: ring record (CCS_RING_DOUBLES) */
-    CCSK_G const ccsk_real *coef;  /* EV, OpenCL only: c = Proj G, K x 3 */
+    CCSK_G const ccsk_real *coef;  /* EV: c = Proj G, K x 3 (CCS_EV_COEF) */
 } ccsk_patchv;
 
 /* The parts of a valence's table the evaluation reads. */
@@ -388,7 +388,6 @@ typedef struct ccsk_tablev {
     ccsk_real L;                      /* lambda_max */
     CCSK_G const ccsk_real *lambda;   /* K */
     CCSK_G const ccsk_real *phi;      /* 45 x K */
-    CCSK_G const ccsk_real *proj;     /* K x K; C only */
 } ccsk_tablev;
 
 #ifndef __OPENCL_VERSION__
@@ -406,28 +405,13 @@ CCSK_FN void ccsk_coefficients(int K, const ccsk_real *proj, const ccsk_real *ct
         c[3 * j] = x; c[3 * j + 1] = y; c[3 * j + 2] = z;
     }
 }
-
-/* The patch's 2n+8 net (SPEC §2 order) from its ring record and I points. */
-CCSK_FN void ccsk_gather(const ccsk_patchv *pv, ccsk_real *G)
-{
-    int n = pv->valence;
-    const ccsk_real *r = pv->ring + 6, *I = pv->data + CCS_EV_I;
-    memcpy(G, r, sizeof(ccsk_real) * 3);
-    for (int j = 0; j < n; ++j) {
-        int k = (j + pv->sector) % n;
-        memcpy(G + 3 * (1 + j), r + 3 * (1 + k), sizeof(ccsk_real) * 3);
-        memcpy(G + 3 * (1 + n + j), r + 3 * (1 + n + k), sizeof(ccsk_real) * 3);
-    }
-    memcpy(G + 3 * (2 * n + 1), I, sizeof(ccsk_real) * 21);
-}
 #endif
 
 /* One sample at cell coordinates (a,b) of a patch of a depth-d ptex face:
  * o[18] = P and derivatives in ptex (u,v) scaling, nrm[3] the unit normal;
  * returns CCS_FLAG_CORNER-style flags (1 at the EV itself). The deep
- * levels' coefficients c = Proj G are computed here in C; the OpenCL
- * upload computes them once per patch in double (pv->coef), which is both
- * cheaper and more accurate than a float32 K x K product per sample. */
+ * levels expand the patch's coefficients c = Proj G, which the surface
+ * build stores (in double, converted to float by the OpenCL upload). */
 CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, int d, ccsk_real a,
                                  ccsk_real b, int want, ccsk_real *o, ccsk_real *nrm)
 {
@@ -469,16 +453,7 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
             ccsk_ev_net45(pv->data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3), m, cu, cv, ss, tt,
                           want, o, nrm);
         } else {
-#ifdef __OPENCL_VERSION__
             ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, pv->coef, m, cu, cv, ss, tt, want, o, nrm);
-#else
-            /* Sized by this valence (2 x 6.3 KB at CCS_VALENCE_HARD_CAP). */
-            ccsk_real G[3 * CCS_NET_SIZE(pv->valence)];
-            ccsk_real C[3 * CCS_NET_SIZE(pv->valence)];
-            ccsk_gather(pv, G);
-            ccsk_coefficients(tv->K, tv->proj, G, C);
-            ccsk_ev_deep(tv->K, tv->L, tv->lambda, tv->phi, C, m, cu, cv, ss, tt, want, o, nrm);
-#endif
         }
         if (pv->rot) ccsk_from_patch(pv->rot, o);
     }

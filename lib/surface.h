@@ -21,12 +21,15 @@ typedef struct ccs_patch {
 } ccs_patch;
 
 /* EV patch data: the 45-point nets of levels 1, 2 and 3 (63/64 of the
- * patch) and the 7 I points. */
+ * patch), the 7 I points, and the coefficients c = Proj G (2n+8 points)
+ * from which the deeper levels are expanded (stored: per sample they were
+ * a (2n+8)^2 product, and two (2n+8)-point arrays on the stack). */
 #define CCS_EV_NET1 0
 #define CCS_EV_NET2 (3 * CCS_NET45)
 #define CCS_EV_I (6 * CCS_NET45)
 #define CCS_EV_NET3 (6 * CCS_NET45 + 21)
-#define CCS_EV_DOUBLES (9 * CCS_NET45 + 21)
+#define CCS_EV_COEF (9 * CCS_NET45 + 21)
+#define CCS_EV_DOUBLES(n) (CCS_EV_COEF + 3 * CCS_NET_SIZE(n))
 /* Deepest level served by a stored net. */
 #define CCS_EV_CACHED_LEVELS 3
 /* Ring record: limit point, limit normal, V, E_0..E_{n-1}, F_0..F_{n-1}. */

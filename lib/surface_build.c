@@ -95,7 +95,7 @@ static unsigned long long bound_bytes(const counts *c, const ccs_scheme *scheme)
     sum += ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
     sum += 4 * ((unsigned long long)c->F + 1) + 9 * (unsigned long long)c->P + 4 + 6 * 8;
     sum += sizeof(ccs_patch) * F_L;
-    sum += 8 * (48 * (F_L - evp) + (unsigned long long)CCS_EV_DOUBLES * evp);
+    sum += 8 * (48 * (F_L - evp) + (unsigned long long)CCS_EV_DOUBLES(nmax) * evp);
     sum += 8 * (6 * V + 3 * (2 * 2 * H0 + V)); /* ring records */
     sum += 8 * (CCSK_FAN_DOUBLES(0) * (unsigned long long)c->V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * H0); /* fans */
     /* Run-time tables: distinct valences n_i with sum n_i <= 2 H0. */
@@ -176,7 +176,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
     back += A8(sizeof(size_t) * V);
     /* Special vertices at the patch level. */
-    unsigned long long evp = 0, fanp = 0, ndata = 0, table_scratch = 0;
+    unsigned long long evp = 0, evd = 0, fanp = 0, ndata = 0, table_scratch = 0;
     int maxn = 4, maxk = 0;
     char used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int pass = 0; pass < 2; ++pass) {
@@ -193,6 +193,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
             }
             if (kind != VK_EV || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
             evp += (unsigned long long)n;
+            evd += (unsigned long long)n * CCS_EV_DOUBLES(n);
             ndata += CCS_RING_DOUBLES(n);
             if (n > maxn) maxn = n;
             if (!used[n]) {
@@ -205,7 +206,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
             }
         }
     }
-    ndata += 48 * (F - evp - fanp) + (unsigned long long)CCS_EV_DOUBLES * evp;
+    ndata += 48 * (F - evp - fanp) + evd;
     front += A8(8 * ndata);
     unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * fan_scratch(maxk)) : 0);
     return front + back + (table_scratch > gather ? table_scratch : gather);
@@ -530,7 +531,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
                            "a vertex or face of valence %d exceeds the limit %d", n, CCS_VALENCE_HARD_CAP);
             return ccs_status_valence_too_high;
         }
-        ndata += CCS_EV_DOUBLES;
+        ndata += CCS_EV_DOUBLES(n);
         if (n > maxn) maxn = n;
         if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCS_RING_DOUBLES(n); }
         if (!tabs[n].ptr && !tabs[n].off) {
@@ -631,7 +632,8 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
                 e[CCS_EV_NET3 + 3 * r + x] = s3;
             }
         memcpy(e + CCS_EV_I, G + 3 * (2 * n + 1), sizeof(double) * 21);
-        at += CCS_EV_DOUBLES;
+        memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
+        at += CCS_EV_DOUBLES(n);
     }
     (void)at;
     s->magic = CCS_SURFACE_MAGIC;

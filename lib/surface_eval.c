@@ -31,12 +31,12 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     ccsk_patchv pv;
     ccsk_tablev tv;
     pv.valence = pt->valence; pv.flags = pt->pad; pv.rot = pt->rot; pv.sector = pt->sector;
-    pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
+    pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = pv.data + CCS_EV_COEF;
     if (pt->valence != 4 && pt->valence > 0) {
         const ccs_table *t = ccs__surface_table(s, pt->valence);
         const double *td = ccs__table_data(t);
         tv.K = t->K; tv.L = t->lambda_max;
-        tv.lambda = td; tv.proj = td + t->K; tv.phi = td + t->K + (size_t)t->K * t->K;
+        tv.lambda = td; tv.phi = td + t->K + (size_t)t->K * t->K;
     } else {
         memset(&tv, 0, sizeof tv);
     }

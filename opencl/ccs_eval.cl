@@ -9,7 +9,8 @@
  *                 sector << 14, data, ring, coef): offsets in reals into
  *                 `data`; coef: EV patches' c = Proj G; a fan patch's ring
  *                 is its vertex's fan record and its valence the faces k
- *   data        = the surface's data array in float, then the coefficients
+ *   data        = the surface's data array in float (an EV patch's c
+ *                 included)
  *   tables      = per used valence n at taboff[n]: lambda_max, lambda[K],
  *                 Phi[45 x K]; taboff[n] < 0 where unused
  *   samples     = (face as int bits, u, v) per sample
@@ -79,7 +80,6 @@ __attribute__((always_inline)) static inline unsigned ccsk_sample(
     tv.L = 1.0f;
     tv.lambda = tables;
     tv.phi = tables;
-    tv.proj = tables;
     if (fan) {
         pv.valence = -pv.valence;
     } else if (pv.valence != 4) {

@@ -450,8 +450,8 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     const int *ptex_patch = CCS_CAT(surf, surf->off_ptex_patch, int);
     const unsigned char *depth = CCS_CAT(surf, surf->off_ptex_depth, unsigned char);
     int np = surf->patch_count, nptex = surf->ptex_count;
-    /* Extent of the data array and of the coefficients appended to it. */
-    size_t ndata = 0, ncoef = 0;
+    /* Extent of the data array. */
+    size_t ndata = 0;
     int used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int i = 0; i < np; ++i) {
         int n = pts[i].valence;
@@ -460,16 +460,15 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
             if (end > ndata) ndata = end;
             continue;
         }
-        size_t end = pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES);
+        size_t end = pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES(n));
         if (end > ndata) ndata = end;
         if (n != 4) {
             end = pts[i].ring + CCS_RING_DOUBLES(n);
             if (end > ndata) ndata = end;
-            ncoef += 3u * (size_t)CCS_NET_SIZE(n);
             used[n] = 1;
         }
     }
-    size_t nf = ndata + ncoef;
+    size_t nf = ndata;
     if (nf > (size_t)INT32_MAX || (size_t)np > (size_t)INT32_MAX)
         return fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", nf);
     size_t ntab = 0;
@@ -503,8 +502,6 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
         for (int j = 0; j < K; ++j) ftab[at++] = (float)td[j];
         for (size_t j = 0; j < 45u * (size_t)K; ++j) ftab[at++] = (float)phi[j];
     }
-    size_t cat = ndata;
-    double G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)], C[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
     for (int i = 0; i < np; ++i) {
         const ccs_patch *pt = pts + i;
         /* valence (9 bits) | rot << 9 | fan flags << 11 | fan << 13 | sector << 14 */
@@ -513,16 +510,7 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
                       (pt->sector << 14);
         prec[4 * i + 1] = (cl_int)pt->data;
         prec[4 * i + 2] = (cl_int)pt->ring;
-        prec[4 * i + 3] = 0;
-        if (pt->valence == 4 || fan) continue;
-        ccsk_patchv pv;
-        pv.valence = pt->valence; pv.flags = 0; pv.rot = pt->rot; pv.sector = pt->sector;
-        pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
-        const ccs_table *t = ccs__surface_table(surf, pt->valence);
-        ccsk_gather(&pv, G);
-        ccsk_coefficients(t->K, ccs__table_data(t) + t->K, G, C);
-        prec[4 * i + 3] = (cl_int)cat;
-        for (int k = 0; k < 3 * t->K; ++k) fdata[cat++] = (float)C[k];
+        prec[4 * i + 3] = pt->valence == 4 || fan ? 0 : (cl_int)(pt->data + CCS_EV_COEF);
     }
     s->ptex = make_buffer(s, pinfo, sizeof(cl_int) * 2 * (size_t)nptex, err, &st, "ptex records");
     s->patches = make_buffer(s, prec, sizeof(cl_int) * 4 * (size_t)np, err, &st, "patch records");
