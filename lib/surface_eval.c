@@ -31,9 +31,10 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     ccsk_patchv pv;
     ccsk_tablev tv;
     pv.valence = pt->valence; pv.flags = pt->pad; pv.rot = pt->rot; pv.sector = pt->sector;
-    pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = pv.data + CCS_EV_COEF;
+    pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
     if (pt->valence != 4 && pt->valence > 0) {
         const ccs_table *t = ccs__surface_table(s, pt->valence);
+        pv.coef = pv.data + CCS_EV_COEF;
         const double *td = ccs__table_data(t);
         tv.K = t->K; tv.L = t->lambda_max;
         tv.lambda = td; tv.phi = td + t->K + (size_t)t->K * t->K;
