@@ -5,7 +5,7 @@
  * The reference is independent of the build under test: extraordinary
  * patches go through tables computed here at run time (ccs_table_compute,
  * always double, whatever the build's `real` and static_rules), the
- * regular patch through the textbook bicubic B-spline of SPEC §2 written
+ * regular patch through the textbook bicubic B-spline of docs/scheme.md §2 written
  * out below, and normals are Su x Sv of the reference normalised (at the
  * corner: at u = v = 1e-300, where it has converged to the limit normal in
  * double). Nets and (u,v) are exactly representable in float, so that a
@@ -25,7 +25,7 @@ static const int valences[NV] = {3, 4, 5, 8};
 #define NNETS (NV * NETS_PER_VALENCE)
 #define KMAX (2 * 8 + 8)
 
-/* (u,v): the corner, patch corners and edges, SPEC §3 levels 1, 2, 3, 6,
+/* (u,v): the corner, patch corners and edges, docs/scheme.md §3 levels 1, 2, 3, 6,
  * 11, 19 and 66 (float's deep end). */
 static const double uv_list[][2] = {
     {0, 0}, {1, 1}, {1, 0}, {0, 1}, {0.5, 0.5}, {0.75, 0.25}, {0.3, 0.9}, {0.4, 0.1}, {0.2, 0.15},
@@ -44,7 +44,7 @@ static double uniform(double lo, double hi)
     return lo + (hi - lo) * (double)(x >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* Net k of valence n (SPEC §2 order): k = 0 a smooth saddle-ish net on
+/* Net k of valence n (docs/scheme.md §2 order): k = 0 a smooth saddle-ish net on
  * rays (E_j, F_j around V, I points on sector 0's grid) with jitter, off
  * the origin; k = 1 every coordinate random in [-1,1]. */
 static void make_net(int n, int k, double *g)
@@ -75,11 +75,11 @@ static void make_net(int n, int k, double *g)
     }
 }
 
-/* SPEC §2 order of a valence-4 net -> (i, j) in the grid (-1..2)^2. */
+/* docs/scheme.md §2 order of a valence-4 net -> (i, j) in the grid (-1..2)^2. */
 static const int reg_ij[16][2] = {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1},
                                   {1, -1}, {2, -1}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {-1, 2}};
 
-/* Cubic B-spline basis of SPEC §2 and its derivatives (textbook form). */
+/* Cubic B-spline basis of docs/scheme.md §2 and its derivatives (textbook form). */
 static void basis(double t, double N[4], double D[4], double DD[4])
 {
     double s = 1.0 - t;
@@ -158,7 +158,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < NNETS; ++i) fprintf(f, "%d%s", netn[i], i + 1 < NNETS ? ", " : "};\n");
     fprintf(f, "/* Bounding-box diagonal of each net. */\nstatic const double exp_size[EXP_NNETS] = {");
     for (int i = 0; i < NNETS; ++i) fprintf(f, "%a%s", size[i], i + 1 < NNETS ? ", " : "};\n");
-    fprintf(f, "/* SPEC §2 order, xyz; every value exact in float. */\n"
+    fprintf(f, "/* docs/scheme.md §2 order, xyz; every value exact in float. */\n"
                "static const double exp_ctrl[EXP_NNETS][3 * EXP_KMAX] = {\n");
     for (int i = 0; i < NNETS; ++i) {
         fprintf(f, "  {");

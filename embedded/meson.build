@@ -1,4 +1,4 @@
-# The embedded checks (issue 6, README "Embedding"): the patch-level test
+# The embedded checks (issue 6, docs/embedding.md): the patch-level test
 # against host double references, hosted or bare-metal under
 # qemu-system-arm; in bare-metal builds also the size probes and the
 # symbol check of the core library; on hosts the message formatter test.

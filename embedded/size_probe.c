@@ -1,5 +1,5 @@
 /* Size probe: the smallest firmware that evaluates patches, to measure
- * what the patch level adds to an image (README "Embedding": linked with
+ * what the patch level adds to an image (docs/embedding.md: linked with
  * --gc-sections, against the same program built with PROBE_BASE, which
  * makes no call). The rule and valence come from volatile memory, so every
  * baked-in table stays reachable. With PROBE_FLOAT it calls the float

@@ -1,6 +1,6 @@
 /* On-target test of the patch-level evaluator: fixed control nets of
  * valences 3, 4, 5 and 8 under every rule, at fixed (u,v) from the corner
- * to SPEC §3 level 66, against the host's double reference
+ * to docs/scheme.md §3 level 66, against the host's double reference
  * (gen_expected.c, written at build time). Runs bare-metal under
  * qemu-system-arm (target_mps2.c) or hosted (target_hosted.c).
  *

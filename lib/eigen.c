@@ -1,12 +1,12 @@
 /* Eigen-structure of the modified local subdivision matrix Abar from its
- * Fourier blocks (SPEC §4, §5; Stam 1998 for the method). Abar is block
+ * Fourier blocks (docs/scheme.md §4, §5; Stam 1998 for the method). Abar is block
  * lower-triangular: the 1-ring (V, E, F) maps to itself, the 7 I points
  * depend on ring and I. The ring part is rotation-symmetric, so each
  * Fourier mode omega gives a 2x2 block (3x3 for omega = 0) read off by
  * applying Abar to the mode; its eigenvectors are extended to the I points
  * by solving (lambda I - C) y = B r. The I block C has the fixed spectrum
  * {1/8, 1/8, 1/16, 1/16, 1/32, 1/32, 1/64}. All eigenvalues are real
- * (SPEC §5), so every eigenspace has a real basis: the real and imaginary
+ * (docs/scheme.md §5), so every eigenspace has a real basis: the real and imaginary
  * parts of the complex Fourier eigenvectors. Nothing here depends on the
  * rule: the blocks are read from Abar. */
 #include "ccs_internal.h"

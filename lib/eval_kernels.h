@@ -1,5 +1,5 @@
 /* Evaluation kernels written once for the C99 core and the OpenCL C batch
- * evaluator (SPEC §2, §3, §4, §9; Stam 1998, "Exact Evaluation of
+ * evaluator (docs/scheme.md §2, §3, §4, §9; Stam 1998, "Exact Evaluation of
  * Catmull-Clark Subdivision Surfaces at Arbitrary Parameter Values", for the
  * eigen-basis method; the layout follows OpenSubdiv's osd/patchBasis.h,
  * which is shared the same way).
@@ -11,7 +11,7 @@
  *     ctrl_b = sum_j lambda_j^(m-2) Phi_bj c_j,   c = Proj G.
  * Powers are taken relative to the largest |lambda_j| (j >= 1) so that
  * neither lambda^m nor the 2^m derivative scale under- or overflows before
- * they meet, and the lambda = 1 term is left out of derivatives (SPEC §4
+ * they meet, and the lambda = 1 term is left out of derivatives (docs/scheme.md §4
  * Numerics).
  *
  * The macro layer (the only difference between the compilations):
@@ -107,7 +107,7 @@ CCSK_FN void ccsk_cross3(const ccsk_real *a, const ccsk_real *b, ccsk_real *c)
  * costs ~4x a multiply here); the basis moves by at most an ulp. */
 #define CCSK_SIXTH (CCSK_K(1.0) / CCSK_K(6.0))
 
-/* Cubic B-spline basis N_0..N_3 of SPEC §2 and its first two derivatives. */
+/* Cubic B-spline basis N_0..N_3 of docs/scheme.md §2 and its first two derivatives. */
 CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
 {
     ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
@@ -223,7 +223,7 @@ __constant signed char ccsk_identity16[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 
 CCSK_FN ccsk_real ccsk_pow2(int e) { return (ccsk_real)(1ull << e); }
 
 /* Level m >= 1 and cell (cu,cv), local (s,t), of (u,v) != (0,0) in an EV
- * patch (SPEC §3). */
+ * patch (docs/scheme.md §3). */
 CCSK_FN int ccsk_locate(ccsk_real u, ccsk_real v, int *cu, int *cv, ccsk_real *s, ccsk_real *t)
 {
     ccsk_real mx = u > v ? u : v, U, V;
@@ -324,7 +324,7 @@ CCSK_FN void ccsk_ev_deep(int K, ccsk_real L, CCSK_G const ccsk_real *lambda, CC
         if (!isfinite(out[k])) out[k] = isnan(out[k]) ? CCSK_K(0.0) : copysign(FLT_OR_DBL_MAX, out[k]);
 }
 
-/* ---- evaluation of a built surface (SPEC §2 frames, ptex addressing) ---- */
+/* ---- evaluation of a built surface (docs/scheme.md §2 frames, ptex addressing) ---- */
 
 /* Cell (ci,cj) of a ptex face of depth d (a 2^d x 2^d grid of patches) and
  * the local coordinates (a,b) in it. */

@@ -1,5 +1,5 @@
 /* A tiny vsnprintf for the core's error messages, so that the core library
- * references no stdio (firmware builds, README "Embedding"). It knows only
+ * references no stdio (firmware builds, docs/embedding.md). It knows only
  * the conversions the messages use: %d %i %u (int), %zu (size_t), %lld
  * (long long), %s, %c, %g (6 significant digits, as printf's %g; the last
  * digit may differ from a correctly rounded printf in rare near-ties) and

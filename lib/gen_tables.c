@@ -1,4 +1,4 @@
-/* Build-time generator of the static per-valence tables (SPEC §7) for
+/* Build-time generator of the static per-valence tables (docs/scheme.md §7) for
  * plain Catmull–Clark, the paper's rule at delta*(n) and the tuned rule
  * (those of them named in RULES, the Meson option static_rules), valences
  * 3..max_valence. It uses the library's own table code, always in double,
@@ -21,7 +21,7 @@ static const char *const rule_names[CCS_RULE_COUNT] = {"cc", "paper", "tuned"};
  * the generator computes it. */
 double ccs_default_delta(int valence) { return ccs__default_delta_search(valence); }
 
-/* TUNED.md's promise, checked on the computed spectrum: lambda1 as the
+/* docs/tuned.md's promise, checked on the computed spectrum: lambda1 as the
  * closed form says, cup and saddle (three eigenvalues) equal to lambda1^2
  * within 1e-13, every other one below lambda1^2 - 1e-3. */
 static int check_tuned(const ccs_rule_params *p, const double *lambda, int K)

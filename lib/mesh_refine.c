@@ -1,6 +1,6 @@
 /* One plain Catmull–Clark step of a whole mesh (any polygons, closed or
  * open), used to isolate extraordinary vertices before patches are formed
- * (SPEC §1 "In a whole mesh"); boundaries follow OpenSubdiv's rules (edge
+ * (docs/scheme.md §1 "In a whole mesh"); boundaries follow OpenSubdiv's rules (edge
  * midpoints, (E + 6V + E)/8, corners fixed). New vertices: vertex points,
  * then edge points, then face points. Child k of a face with corners v_0..v_{N-1} is the quad
  * (v_k, edge(k,k+1), centre, edge(k-1,k)), so it keeps the parent's

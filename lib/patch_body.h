@@ -1,12 +1,12 @@
-/* One patch from its 2n+8 control points (SPEC §2 order) and a table's
- * data (SPEC §3, §4, §9; Stam 1998 for the eigen-basis method), written
+/* One patch from its 2n+8 control points (docs/scheme.md §2 order) and a table's
+ * data (docs/scheme.md §3, §4, §9; Stam 1998 for the eigen-basis method), written
  * once for the core's double compilation (patch_eval.c) and its float one
  * (patch_evalf.c, real=float builds). Included after eval_kernels.h, in
  * whatever ccsk_real that file was compiled for. */
 #ifndef CCS_PATCH_BODY_H
 #define CCS_PATCH_BODY_H
 
-/* SPEC §2 order of a valence-4 net -> index in the 4x4 grid (row-major in
+/* docs/scheme.md §2 order of a valence-4 net -> index in the 4x4 grid (row-major in
  * v, grid (-1..2)^2). */
 static const unsigned char ccsk_regular_grid[16] = {5, 6, 9, 4, 1, 10, 8, 0, 2, 3, 7, 11, 15, 14, 13, 12};
 
@@ -33,7 +33,7 @@ CCSK_FN ccs_status ccsk_patch_eval(int n, const ccsk_real *td, ccsk_real L, cons
     }
     int K = CCS_NET_SIZE(n);
     if (u == CCSK_K(0.0) && v == CCSK_K(0.0)) {
-        /* The limit point and the limit normal c_1 x c_2 (SPEC §9). */
+        /* The limit point and the limit normal c_1 x c_2 (docs/scheme.md §9). */
         ccsk_coefficients(K, td + K, ctrl, c);
         memset(res, 0, sizeof res);
         memcpy(res, c, sizeof(ccsk_real) * 3);

@@ -1,5 +1,5 @@
 /* Patch-level public entry points: one patch from its 2n+8 control points
- * (SPEC §2 order), with a static or a run-time table, in double. The
+ * (docs/scheme.md §2 order), with a static or a run-time table, in double. The
  * evaluation itself is patch_body.h. In a real=float build the static
  * tables are float and their entry points live in patch_evalf.c; here
  * remains the double path for run-time tables. */

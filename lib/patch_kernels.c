@@ -1,4 +1,4 @@
-/* Evaluation kernels shared by the patch and surface evaluators (SPEC §3,
+/* Evaluation kernels shared by the patch and surface evaluators (docs/scheme.md §3,
  * §4, §9; Stam 1998 for the eigen-basis method). The kernels themselves
  * live in eval_kernels.h, written once for C99 and OpenCL C; these are the
  * core's entry points to them, on the core's table type. */

@@ -1,7 +1,7 @@
 /* The local rules at an extraordinary vertex — the only place the schemes
  * differ. Based on: "Catmull-Clark Subdivision Surfaces with Smoother
- * Extra-ordinary Points" §3.1 as corrected by SPEC §1 (paper), and
- * TUNED.md (tuned). Everything else (sector_net.c, the eigen-structure, the
+ * Extra-ordinary Points" §3.1 as corrected by docs/scheme.md §1 (paper), and
+ * docs/tuned.md (tuned). Everything else (sector_net.c, the eigen-structure, the
  * evaluator) is shared, so a new rule is one case here. */
 #include "ccs_internal.h"
 
@@ -16,7 +16,7 @@ double ccs__rule_vertex(const ccs_rule_params *p, int modify, double V, double s
         const ccs_tuned_params *t = &p->tuned;
         return t->alpha * V + t->beta * sum_e / n + t->gamma * sum_f / n;
     }
-    /* Standard vertex point in old points (SPEC §1); the paper's rule keeps
+    /* Standard vertex point in old points (docs/scheme.md §1); the paper's rule keeps
      * it since sum Fbar = sum F. */
     return (1.0 - 7.0 / (4.0 * n)) * V + 1.5 / (n * n) * sum_e + 0.25 / (n * n) * sum_f;
 }

@@ -1,5 +1,5 @@
-/* Scheme resolution and the per-valence default delta*(n) of SPEC §8,
- * from the closed-form spectrum of SPEC §5:
+/* Scheme resolution and the per-valence default delta*(n) of docs/scheme.md §8,
+ * from the closed-form spectrum of docs/scheme.md §5:
  *   omega = 0:      {1, roots of x^2 - (3/4 - 7/(4n)) x + (1/16 - 3/(16n))}
  *   omega = 1..n-1: roots of x^2 - (1/4 + s(3+c)/8) x + s/16,
  *                   c = cos(2 pi omega/n), s = delta + (1 - delta) c
@@ -12,7 +12,7 @@ static const double ccs_pi = 3.14159265358979323846;
 
 static void quad_roots(double b, double c, double *hi, double *lo)
 {
-    /* x^2 - b x + c = 0; SPEC §5: the discriminant is >= 0. */
+    /* x^2 - b x + c = 0; docs/scheme.md §5: the discriminant is >= 0. */
     double d = b * b - 4.0 * c;
     double r = sqrt(d > 0.0 ? d : 0.0);
     double q = 0.5 * (b + (b >= 0.0 ? r : -r));

@@ -1,11 +1,11 @@
 /* Local refinement on a sector-grid model of an extraordinary vertex's
- * neighbourhood, used to build the local subdivision maps of SPEC §4 for
- * any rule. Based on SPEC §1 (rules) and §2 (sector coordinates).
+ * neighbourhood, used to build the local subdivision maps of docs/scheme.md §4 for
+ * any rule. Based on docs/scheme.md §1 (rules) and §2 (sector coordinates).
  *
  * The neighbourhood is V plus, per sector s (between ray s and ray s+1),
  * the grid points (i,j), 1 <= i <= R, 0 <= j <= R, in that sector's
  * coordinates ((i,0) lies on ray s). Points with negative indices or i = 0
- * are renamed into the neighbouring sector (SPEC §2). Every new point uses
+ * are renamed into the neighbouring sector (docs/scheme.md §2). Every new point uses
  * the regular stencils except the vertex point of V and the 1-ring
  * modification, which come from rules.c. Points outside the known 2n+8 net
  * hold NaN, so any map that would read outside it is detected. */
@@ -90,7 +90,7 @@ static void snet_step(const ccs_rule_params *rp, int modify, const snet *in,
         }
 }
 
-/* Position of net entry k (SPEC §2 order) in sector coordinates. */
+/* Position of net entry k (docs/scheme.md §2 order) in sector coordinates. */
 static int net_entry(const snet *net, int k)
 {
     int n = net->n;

@@ -1,5 +1,5 @@
 /* Surface build: validation, isolation by plain Catmull–Clark steps
- * (SPEC §1 "In a whole mesh"), and the per-patch data the evaluator reads:
+ * (docs/scheme.md §1 "In a whole mesh"), and the per-patch data the evaluator reads:
  * regular patches keep their 4x4 B-spline grid (with phantom points on a
  * boundary); extraordinary patches keep their level-1..3 45-point nets,
  * their I points and a shared record of their vertex's 1-ring, from which
@@ -253,7 +253,7 @@ static int patch_kind(const ccs_hemesh *m, int g, int *corner)
     return kind == VK_EV ? PK_EV : PK_FAN;
 }
 
-/* Isolation level (SPEC §1 "In a whole mesh"): 0 when the level-0 quads
+/* Isolation level (docs/scheme.md §1 "In a whole mesh"): 0 when the level-0 quads
  * already form patches; 2 when a non-quad has a corner that is special or
  * on the boundary (the centre and that corner share a level-1 face, or the
  * centre's level-1 ring touches the boundary); else 1 (after one step every
@@ -276,7 +276,7 @@ static int isolation_level(const ccs_hemesh *m)
     return 0;
 }
 
-/* The 2n+8 vertices of the patch whose EV is the origin of h0 (SPEC §2
+/* The 2n+8 vertices of the patch whose EV is the origin of h0 (docs/scheme.md §2
  * order). */
 static void gather_net(const ccs_hemesh *m, int h0, int n, int *ids)
 {

@@ -1,6 +1,6 @@
 /* Evaluation of a built surface at (ptex face, u, v): locate the patch in
  * the ptex face's 2^d x 2^d grid, rotate into the patch's frame (EV at
- * (0,0), SPEC §2), evaluate, and rotate the derivatives back. All of it
+ * (0,0), docs/scheme.md §2), evaluate, and rotate the derivatives back. All of it
  * but the record lookup is in eval_kernels.h, shared with OpenCL. */
 #include "surface.h"
 #include "eval_kernels.h"

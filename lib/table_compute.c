@@ -1,4 +1,4 @@
-/* Table generation for one (rule, delta, valence): the data of SPEC §7
+/* Table generation for one (rule, delta, valence): the data of docs/scheme.md §7
  * (eigenvalues, Proj = X^-1 A, Phi45 = Psi X, W1), computed from the local
  * maps and the Fourier eigen-structure, with the residual checks that the
  * build and ccs_table_compute() rely on. */
@@ -30,7 +30,7 @@ ccs_status ccs__table_fill(const ccs_rule_params *p, ccs_table *t, double *data,
     if (ccs__eigen(n, Abar, lambda, X, tmp)) return ccs_status_table_failed;
 
     /* Orient the subdominant pair so the characteristic map has a positive
-     * Jacobian: then the limit normal is c_1 x c_2 (SPEC §9). */
+     * Jacobian: then the limit normal is c_1 x c_2 (docs/scheme.md §9). */
     {
         double pts[48], out[18];
         for (int k = 0; k < 16; ++k) {

@@ -1,4 +1,4 @@
-/* Closed-form parameters of the tuned rule (TUNED.md "Parameters"): the
+/* Closed-form parameters of the tuned rule (docs/tuned.md "Parameters"): the
  * cup (omega = 0) and saddle (omega = +-2, or the small omega = 1 root for
  * n = 3) eigenvalues are moved to lambda1^2, every other eigenvalue stays
  * below it, and for n >= 5 lambda1 and the characteristic map stay

@@ -117,9 +117,9 @@ inline bool contains(const std::string &hay, const std::string &needle)
     return hay.find(needle) != std::string::npos;
 }
 
-inline std::string shared_mesh(const std::string &name)
+inline std::string data_mesh(const std::string &name)
 {
-    return std::string(CCS_SHARED_DIR) + "/meshes/" + name + ".obj";
+    return std::string(CCS_DATA_DIR) + "/meshes/" + name + ".obj";
 }
 
 inline std::string source_path(const std::string &rel)

@@ -200,19 +200,19 @@ int main(int argc, char **argv)
     tuned.use_default = false;
     tuned.scheme = {ccs_rule_tuned, 0.0};
     round_trip(tool, source_path("examples/cage.obj"), {}, def);
-    round_trip(tool, shared_mesh("catmark_pyramid"), {"--scheme", "cc"}, cc);
-    round_trip(tool, shared_mesh("catmark_toroidal_tet"), {"--delta", "0.5"}, half);
+    round_trip(tool, data_mesh("catmark_pyramid"), {"--scheme", "cc"}, cc);
+    round_trip(tool, data_mesh("catmark_toroidal_tet"), {"--delta", "0.5"}, half);
     round_trip(tool, source_path("examples/cage.obj"), {"--scheme", "tuned"}, tuned);
-    round_trip(tool, shared_mesh("catmark_righthanded"), {"--scheme", "tuned"}, tuned);
+    round_trip(tool, data_mesh("catmark_righthanded"), {"--scheme", "tuned"}, tuned);
     // Open meshes.
     TempDir dir;
     const std::string holed = dir / "holed.obj";
     write_file(holed, holed_grid_obj());
     round_trip(tool, holed, {}, def);
     round_trip(tool, holed, {"--boundary", "edge-only", "--scheme", "tuned"}, tuned);
-    round_trip(tool, shared_mesh("catmark_edgeonly"), {}, def);
-    round_trip(tool, shared_mesh("catmark_xord_boundary"), {"--boundary", "edge-only", "--scheme", "cc"}, cc);
-    round_trip(tool, shared_mesh("catmark_nonquads"), {"--boundary", "edge-and-corner"}, def);
+    round_trip(tool, data_mesh("catmark_edgeonly"), {}, def);
+    round_trip(tool, data_mesh("catmark_xord_boundary"), {"--boundary", "edge-only", "--scheme", "cc"}, cc);
+    round_trip(tool, data_mesh("catmark_nonquads"), {"--boundary", "edge-and-corner"}, def);
     boundary_samples(tool, holed);
 
     const std::string cage = source_path("examples/cage.obj");

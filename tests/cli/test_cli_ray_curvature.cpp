@@ -4,7 +4,7 @@
 //      - tuned: the growth per level of max |K| and max |H| over levels
 //        30..40, (max(40)/max(30))^(1/10), is within 1 +- 2e-3 at every
 //        extraordinary vertex; for n >= 5 so is every single step 30->31 ..
-//        39->40. For n = 3 the single steps settle more slowly (TUNED.md: the
+//        39->40. For n = 3 the single steps settle more slowly (docs/tuned.md: the
 //        fixed eigenvalue 1/8 against lambda1^2 = 0.1445, rate 0.865 per
 //        level): checked that each step's |growth - 1| shrinks by a factor
 //        in [0.80, 0.93] and is below 1e-3 at 39->40.
@@ -330,7 +330,7 @@ int main(int argc, char **argv)
     }
 
     // No extraordinary points: the header alone.
-    RunResult torus = run({g_tool, "curvature", shared_mesh("catmark_torus")});
+    RunResult torus = run({g_tool, "curvature", data_mesh("catmark_torus")});
     CHECK_MSG(torus.status == 0 && torus.out.find('\n') == torus.out.size() - 1 && contains(torus.err, "no extraordinary"),
               "torus: exit %d: %s / %s", torus.status, torus.out.c_str(), torus.err.c_str());
 
@@ -340,11 +340,11 @@ int main(int argc, char **argv)
     // corner. Boundary points follow the plain rules whatever the scheme:
     // same rows for cc and tuned, no delta.
     {
-        RunResult flap = run({g_tool, "curvature", shared_mesh("catmark_flap")});
+        RunResult flap = run({g_tool, "curvature", data_mesh("catmark_flap")});
         CHECK_MSG(flap.status == 0 && flap.out.find('\n') == flap.out.size() - 1 &&
                       contains(flap.err, "no extraordinary points"),
                   "flap: exit %d: %s / %s", flap.status, flap.out.c_str(), flap.err.c_str());
-        Table eo = run_table({shared_mesh("catmark_flap"), "--boundary", "edge-only", "--levels", "12"});
+        Table eo = run_table({data_mesh("catmark_flap"), "--boundary", "edge-only", "--levels", "12"});
         CHECK_MSG(eo.size() == 4, "flap edge-only: %zu targets", eo.size());
         for (const auto &kv : eo) {
             const Row &r = kv.second[1];
@@ -352,13 +352,13 @@ int main(int argc, char **argv)
                       "flap edge-only %s %d: valence %d, delta '%s'", kv.first.first.c_str(), kv.first.second,
                       r.valence, r.delta.c_str());
         }
-        Table c0 = run_table({shared_mesh("catmark_flap"), "--vertex", "0", "--levels", "12"});
+        Table c0 = run_table({data_mesh("catmark_flap"), "--vertex", "0", "--levels", "12"});
         CHECK_MSG(c0.size() == 1 && c0.count({"corner", 0}) && c0.begin()->second[1].valence == 1,
                   "flap --vertex 0: %zu targets", c0.size());
 
         // catmark_xord_boundary: boundary vertices of 3..6 faces.
-        Table xc = run_table({shared_mesh("catmark_xord_boundary"), "--scheme", "cc", "--levels", "20"});
-        Table xt = run_table({shared_mesh("catmark_xord_boundary"), "--scheme", "tuned", "--levels", "20"});
+        Table xc = run_table({data_mesh("catmark_xord_boundary"), "--scheme", "cc", "--levels", "20"});
+        Table xt = run_table({data_mesh("catmark_xord_boundary"), "--scheme", "tuned", "--levels", "20"});
         std::map<int, int> faces;
         for (const auto &kv : xc) {
             const std::vector<Row> &v = kv.second;
@@ -413,7 +413,7 @@ int main(int argc, char **argv)
         {{cage, "--vertex", "100000"}, 1, "out of range"},
         {{cage, "--centre", "0"}, 1, "a quad"},
         {{dir / "missing.obj"}, 1, "No such file"},
-        {{shared_mesh("catmark_nonman_edge100")}, 1, "non_manifold_edge"},
+        {{data_mesh("catmark_nonman_edge100")}, 1, "non_manifold_edge"},
         {{cage, "--boundary", "none"}, 2, "--boundary"},
     };
     for (const Bad &b : bad) {

@@ -46,7 +46,7 @@ int main(int argc, char **argv)
     if (argc < 2) return 2;
     g_tool = argv[1];
     TempDir dir;
-    const std::string edgeonly = shared_mesh("catmark_edgeonly");
+    const std::string edgeonly = data_mesh("catmark_edgeonly");
 
     // 1. info: the boundary and where its interpolation came from.
     expect_info("edgeonly", {edgeonly},
@@ -59,9 +59,9 @@ int main(int argc, char **argv)
     expect_info("edgeonly --boundary edge-and-corner", {edgeonly, "--boundary", "edge-and-corner"},
                 {"corners (interpolated vertices): 16: 6 tagged (t corner), 10 boundary vertices of one face",
                  "boundary interpolation: edge-and-corner (--boundary)", "supported: yes"});
-    expect_info("edgecorner", {shared_mesh("catmark_edgecorner")},
+    expect_info("edgecorner", {data_mesh("catmark_edgecorner")},
                 {"boundary interpolation: edge-and-corner (t interpolateboundary 1 at " +
-                 shared_mesh("catmark_edgecorner") + ":4)"});
+                 data_mesh("catmark_edgecorner") + ":4)"});
     const std::string holed = dir / "holed.obj";
     write_file(holed, holed_grid_obj());
     expect_info("holed grid", {holed},
@@ -73,15 +73,15 @@ int main(int argc, char **argv)
                 {"corners (interpolated vertices): 2: 2 tagged (t corner), 0 boundary vertices of one face "
                  "(edge-only keeps 6 smooth)",
                  "boundary interpolation: edge-only (--boundary)"});
-    expect_info("flap (no tags)", {shared_mesh("catmark_flap")},
+    expect_info("flap (no tags)", {data_mesh("catmark_flap")},
                 {"boundary edges: 8 (8 boundary vertices)",
                  "corners (interpolated vertices): 4: 0 tagged (t corner), 4 boundary vertices of one face",
                  "boundary interpolation: edge-and-corner (default)"});
-    expect_info("closed cube", {shared_mesh("catmark_cube")},
+    expect_info("closed cube", {data_mesh("catmark_cube")},
                 {"boundary edges: 0 (0 boundary vertices)",
                  "boundary extraordinary vertices (faces != 2): 0, by faces: -"});
     // On a closed mesh `t interpolateboundary 0` has nothing to do.
-    write_file(dir / "closed0.obj", read_file(shared_mesh("catmark_cube")) + "t interpolateboundary 1/0/0 0\n");
+    write_file(dir / "closed0.obj", read_file(data_mesh("catmark_cube")) + "t interpolateboundary 1/0/0 0\n");
     expect_info("closed with tag 0", {dir / "closed0.obj"}, {"supported: yes"});
 
     // 2. The override warning: once, naming the tag's line; none when the
@@ -99,7 +99,7 @@ int main(int argc, char **argv)
     // 3. Ignored tags: one line, every command, once; semi-sharp and smooth
     // corners: one line.
     const std::string tagged = dir / "tagged.obj";
-    write_file(tagged, read_file(shared_mesh("catmark_cube")) +
+    write_file(tagged, read_file(data_mesh("catmark_cube")) +
                            "t crease 2/1/0 0 1 2.0\nt crease 2/1/0 1 3 10.0\nt hole 1/0/0 2\n"
                            "t vertexedit 0/0/0\nt creasemethod 0/0/1 chaikin\n"
                            "t facevaryinginterpolateboundary 1/0/0 1\nt smoothtriangles 0/0/1 smooth\n"
@@ -134,9 +134,9 @@ int main(int argc, char **argv)
     }
     // The default triangle rule needs no warning.
     {
-        RunResult r = run({g_tool, "tessellate", shared_mesh("catmark_smoothtris0"), "-o", glb, "--level", "1"});
+        RunResult r = run({g_tool, "tessellate", data_mesh("catmark_smoothtris0"), "-o", glb, "--level", "1"});
         CHECK_MSG(r.status == 0 && !contains(r.err, "warning"), "smoothtris0: %s", r.err.c_str());
-        RunResult i = run({g_tool, "info", shared_mesh("catmark_smoothtris0")});
+        RunResult i = run({g_tool, "info", data_mesh("catmark_smoothtris0")});
         CHECK_MSG(i.status == 0 && !contains(i.out, "tags not honoured"), "info smoothtris0: %s", i.out.c_str());
     }
 

@@ -647,7 +647,7 @@ void check_boundary_modes(const std::string &holed, const TempDir &dir)
 {
     std::vector<float> ec, eo, tag;
     // catmark_edgeonly: `t interpolateboundary 2` (edge-only).
-    const std::string edgeonly = shared_mesh("catmark_edgeonly");
+    const std::string edgeonly = data_mesh("catmark_edgeonly");
     std::string b_tag = tessellate_bytes(edgeonly, {}, dir, &tag);
     std::string b_eo = tessellate_bytes(edgeonly, {"--boundary", "edge-only"}, dir, &eo);
     std::string b_ec = tessellate_bytes(edgeonly, {"--boundary", "edge-and-corner"}, dir, &ec);
@@ -693,10 +693,10 @@ int main(int argc, char **argv)
     }
     g_tool = argv[1];
     const std::vector<std::string> meshes = {
-        source_path("examples/cage.obj"),     shared_mesh("catmark_cube"),
-        shared_mesh("catmark_toroidal_tet"),  shared_mesh("catmark_torus"),
-        shared_mesh("catmark_pyramid"),       shared_mesh("catmark_gregory_test8"),
-        shared_mesh("catmark_righthanded")};
+        source_path("examples/cage.obj"),     data_mesh("catmark_cube"),
+        data_mesh("catmark_toroidal_tet"),  data_mesh("catmark_torus"),
+        data_mesh("catmark_pyramid"),       data_mesh("catmark_gregory_test8"),
+        data_mesh("catmark_righthanded")};
     std::vector<Mode> modes;
     modes.push_back({"level 2 glb", {}, ".glb", 2});
     modes.push_back({"level 3 gltf", {}, ".gltf", 3});
@@ -714,9 +714,9 @@ int main(int argc, char **argv)
     const std::string holed = src / "holed_grid.obj";
     write_file(holed, holed_grid_obj());
     const std::vector<std::string> open_meshes = {
-        shared_mesh("catmark_flap"),         shared_mesh("catmark_edgeonly"),   shared_mesh("catmark_edgecorner"),
-        shared_mesh("catmark_xord_boundary"), shared_mesh("catmark_quadstrips"), shared_mesh("catmark_nonquads"),
-        shared_mesh("catmark_pole8"),         shared_mesh("catmark_tent"),       shared_mesh("catmark_nonman_bareverts"),
+        data_mesh("catmark_flap"),         data_mesh("catmark_edgeonly"),   data_mesh("catmark_edgecorner"),
+        data_mesh("catmark_xord_boundary"), data_mesh("catmark_quadstrips"), data_mesh("catmark_nonquads"),
+        data_mesh("catmark_pole8"),         data_mesh("catmark_tent"),       data_mesh("catmark_nonman_bareverts"),
         holed};
     std::vector<Mode> open_modes;
     open_modes.push_back({"level 2 edge-and-corner", {"--boundary", "edge-and-corner"}, ".glb", 2});

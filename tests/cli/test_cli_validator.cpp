@@ -24,12 +24,12 @@ int main(int argc, char **argv)
     std::vector<Case> cases;
     const std::vector<std::pair<std::string, std::string>> meshes = {
         {"cage", source_path("examples/cage.obj")},
-        {"cube", shared_mesh("catmark_cube")},
-        {"toroidal_tet", shared_mesh("catmark_toroidal_tet")},
-        {"torus", shared_mesh("catmark_torus")},
-        {"pyramid", shared_mesh("catmark_pyramid")},
-        {"gregory_test8", shared_mesh("catmark_gregory_test8")},
-        {"righthanded", shared_mesh("catmark_righthanded")}};
+        {"cube", data_mesh("catmark_cube")},
+        {"toroidal_tet", data_mesh("catmark_toroidal_tet")},
+        {"torus", data_mesh("catmark_torus")},
+        {"pyramid", data_mesh("catmark_pyramid")},
+        {"gregory_test8", data_mesh("catmark_gregory_test8")},
+        {"righthanded", data_mesh("catmark_righthanded")}};
     for (const auto &m : meshes) {
         cases.push_back({m.second, dir / (m.first + "_l3.glb"), {"--level", "3"}});
         cases.push_back({m.second, dir / (m.first + "_l2_curv.gltf"), {"--level", "2", "--curvature"}});
@@ -42,10 +42,10 @@ int main(int argc, char **argv)
     const std::string holed = dir / "holed_grid.obj";
     write_file(holed, holed_grid_obj());
     const std::vector<std::pair<std::string, std::string>> open_meshes = {
-        {"flap", shared_mesh("catmark_flap")},
-        {"edgeonly", shared_mesh("catmark_edgeonly")},
-        {"xord_boundary", shared_mesh("catmark_xord_boundary")},
-        {"nonquads", shared_mesh("catmark_nonquads")},
+        {"flap", data_mesh("catmark_flap")},
+        {"edgeonly", data_mesh("catmark_edgeonly")},
+        {"xord_boundary", data_mesh("catmark_xord_boundary")},
+        {"nonquads", data_mesh("catmark_nonquads")},
         {"holed_grid", holed}};
     for (const auto &m : open_meshes) {
         cases.push_back({m.second, dir / (m.first + "_ec_l3.glb"), {"--level", "3", "--boundary", "edge-and-corner"}});

@@ -150,10 +150,10 @@ static void test_load(void)
     CHECK_MSG(strcmp(err, "/nonexistent/x.obj: No such file or directory") == 0, "%s", err);
     CHECK(ccs_obj_load("/", &o, err, sizeof err) == -1);
     CHECK_MSG(strstr(err, "/: ") == err, "%s", err);
-    CHECK(ccs_obj_load(CCS_SHARED_DIR "/meshes/catmark_righthanded.obj", &o, err, sizeof err) == 0);
+    CHECK(ccs_obj_load(CCS_DATA_DIR "/meshes/catmark_righthanded.obj", &o, err, sizeof err) == 0);
     CHECK(o.vertex_count == 436 && o.face_count == 434 && o.face_texcoords != NULL);
     ccs_obj_free(&o);
-    CHECK(ccs_obj_load(CCS_SHARED_DIR "/meshes/catmark_pyramid.obj", &o, err, sizeof err) == 0);
+    CHECK(ccs_obj_load(CCS_DATA_DIR "/meshes/catmark_pyramid.obj", &o, err, sizeof err) == 0);
     CHECK(o.vertex_count == 5 && o.face_count == 5);
     ccs_obj_free(&o);
     ccs_obj_free(&o); /* twice: harmless */

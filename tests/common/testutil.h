@@ -1,5 +1,6 @@
 /* Shared test helpers: checks that stay on in release builds, a seeded
- * random generator, and the path of ../shared (CCS_SHARED_DIR). */
+ * random generator. Test data (tests/data) are at CCS_DATA_DIR, set by
+ * tests/meson.build. */
 #ifndef CCS_TESTUTIL_H
 #define CCS_TESTUTIL_H
 
@@ -36,9 +37,5 @@ static inline uint64_t tu_next(tu_rng *r) {
 /* Uniform in [0,1). */
 static inline double tu_uniform(tu_rng *r) { return (double)(tu_next(r) >> 11) * (1.0 / 9007199254740992.0); }
 static inline double tu_range(tu_rng *r, double lo, double hi) { return lo + (hi - lo) * tu_uniform(r); }
-
-#ifndef CCS_SHARED_DIR
-#define CCS_SHARED_DIR "../shared"
-#endif
 
 #endif

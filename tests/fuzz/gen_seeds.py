@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
 """Writes the seed corpora under tests/fuzz/seeds/<target>/ (committed; rerun
 after changing an input format). OBJ seeds are the small meshes of
-../shared/meshes plus hand-made cases; fuzz_build seeds are the same meshes
+tests/data/meshes plus hand-made cases; fuzz_build seeds are the same meshes
 in fuzz_build's binary format; fuzz_eval and fuzz_patch seeds cover each
 mesh, scheme and valence class.
 
-    python3 tests/fuzz/gen_seeds.py [path/to/shared/meshes]
+    python3 tests/fuzz/gen_seeds.py [path/to/meshes]
 """
 import glob, os, struct, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-meshes = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', '..', '..', 'shared', 'meshes')
+meshes = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', 'data', 'meshes')
 out = os.path.join(here, 'seeds')
 
 

@@ -1,6 +1,6 @@
 /* Brute-force oracle for open meshes (see bf_boundary.h). Written from the
- * rules stated there (OpenSubdiv Catmark boundary rules, SPEC.md §1,
- * TUNED.md through bruteforce.c's bf_tuned_* closed forms), not from lib/.
+ * rules stated there (OpenSubdiv Catmark boundary rules, docs/scheme.md §1,
+ * docs/tuned.md through bruteforce.c's bf_tuned_* closed forms), not from lib/.
  *
  * Connectivity of a refined mesh follows bruteforce.c's scheme (child face
  * of parent half-edge h has index h and half-edges 4h..4h+3):
@@ -656,7 +656,7 @@ int bb_refine(const bb_mesh *in, bb_mesh *out, const bb_rule *rule, int modify)
             }
         }
     }
-    /* The rule's modification at interior smooth EVs (SPEC §1 / TUNED.md),
+    /* The rule's modification at interior smooth EVs (docs/scheme.md §1 / docs/tuned.md),
      * from the unmodified new face points of this step. */
     if (paper_like) {
         modified = (unsigned char *)calloc(atl1(in->nf), 1);

@@ -1,10 +1,10 @@
 /* Brute-force oracle for OPEN meshes (boundaries and corners), written from
  * the boundary rules of OpenSubdiv's Catmark scheme (Sdc) as stated in
- * issue 3, SPEC.md §1 and bruteforce.h's conventions, without looking at
+ * issue 3, docs/scheme.md §1 and bruteforce.h's conventions, without looking at
  * lib/. It is a separate refiner from bruteforce.c (which handles closed
  * meshes only): it shares nothing with it but the tuned-rule parameters
  * and the default delta (bf_tuned_params, bf_default_delta), which
- * bruteforce.c derives from SPEC.md / TUNED.md in closed form.
+ * bruteforce.c derives from docs/scheme.md / docs/tuned.md in closed form.
  *
  * Rules (one Catmull–Clark step, level k-1 -> k):
  *   face point      centroid;
@@ -16,7 +16,7 @@
  *                   infinitely sharp (interior or boundary; its edges stay
  *                   smooth) or, in edge_and_corner mode, a boundary vertex
  *                   with one face.
- *   paper / tuned   the modification of SPEC §1 / TUNED.md at INTERIOR,
+ *   paper / tuned   the modification of docs/scheme.md §1 / docs/tuned.md at INTERIOR,
  *                   non-corner vertices of valence != 4 only, on the steps
  *                   that the caller marks (those producing level >= 2 of
  *                   the isolated net).
@@ -40,7 +40,7 @@
  * a validity flag per point so that nothing computed from a cropped
  * neighbourhood is ever used (bb_eval). At an irregular vertex itself the
  * limit point is the closed form: (n^2 V + 4 sum E + sum F)/(n(n+5))
- * (interior smooth; TUNED.md's l.(V, avg E, avg F) for the tuned rule),
+ * (interior smooth; docs/tuned.md's l.(V, avg E, avg F) for the tuned rule),
  * (E_prev + 4 V + E_next)/6 (boundary smooth), V (corner). */
 #ifndef CCS_ORACLE_BF_BOUNDARY_H
 #define CCS_ORACLE_BF_BOUNDARY_H
@@ -132,7 +132,7 @@ int bb_refine(const bb_mesh *in, bb_mesh *out, const bb_rule *rule,
               int modify);
 
 /* iso plain steps, then `levels` steps of which those with index >= 2 are
- * modified (SPEC §1 "In a whole mesh"). */
+ * modified (docs/scheme.md §1 "In a whole mesh"). */
 int bb_subdivide(const bb_mesh *in, const bb_rule *rule, int iso,
                  int levels, bb_mesh *out);
 

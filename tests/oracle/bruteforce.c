@@ -1,9 +1,9 @@
 /* Brute-force oracle for ccsmooth (see bruteforce.h).
  *
- * Based on: SPEC.md §1 (standard Catmull–Clark step; the paper's
+ * Based on: docs/scheme.md §1 (standard Catmull–Clark step; the paper's
  * modification, eq. 1 and the edge-point rule; "In a whole mesh"), §2 (the
  * B-spline basis), §5 and §8 (closed-form spectrum and the default delta);
- * ../shared/TUNED.md ("Rules", "Parameters (closed form)", the limit point)
+ * docs/tuned.md ("Rules", "Parameters (closed form)", the limit point)
  * for the tuned rule. Written without looking at lib/: it is meant to
  * disagree with the library whenever the library is wrong.
  *
@@ -286,7 +286,7 @@ static int check_connectivity(const bf_mesh *m)
     return 0;
 }
 
-/* One step; at most one of deltas (paper) and tuned (TUNED.md) is used. */
+/* One step; at most one of deltas (paper) and tuned (docs/tuned.md) is used. */
 static int refine_impl(const bf_mesh *in, bf_mesh *out, const double *deltas,
                        const bf_tuned *tuned)
 {
@@ -362,12 +362,12 @@ static int refine_impl(const bf_mesh *in, bf_mesh *out, const double *deltas,
             vp[k] = (n - 2.0) / n * V[k] + se[k] / (n * n) + sf[k] / (n * n);
     }
 
-    /* The paper's modification (SPEC §1): at every vertex of valence != 4,
+    /* The paper's modification (docs/scheme.md §1): at every vertex of valence != 4,
      * blend the new 1-ring face points (eq. 1), then recompute the 1-ring
      * edge points from the blended face points, with V and E_j of the
      * previous level. Computed from the unmodified face points of this
      * step; 1-rings of different vertices must not overlap. */
-    /* The tuned rule (TUNED.md "Rules") at the same places: the ring of
+    /* The tuned rule (docs/tuned.md "Rules") at the same places: the ring of
      * new face points is replaced by its filtered version
      * Fbar_j = sum_k h_k F^k_{j+k}, h_k = [1 + 2 kappa cos(2 pi k/n)
      * + 2 sigma cos(4 pi k/n)]/n (n = 3: kappa only, omega = 2 is
@@ -727,7 +727,7 @@ int bf_face_exact(const bf_mesh *m, int paper, int f)
     return 1;
 }
 
-/* Uniform cubic B-spline basis (SPEC §2) and its first two derivatives. */
+/* Uniform cubic B-spline basis (docs/scheme.md §2) and its first two derivatives. */
 static void basis(double t, double N[4], double D[4], double D2[4])
 {
     double s = 1.0 - t;
@@ -880,12 +880,12 @@ int bf_eval(bf_mesh *m, int paper, int ptex, double u, double v,
 }
 
 /* ------------------------------------------------------------------------ */
-/* Closed-form spectrum (SPEC §5) and the default delta (SPEC §8). */
+/* Closed-form spectrum (docs/scheme.md §5) and the default delta (docs/scheme.md §8). */
 
 static void quad_roots(double tr, double det, double *hi, double *lo)
 {
     double disc = tr * tr - 4.0 * det, r;
-    if (disc < 0) disc = 0; /* SPEC §5: >= 0 analytically */
+    if (disc < 0) disc = 0; /* docs/scheme.md §5: >= 0 analytically */
     r = sqrt(disc);
     *hi = (tr + r) / 2.0;
     *lo = (tr - r) / 2.0;
@@ -967,7 +967,7 @@ double bf_default_delta(int n)
 }
 
 /* ------------------------------------------------------------------------ */
-/* The tuned rule's parameters (TUNED.md "Parameters (closed form)"). */
+/* The tuned rule's parameters (docs/tuned.md "Parameters (closed form)"). */
 
 /* The root in (0.36, 0.5) of 5 l^3 - l^2 - l + 1/4: bisection, then Newton,
  * in long double. */

@@ -1,13 +1,13 @@
 /* Brute-force oracle: whole-mesh Catmull–Clark refinement with the paper's
- * face-point blend, written from SPEC.md §1–§3 only (independent of lib/),
- * and with the tuned rule, written from TUNED.md only.
+ * face-point blend, written from docs/scheme.md §1–§3 only (independent of lib/),
+ * and with the tuned rule, written from docs/tuned.md only.
  *
  * What it does, and why it is a trustworthy reference:
  *   - refines a closed, consistently oriented polygon 2-manifold one level
- *     at a time with the textbook stencils (SPEC §1);
+ *     at a time with the textbook stencils (docs/scheme.md §1);
  *   - optionally applies the paper's modification (eq. 1 and the edge-point
  *     rule) at every extraordinary vertex, on the steps that produce
- *     level >= 2 counted from the isolated net (SPEC §1 "In a whole mesh");
+ *     level >= 2 counted from the isolated net (docs/scheme.md §1 "In a whole mesh");
  *   - evaluates the limit surface only where it is, by construction, a
  *     uniform bicubic B-spline of the refined net: on faces whose 4x4 block
  *     is a regular grid that no later modification can reach;
@@ -75,18 +75,18 @@ void bf_mesh_free(bf_mesh *m);
  * overlapping 1-rings, non-quad face at an extraordinary vertex). */
 int bf_refine(const bf_mesh *in, bf_mesh *out, const double *deltas);
 
-/* The tuned rule of TUNED.md at valence n: vertex rule
+/* The tuned rule of docs/tuned.md at valence n: vertex rule
  * V' = alpha V + beta avg(E) + gamma avg(F) (level k-1 points), face filter
  * with Fourier response 1, kappa (omega = +-1), sigma (omega = +-2), 0
  * otherwise; lambda1 the subdominant eigenvalue, cup = saddle = lambda1^2.
  * For n = 3, omega = 2 is omega = -1: the filter uses kappa only and sigma
- * is reported as kappa (the response at omega = +-2), as TUNED.md's table
+ * is reported as kappa (the response at omega = +-2), as docs/tuned.md's table
  * does. */
 typedef struct bf_tuned {
     double lambda1, kappa, sigma, alpha, beta, gamma;
 } bf_tuned;
 
-/* Parameters from TUNED.md's closed forms (n = 3: the cubic
+/* Parameters from docs/tuned.md's closed forms (n = 3: the cubic
  * 5 l^3 - l^2 - l + 1/4 = 0 solved in extended precision). Returns 0, or -1
  * for n < 3, n = 4 or n > BF_MAX_VALENCE. */
 int bf_tuned_params(int n, bf_tuned *out);
@@ -103,7 +103,7 @@ void bf_tuned_block(int n, const bf_tuned *t, double M[3][3], double *cup,
                     double *mu_minus, double left[3]);
 
 /* l . (V, avg E, avg F) of vertex v of m (quads around v): the tuned limit
- * point when m is the level-1 net or any later tuned level (TUNED.md: the
+ * point when m is the level-1 net or any later tuned level (docs/tuned.md: the
  * limit point is the left eigenvector applied to the level-1 net; the
  * quantity is invariant under the tuned steps). */
 void bf_tuned_limit_point(const bf_mesh *m, int v, const bf_tuned *t,
@@ -121,7 +121,7 @@ int bf_subdivide_tuned(const bf_mesh *in, const bf_tuned *tuned, int levels,
  * most one vertex of valence != 4. */
 int bf_is_isolated(const bf_mesh *m);
 
-/* Full pipeline of SPEC §1 "In a whole mesh": plain steps until isolated
+/* Full pipeline of docs/scheme.md §1 "In a whole mesh": plain steps until isolated
  * (stored in *iso, 0..2), then `levels` more steps; with deltas != NULL the
  * steps that produce level >= 2 (counted from the isolated net) are
  * modified. `out` receives the result; `in` is not changed. */
@@ -129,7 +129,7 @@ int bf_subdivide(const bf_mesh *in, const double *deltas, int levels,
                  bf_mesh *out, int *iso);
 
 /* Limit point of vertex v by the closed form (n^2 V + 4 sum E + sum F) /
- * (n (n+5)) (SPEC §1; exact for both rules). Needs quads around v. */
+ * (n (n+5)) (docs/scheme.md §1; exact for both rules). Needs quads around v. */
 void bf_limit_point(const bf_mesh *m, int v, double out[3]);
 
 /* Evaluates the limit surface at ptex (face, u, v), if some face of m
@@ -163,8 +163,8 @@ int bf_ev_distance(const bf_mesh *m, int *dist);
 /* Whether face f of m is an exact B-spline patch (see bf_eval). */
 int bf_face_exact(const bf_mesh *m, int paper, int f);
 
-/* delta*(n) of SPEC §8, computed independently from the closed-form
- * spectrum of SPEC §5: the delta in [0,1] bringing mu/lambda1^2 closest to 1
+/* delta*(n) of docs/scheme.md §8, computed independently from the closed-form
+ * spectrum of docs/scheme.md §5: the delta in [0,1] bringing mu/lambda1^2 closest to 1
  * with lambda1 strictly subdominant. */
 double bf_default_delta(int n);
 

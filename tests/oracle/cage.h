@@ -6,8 +6,8 @@
  * valence-n vertices and all others regular unless n = 4g). They sit at
  * I2, I4, I6 of the patch nets, outside what the scheme reads as regular, so
  * no face holds two extraordinary vertices and none of their modifications
- * reaches the pole's patches (SPEC §4: the 2n+8 set is closed). Face 0 is
- * the patch (V, E1, F1, E2); net[] is its 2n+8 net in SPEC §2 order. */
+ * reaches the pole's patches (docs/scheme.md §4: the 2n+8 set is closed). Face 0 is
+ * the patch (V, E1, F1, E2); net[] is its 2n+8 net in docs/scheme.md §2 order. */
 #ifndef CCS_ORACLE_CAGE_H
 #define CCS_ORACLE_CAGE_H
 
@@ -106,7 +106,7 @@ static void build_cage(cage *c, int n, tu_rng *rng)
                 q[2] = south_id(n, s, i + 1, j + 1);
                 q[3] = south_id(n, s, i + 1, j);
             }
-    /* The 2n+8 net of the patch in SPEC §2 order. */
+    /* The 2n+8 net of the patch in docs/scheme.md §2 order. */
     c->net[0] = 0;
     for (j = 1; j <= n; ++j) {
         c->net[j] = north_id(n, j - 1, 1, 0);

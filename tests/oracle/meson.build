@@ -1,5 +1,5 @@
 # Oracle tests: the library against an independent brute-force refiner
-# (bruteforce.c, written from SPEC.md and, for the tuned rule, TUNED.md
+# (bruteforce.c, written from docs/scheme.md and, for the tuned rule, docs/tuned.md
 # only; never from lib/). test_oracle_selfcheck checks
 # the oracle itself and does not need the library.
 oracle_lib = static_library('ccs_oracle', 'bruteforce.c', 'bf_boundary.c',

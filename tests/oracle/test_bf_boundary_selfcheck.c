@@ -17,7 +17,7 @@
  *      the closed form ((E+4V+E)/6, V, the n = 4 formula); at irregular
  *      vertices samples at 2^-j approach the closed form;
  *   5. derivatives: Su, Sv, Suu, Suv, Svv against central differences;
- *   6. input validation: the non-manifold shapes of ../shared/meshes are
+ *   6. input validation: the non-manifold shapes of tests/data/meshes are
  *      flagged with the expected problem, bare vertices are accepted. */
 #include "testutil.h"
 #include "bruteforce.h"
@@ -480,7 +480,7 @@ static void check_teeth(const mesh_in *mi, int flags, int mode)
 static int load_shared(const char *name, mesh_in *mi, unsigned *tags)
 {
     char path[512], err[256];
-    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, name);
+    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, name);
     memset(mi, 0, sizeof *mi);
     snprintf(mi->name, sizeof mi->name, "%s", name);
     if (bf_obj_load(path, &mi->nv, &mi->pos, &mi->nf, &mi->sizes, &mi->verts, err, sizeof err)) {

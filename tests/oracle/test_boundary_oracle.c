@@ -8,7 +8,7 @@
  * interior EVs whose rings touch the boundary; an interior corner; grids
  * with holes; an L shape; a quad strip; a single quad; a cube without its
  * top; non-quads on the boundary) and the open / corner-tagged manifold
- * meshes of ../shared/meshes without crease, hole or edit tags. Both
+ * meshes of tests/data/meshes without crease, hole or edit tags. Both
  * boundary modes; rules plain CC, paper at delta*(n), paper at 0.5, tuned.
  *
  * Per (mesh, mode, rule) the oracle applies exactly
@@ -34,7 +34,7 @@
  *   Suu, Suv, Svv  1e-11 x max(size 4^L, |D2_oracle|), L the ptex level of
  *     the oracle's face (the chain-rule factor of any evaluator);
  *   N  from the derivative tolerance through the cross product.
- * Invalid open meshes of ../shared/meshes must be rejected with the named
+ * Invalid open meshes of tests/data/meshes must be rejected with the named
  * status that the oracle's own validation finds. */
 #include "ccsmooth.h"
 #include "testutil.h"
@@ -515,7 +515,7 @@ static void run_config(const mesh_in *mi, int mode, int rule)
     if (rule == 0) bb_rule_cc(&r);
     if (rule == 1) {
         /* the library's delta*(n), as test_mesh_oracle does (the default
-         * delta itself is checked against SPEC §8 elsewhere) */
+         * delta itself is checked against docs/scheme.md §8 elsewhere) */
         int nmax = 4, c;
         bb_rule_paper(&r, 0.5);
         for (i = 0; i < mi->nf; ++i)
@@ -801,7 +801,7 @@ static void check_rejections(void)
         int rc, mode, ok;
         memset(&mi, 0, sizeof mi);
         snprintf(mi.name, sizeof mi.name, "%s", names[i]);
-        snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, names[i]);
+        snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, names[i]);
         if (bf_obj_load(path, &mi.nv, &mi.pos, &mi.nf, &mi.sizes, &mi.verts, emsg, sizeof emsg) ||
             bb_obj_tags(path, &mi.ncorners, &mi.corners, &tags)) {
             CHECK_MSG(0, "%s: cannot read", path);
@@ -840,7 +840,7 @@ static void check_rejections(void)
 static int load_shared(const char *name, mesh_in *mi, unsigned *tags)
 {
     char path[512], err[256];
-    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, name);
+    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, name);
     memset(mi, 0, sizeof *mi);
     snprintf(mi->name, sizeof mi->name, "%s", name);
     if (bf_obj_load(path, &mi->nv, &mi->pos, &mi->nf, &mi->sizes, &mi->verts, err, sizeof err) ||

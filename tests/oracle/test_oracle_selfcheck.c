@@ -1,6 +1,6 @@
 /* Checks of the brute-force oracle itself (no library calls), so that a
  * disagreement between oracle and library can be blamed correctly:
- *   1. the refiner's modified points equal SPEC §1's printed expansions of
+ *   1. the refiner's modified points equal docs/scheme.md §1's printed expansions of
  *      F̄_j and Ē_j in level k-1 points, its plain points the old-point form
  *      of the CC rules, and level 1 is never modified;
  *   2. the closed-form limit point (n²V + 4ΣE + ΣF)/(n(n+5)) is invariant
@@ -12,11 +12,11 @@
  *      dropped (so the check has teeth);
  *   4. at regular ptex corners the oracle reproduces the limit point of the
  *      vertex that the header's ptex convention names;
- *   5. delta*(n) from the closed-form spectrum matches SPEC §8's table;
- *   6-8. the tuned rule (TUNED.md): parameters against its check values and
+ *   5. delta*(n) from the closed-form spectrum matches docs/scheme.md §8's table;
+ *   6-8. the tuned rule (docs/tuned.md): parameters against its check values and
  *      the spectrum they must produce, one tuned step against the rules
  *      (filter through its Fourier response), convergence of the refiner to
- *      TUNED.md's limit point; 2-4 also run with the tuned rule. */
+ *      docs/tuned.md's limit point; 2-4 also run with the tuned rule. */
 #include "testutil.h"
 #include "bruteforce.h"
 #include "cage.h"
@@ -49,7 +49,7 @@ static void axpy(double *y, double a, const double *x)
     y[2] += a * x[2];
 }
 
-/* 1. Modified step against SPEC §1's expanded formulas. */
+/* 1. Modified step against docs/scheme.md §1's expanded formulas. */
 static void check_expanded(int n, double delta)
 {
     cage c;
@@ -130,7 +130,7 @@ static void check_expanded(int n, double delta)
     }
     worst /= size;
     worst_plain /= size;
-    CHECK_MSG(worst < 1e-15, "n=%d delta=%g: modified ring off SPEC expansion by %.3g",
+    CHECK_MSG(worst < 1e-15, "n=%d delta=%g: modified ring off docs/scheme.md expansion by %.3g",
               n, delta, worst);
     CHECK_MSG(worst_plain < 1e-15, "n=%d: plain ring off CC by %.3g", n, worst_plain);
     /* Level 1 is never modified: bf_subdivide's first step is plain. */
@@ -156,7 +156,7 @@ static int load_mesh(const char *name, bf_mesh *m)
     char path[512], err[256];
     int nv, nf, *sizes, *verts, rc;
     double *pos;
-    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, name);
+    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, name);
     if (bf_obj_load(path, &nv, &pos, &nf, &sizes, &verts, err, sizeof err)) {
         CHECK_MSG(0, "%s: %s", path, err);
         return -1;
@@ -195,7 +195,7 @@ static void check_levels(const char *name, bf_mesh *base, int rule, double delta
      * of the extraordinary vertices for the paper rule (the closed form of
      * a regular vertex next to one is not its limit once the modification
      * moves its neighbours); for the tuned rule l . (V, avg E, avg F) of
-     * TUNED.md at the extraordinary vertices */
+     * docs/tuned.md at the extraordinary vertices */
     for (i = 0; i < a.nv; ++i) {
         double la[3], lb[3];
         if (a.vhe[i] < 0 || (paper && a.valence[i] == 4)) continue;
@@ -305,34 +305,34 @@ static void check_spec_delta_table(void)
         double d = bf_default_delta(spec[i].n);
         int c1;
         double r = bf_growth_ratio(spec[i].n, d, &c1);
-        /* SPEC §8 calls its table approximate; the optimum sits on a very
+        /* docs/scheme.md §8 calls its table approximate; the optimum sits on a very
          * flat kink (mu switches from omega = 0 to omega = 2) */
-        CHECK_MSG(fabs(d - spec[i].d) <= 1e-4, "delta*(%d) = %.6f, SPEC %.4f", spec[i].n, d,
+        CHECK_MSG(fabs(d - spec[i].d) <= 1e-4, "delta*(%d) = %.6f, docs/scheme.md %.4f", spec[i].n, d,
                   spec[i].d);
         if (spec[i].r > 0)
-            CHECK_MSG(fabs(r - spec[i].r) <= 6e-4, "ratio at delta*(%d) = %.4f, SPEC %.3f",
+            CHECK_MSG(fabs(r - spec[i].r) <= 6e-4, "ratio at delta*(%d) = %.4f, docs/scheme.md %.3f",
                       spec[i].n, r, spec[i].r);
         CHECK(c1);
-        printf("delta*(%d) = %.6f (SPEC %.4f), mu/lambda1^2 = %.4f\n", spec[i].n, d,
+        printf("delta*(%d) = %.6f (docs/scheme.md %.4f), mu/lambda1^2 = %.4f\n", spec[i].n, d,
                spec[i].d, r);
     }
     for (i = 0; i < (int)(sizeof cc / sizeof cc[0]); ++i) {
         int c1;
         double r = bf_growth_ratio(cc[i].n, 1.0, &c1);
-        CHECK_MSG(fabs(r - cc[i].r) <= 6e-4, "CC ratio(%d) = %.4f, SPEC %.3f", cc[i].n, r,
+        CHECK_MSG(fabs(r - cc[i].r) <= 6e-4, "CC ratio(%d) = %.4f, docs/scheme.md %.3f", cc[i].n, r,
                   cc[i].r);
     }
     {
         int c1;
         bf_growth_ratio(5, 0.0, &c1);
-        CHECK_MSG(!c1, "n=5, delta=0 must not be C1 (SPEC §5)");
+        CHECK_MSG(!c1, "n=5, delta=0 must not be C1 (docs/scheme.md §5)");
     }
 }
 
 /* ------------------------------------------------------------------------ */
-/* The tuned rule (TUNED.md). */
+/* The tuned rule (docs/tuned.md). */
 
-/* 6. Parameters: TUNED.md's check-value table (15 digits), the 20-digit
+/* 6. Parameters: docs/tuned.md's check-value table (15 digits), the 20-digit
  * lambda1 of n = 3, and the spectrum they are meant to produce. */
 static void check_tuned_params(void)
 {
@@ -371,13 +371,13 @@ static void check_tuned_params(void)
         for (k = 0; k < 6; ++k) {
             double d = fabs(got[k] - want[k]);
             if (d > worst) worst = d;
-            CHECK_MSG(d <= 1e-14, "tuned n=%d parameter %d: %.17g, TUNED.md %.15f (diff %.3g)",
+            CHECK_MSG(d <= 1e-14, "tuned n=%d parameter %d: %.17g, docs/tuned.md %.15f (diff %.3g)",
                       tab[i].n, k, got[k], want[k], d);
         }
     }
     bf_tuned_params(3, &t);
     CHECK_MSG(fabs(t.lambda1 - 0.38009841004411783289) <= 1e-16,
-              "tuned lambda1(3) = %.20f, TUNED.md 0.38009841004411783289", t.lambda1);
+              "tuned lambda1(3) = %.20f, docs/tuned.md 0.38009841004411783289", t.lambda1);
     /* Spectrum from the closed-form blocks, n = 3..BF_MAX_VALENCE. */
     for (n = 3; n <= BF_MAX_VALENCE; ++n) {
         double M[3][3], L, mu, l[3], x[3], e;
@@ -419,11 +419,11 @@ static void check_tuned_params(void)
         if (e > worst_spec) worst_spec = e;
     }
     CHECK_MSG(worst_spec < 1e-14, "tuned closed-form spectrum residual %.3g", worst_spec);
-    printf("tuned parameters: max |oracle - TUNED.md table| %.2e, spectrum residual (n=3..%d) %.2e\n",
+    printf("tuned parameters: max |oracle - docs/tuned.md table| %.2e, spectrum residual (n=3..%d) %.2e\n",
            worst, BF_MAX_VALENCE, worst_spec);
 }
 
-/* 7. One tuned step (level 1 -> 2 of the cage) against TUNED.md's rules,
+/* 7. One tuned step (level 1 -> 2 of the cage) against docs/tuned.md's rules,
  * checked in other terms than the refiner computes them: the filtered ring
  * through its discrete Fourier transform (responses 1, kappa, sigma, 0),
  * the edge and vertex points by their formulas, every other point equal to
@@ -550,7 +550,7 @@ static void check_tuned_step(int n)
     free_cage(&c);
 }
 
-/* 8. The refiner converges to TUNED.md's limit point l . (V, avg E, avg F)
+/* 8. The refiner converges to docs/tuned.md's limit point l . (V, avg E, avg F)
  * of the level-1 net: the quantity stays put over the tuned steps, V^k
  * approaches it at the cup rate L = lambda1^2, and the exact three-level
  * extrapolation with the omega = 0 eigenvalues {L, mu_minus} lands on it.

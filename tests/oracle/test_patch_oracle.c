@@ -8,12 +8,12 @@
  * The patch (V, E1, F1, E2) is input face 0, so its ptex (u,v) is the
  * patch's (u,v). After k brute-force levels, every level-k face of the
  * patch with a regular 16-point block is an exact B-spline patch; that
- * covers max(u,v) >= 2^(1-k), i.e. the SPEC §3 levels m = 1..k-1.
+ * covers max(u,v) >= 2^(1-k), i.e. the docs/scheme.md §3 levels m = 1..k-1.
  *
- * The tuned rule (TUNED.md) is one more case: the oracle refines with its
- * own closed-form parameters (checked against TUNED.md's table in the
+ * The tuned rule (docs/tuned.md) is one more case: the oracle refines with its
+ * own closed-form parameters (checked against docs/tuned.md's table in the
  * self-check, against ccs_tuned_parameters here), the corner must be
- * TUNED.md's limit point l . (V, avg E, avg F) of the level-1 net, and at
+ * docs/tuned.md's limit point l . (V, avg E, avg F) of the level-1 net, and at
  * n = 3 and 5 every parameter moved by 1e-6 in the oracle must make the
  * comparison fail. */
 #include "ccsmooth.h"
@@ -39,7 +39,7 @@ static int level_of(double u, double v)
     return m;
 }
 
-/* Test samples: random ones stratified by SPEC §3 level m = 1..mmax, and
+/* Test samples: random ones stratified by docs/scheme.md §3 level m = 1..mmax, and
  * fixed ones on cell and patch boundaries. */
 static int make_samples(tu_rng *rng, int mmax, double *uv, int cap)
 {
@@ -198,7 +198,7 @@ static void run_valence(int n, int k)
     }
     size = vdiff(lo, hi);
     bf_limit_point(&base, 0, limit);
-    /* TUNED.md: the tuned limit point is l . (V, avg E, avg F) of the
+    /* docs/tuned.md: the tuned limit point is l . (V, avg E, avg F) of the
      * level-1 net (level 1 is plain) */
     bf_tuned_table(tab);
     {
@@ -246,7 +246,7 @@ static void run_valence(int n, int k)
                 continue;
             }
             oracle = &ref;
-            /* TUNED.md: l . (V, avg E, avg F) is invariant under the tuned
+            /* docs/tuned.md: l . (V, avg E, avg F) is invariant under the tuned
              * steps (checked for convergence in the self-check) */
             {
                 double lk[3];
@@ -262,7 +262,7 @@ static void run_valence(int n, int k)
                 continue;
             }
             oracle = &ref;
-            /* SPEC §1: the limit point is invariant under the modified
+            /* docs/scheme.md §1: the limit point is invariant under the modified
              * steps, and V^k tends to it. */
             {
                 double lk[3];
@@ -420,7 +420,7 @@ static void run_valence(int n, int k)
 }
 
 /* ccs_default_delta against the independent search of bruteforce.c and the
- * table of SPEC §8. */
+ * table of docs/scheme.md §8. */
 static void check_default_delta(void)
 {
     static const struct { int n; double d; } spec[] = {
@@ -431,7 +431,7 @@ static void check_default_delta(void)
     double worst = 0;
     for (i = 0; i < (int)(sizeof spec / sizeof spec[0]); ++i) {
         double d = bf_default_delta(spec[i].n);
-        CHECK_MSG(fabs(d - spec[i].d) <= 1e-4, "oracle delta*(%d) = %.6f, SPEC %.4f",
+        CHECK_MSG(fabs(d - spec[i].d) <= 1e-4, "oracle delta*(%d) = %.6f, docs/scheme.md %.4f",
                   spec[i].n, d, spec[i].d);
     }
     for (n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
@@ -446,7 +446,7 @@ static void check_default_delta(void)
 }
 
 /* ccs_tuned_parameters against the oracle's closed forms (the oracle's
- * own values are checked against TUNED.md's table in the self-check). */
+ * own values are checked against docs/tuned.md's table in the self-check). */
 static void check_tuned_parameters(void)
 {
     int n;
@@ -474,7 +474,7 @@ static void check_tuned_parameters(void)
                       "by %.3g", n, i, d[i]);
         }
         if (n == 3 && fabs(lp.sigma - bp.sigma) > 1e-14)
-            printf("note: n=3 sigma (unused): library %.17g, oracle/TUNED.md table %.17g\n",
+            printf("note: n=3 sigma (unused): library %.17g, oracle/docs/tuned.md table %.17g\n",
                    lp.sigma, bp.sigma);
     }
     printf("tuned parameters: max |library - oracle| over n=3..%d: %.2e\n",

@@ -3,7 +3,7 @@
 // evaluation independently of the library, so that a disagreement between
 // the library and the oracle can be blamed correctly.
 //
-// For every open (or corner-tagged) manifold mesh of ../shared/meshes without
+// For every open (or corner-tagged) manifold mesh of tests/data/meshes without
 // crease, hole or hierarchical-edit tags, in both boundary modes
 // (Sdc::Options::VTX_BOUNDARY_EDGE_ONLY / VTX_BOUNDARY_EDGE_AND_CORNER), every
 // `t corner` vertex infinitely sharp (Sdc::Crease::SHARPNESS_INFINITE) in both:
@@ -32,10 +32,6 @@
 
 #include "bf_boundary.h"
 #include "osd_common.h"
-
-#ifndef CCS_SHARED_DIR
-#define CCS_SHARED_DIR "../shared"
-#endif
 
 using namespace OpenSubdiv;
 using ccs_osd::Pt;
@@ -171,7 +167,7 @@ static void check_mesh(const MeshIn &mi, int mode, int K, double diag) {
 
 int main(int argc, char **argv) {
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) { ref_tol = lim_tol = 1e-18; }
-    std::string dir = std::string(CCS_SHARED_DIR) + "/meshes";
+    std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
     std::vector<std::string> names;
     if (DIR *d = opendir(dir.c_str())) {
         while (dirent *e = readdir(d)) {

@@ -11,7 +11,7 @@
 // against VTX_BOUNDARY_EDGE_AND_CORNER; every `t corner` vertex is given to
 // both as infinitely sharp (ccs_mesh.corner_vertices /
 // Sdc::Crease::SHARPNESS_INFINITE), whatever sharpness the file names.
-// Meshes: every open (or corner-tagged) manifold mesh of ../shared/meshes
+// Meshes: every open (or corner-tagged) manifold mesh of tests/data/meshes
 // without crease, hole or hierarchical-edit tags.
 //   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
 //   - tangent planes: angle(N_ccs, du x dv) <= 1e-9 rad (OpenSubdiv's
@@ -42,10 +42,6 @@
 #include "ccsmooth.h"
 #include "bf_boundary.h"
 #include "osd_common.h"
-
-#ifndef CCS_SHARED_DIR
-#define CCS_SHARED_DIR "../shared"
-#endif
 
 using namespace OpenSubdiv;
 using ccs_osd::Pt;
@@ -208,7 +204,7 @@ static void check_rejections(const std::string &dir) {
 
 int main(int argc, char **argv) {
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) { pos_tol = 1e-17; nrm_tol = 1e-18; }
-    std::string dir = std::string(CCS_SHARED_DIR) + "/meshes";
+    std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
     check_rejections(dir);
     std::vector<std::string> names;
     if (DIR *d = opendir(dir.c_str())) {

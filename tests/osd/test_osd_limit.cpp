@@ -9,7 +9,7 @@
 // and centre are propagated to the children, with no assumption about child
 // ordering. ccsmooth is then evaluated there.
 //
-// Checked on every closed manifold mesh of ../shared/meshes that has no
+// Checked on every closed manifold mesh of tests/data/meshes that has no
 // crease/corner/hole tags (catmark_smoothtris0's tag selects the default
 // Catmark triangle rule, so it is included) and that ccs_surface_build
 // accepts:
@@ -34,10 +34,6 @@
 #include "ccsmooth.h"
 #include "obj_reader.h"
 #include "osd_common.h"
-
-#ifndef CCS_SHARED_DIR
-#define CCS_SHARED_DIR "../shared"
-#endif
 
 using namespace OpenSubdiv;
 using ccs_osd::Pt;
@@ -149,7 +145,7 @@ static bool has_boundary(const ccs_obj &o) {
 
 int main(int argc, char **argv) {
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) { pos_tol = 1e-17; nrm_tol = 1e-18; }
-    std::string dir = std::string(CCS_SHARED_DIR) + "/meshes";
+    std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
     std::vector<std::string> names;
     if (DIR *d = opendir(dir.c_str())) {
         while (dirent *e = readdir(d)) {

@@ -1,8 +1,8 @@
-/* The tuned rule (TUNED.md): its parameters against the check values
- * printed in TUNED.md, bounded curvature along rays towards the
+/* The tuned rule (docs/tuned.md): its parameters against the check values
+ * printed in docs/tuned.md, bounded curvature along rays towards the
  * extraordinary vertex (growth per level 1 +- 2e-3 over levels 40..60 for
  * K and H, where plain Catmull–Clark must fail for n >= 5), tangent
- * continuity, and the corner conventions of SPEC §2, §9. */
+ * continuity, and the corner conventions of docs/scheme.md §2, §9. */
 #include "ccsmooth.h"
 #include "testutil.h"
 
@@ -11,7 +11,7 @@
 
 static const double PI = 3.14159265358979323846;
 
-/* TUNED.md "Check values": n, lambda1, kappa, sigma, alpha, beta, gamma. */
+/* docs/tuned.md "Check values": n, lambda1, kappa, sigma, alpha, beta, gamma. */
 static const double check[][7] = {
     {3, 0.380098410044118, 0.878634276358989, 0.878634276358989, 0.394474801318066, 0.500000000000000, 0.105525198681934},
     {5, 0.549988354518297, 1.0, 0.780449003266359, 0.630012702966585, 0.312396203625740, 0.057591093407675},
@@ -40,7 +40,7 @@ static void test_parameters(void)
     CHECK(ccs_tuned_parameters(CCS_VALENCE_HARD_CAP + 1, &p) == ccs_status_valence_too_high);
 }
 
-/* A valence-n net (SPEC §2 order) laid out in the plane: E_j on the unit
+/* A valence-n net (docs/scheme.md §2 order) laid out in the plane: E_j on the unit
  * circle, F_j between them, the I points by the patch sector's grid
  * vectors; z = quadratic height, or everything randomly perturbed. */
 static void make_net(int n, int random, tu_rng *r, double *g)

@@ -1,10 +1,10 @@
 /* Valence-4 patches through ccs_patch_evaluate against the textbook uniform
- * bicubic B-spline (SPEC §2 basis) and its derivatives, for every rule.
+ * bicubic B-spline (docs/scheme.md §2 basis) and its derivatives, for every rule.
  * Oracle: S(u,v) = sum_ab N_a(u) N_b(v) P[a][b], with P[a][b] the grid point
  * (a-1, b-1) of the 4x4 net, written out here independently. */
 #include "unit_util.h"
 
-/* Grid (i,j) -> index in the SPEC §2 order for n = 4. */
+/* Grid (i,j) -> index in the docs/scheme.md §2 order for n = 4. */
 static int grid_index(int i, int j) {
     static const int tab[4][4] = {
         /* i=-1 */ {7, 3, 6, 15},   /* (-1,-1)=F3 (-1,0)=E3 (-1,1)=F2 (-1,2)=I7 */

@@ -1,10 +1,10 @@
 /* C0/C1/C2 continuity.
  *
- * Inside an extraordinary patch (SPEC §3): at every cell boundary
+ * Inside an extraordinary patch (docs/scheme.md §3): at every cell boundary
  * u = k 2^-(m+1) (k = 1..3, which includes the level boundaries u = 2^-m)
  * and likewise in v, P and all first and second derivatives are evaluated on
  * both sides (the neighbouring doubles of the boundary value, so the two
- * evaluations use different cells) and must agree to 1e-9 relative (SPEC §3:
+ * evaluations use different cells) and must agree to 1e-9 relative (docs/scheme.md §3:
  * all cells are patches of one B-spline net, so the surface is C2 there).
  *
  * Across the edges of a mesh: a point at parameter tau along an input edge

@@ -1,13 +1,13 @@
 /* Su, Sv, Suu, Suv, Svv against central finite differences.
  *
- * Patch level: inside one SPEC §3 cell the patch is a bicubic polynomial in
+ * Patch level: inside one docs/scheme.md §3 cell the patch is a bicubic polynomial in
  * (u,v), so the 5-point central difference
  *     f'(x) ~ (f(x-2h) - 8 f(x-h) + 8 f(x+h) - f(x+2h)) / (12 h)
  * is EXACT for it (its error term is h^4 f^(5)/30 and f^(5) = 0). All four
  * stencil points are kept inside the cell of (u,v), so the only error left is
  * rounding: each evaluation of a derivative of order k carries an error of
  * about K eps G 2^(k(m+1)) (G = largest control coordinate, 2^(m+1) the
- * cell scale, K = 1e4 covering cond(X) <= 2e3 of SPEC §4 and the sums), and
+ * cell scale, K = 1e4 covering cond(X) <= 2e3 of docs/scheme.md §4 and the sums), and
  * the stencil amplifies it by (1+8+8+1)/12 / h. That is the tolerance; a
  * relative 1e-6 error in any derivative exceeds it by far (checked).
  *

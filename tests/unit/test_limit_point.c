@@ -1,6 +1,6 @@
 /* The corner (0,0) of an extraordinary patch.
  *  - P equals the closed-form Catmull-Clark limit point
- *    (n^2 V + 4 sum E + sum F) / (n (n+5))  (SPEC §1: the modification keeps it)
+ *    (n^2 V + 4 sum E + sum F) / (n (n+5))  (docs/scheme.md §1: the modification keeps it)
  *  - status ccs_status_ok_corner and all derivatives exactly 0
  *  - the unit normal of ccs_patch_normal equals an independent closed form:
  *    one plain CC step of the 1-ring (level 1, never modified), then the
@@ -10,7 +10,7 @@
  *    applied to the Fourier coefficients (e^, f^) of the level-1 ring gives
  *    the complex tangent q; N ~ Im q x Re q (E_j counter-clockwise).
  *  - and the normal Su x Sv along rays (t,t), (t,0.3t), t = 2^-m, converges
- *    to it like rho^m, rho = (largest other eigenvalue)/lambda1 (SPEC §5).
+ *    to it like rho^m, rho = (largest other eigenvalue)/lambda1 (docs/scheme.md §5).
  * For schemes without a static table (paper at a chosen delta, valence above
  * the static range) ccs_table_compute + ccs_patch_evaluate_table are used. */
 #include "unit_util.h"
@@ -26,7 +26,7 @@ static void closed_form_limit(int n, const double *g, double out[3]) {
     }
 }
 
-/* Closed-form spectrum pieces of SPEC §5 for the omega block. */
+/* Closed-form spectrum pieces of docs/scheme.md §5 for the omega block. */
 static double omega_root(int n, double delta, int w, int larger) {
     double cw = cos(2 * M_PI * w / n), s = delta + (1 - delta) * cw;
     double tr = 0.25 + s * (3 + cw) / 8, det = s / 16;
@@ -119,7 +119,7 @@ static void run_case(const evaluator *e, double delta, const char *label, tu_rng
             CHECK_MSG(out[i] == 0.0, "%s n=%d: derivative out[%d] = %g at the corner", label, n, i, out[i]);
 
         /* no tangent plane from lambda1 (n = 5, delta = 0), or a characteristic
-         * map whose Jacobian changes sign (n = 3, delta = 0; SPEC §5) */
+         * map whose Jacobian changes sign (n = 3, delta = 0; docs/scheme.md §5) */
         if (!c1_spectrum(n, delta, &rho) || (n == 3 && delta == 0)) continue;
         closed_form_normal(n, delta, g, nref);
         if (!e->table) {

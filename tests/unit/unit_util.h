@@ -1,5 +1,5 @@
-/* Helpers shared by the unit tests: control nets in SPEC §2 order, the
- * SPEC §3 cell of a parameter, small procedural meshes, mesh building with
+/* Helpers shared by the unit tests: control nets in docs/scheme.md §2 order, the
+ * docs/scheme.md §3 cell of a parameter, small procedural meshes, mesh building with
  * malloc'd memory, OBJ loading through cli/obj_reader. Everything here is
  * independent of the library's internals (only the public header is used). */
 #ifndef CCS_UNIT_UTIL_H
@@ -25,7 +25,7 @@
 
 /* A "nice" net for valence n: E_j on rays at angle 2*pi*(j-1)/n, F_j between
  * them, the I points placed on the sector-0 grid spanned by E1 and E2, a
- * saddle-ish height, plus jitter of amplitude `jitter`. SPEC §2 order. */
+ * saddle-ish height, plus jitter of amplitude `jitter`. docs/scheme.md §2 order. */
 static inline void uu_nice_net(int n, tu_rng *r, double jitter, double *g) {
     double th = 2.0 * M_PI / n;
     double e1[2] = {1.0, 0.0}, e2[2] = {cos(th), sin(th)};
@@ -62,7 +62,7 @@ static inline double uu_maxabs(const double *a, int count) {
     return m;
 }
 
-/* ---- SPEC §3 cells ----------------------------------------------------- */
+/* ---- docs/scheme.md §3 cells ----------------------------------------------------- */
 
 typedef struct uu_cell { int m, cu, cv; double lu, lv, scale; } uu_cell;
 
@@ -250,7 +250,7 @@ static inline int uu_load_obj(const char *name, uu_mesh *m) {
     char path[1024], err[256];
     ccs_obj o;
     int i, nidx = 0;
-    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, name);
+    snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, name);
     if (ccs_obj_load(path, &o, err, sizeof err) != 0) {
         fprintf(stderr, "load %s: %s\n", path, err);
         return -1;
