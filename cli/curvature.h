@@ -9,8 +9,8 @@
 namespace ccs_cli {
 
 struct Curvature {
-    double mean;      // positive where the surface bends away from its normal
-                      // (a sphere with outward normals has +1/r)
+    double mean;      // sign as in ccsmooth.h (ccs_patch_curvature): +1/r on a
+                      // sphere with outward normals
     double gaussian;
 };
 

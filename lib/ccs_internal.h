@@ -10,9 +10,9 @@
 
 #define CCS_HIDDEN
 
-/* Size of the local control net of a valence-n patch (SPEC §2). */
+/* Size of the local control net of a valence-n patch (docs/scheme.md §2). */
 #define CCS_NET_SIZE(n) (2 * (n) + 8)
-/* Points of the level m+1 grid that the 12 subpatches of level m use (SPEC §3). */
+/* Points of the level m+1 grid that the 12 subpatches of level m use (docs/scheme.md §3). */
 #define CCS_NET45 45
 
 #define CCS_TABLE_MAGIC 0x43435354u   /* "CCST" */
@@ -44,7 +44,7 @@ typedef struct ccs_rule_params {
 
 #define CCS_RULE_COUNT 3
 
-/* delta*(n) by its search (SPEC §8). The public ccs_default_delta()
+/* delta*(n) by its search (docs/scheme.md §8). The public ccs_default_delta()
  * (static_lookup.c) answers the baked paper table's delta where there is
  * one, so that the default and the static tables agree even when this
  * machine's double arithmetic differs from the build machine's that ran
@@ -70,7 +70,7 @@ int ccs__rule_ring(const ccs_rule_params *p, double v_old, const double *e_old,
 /* ---- local sector nets (sector_net.c) ----------------------------------- */
 
 /* Builds, by refining unit vectors on a sector-grid model of the
- * neighbourhood, the local maps of SPEC §4: A (plain step) and Abar
+ * neighbourhood, the local maps of docs/scheme.md §4: A (plain step) and Abar
  * (modified step) on the 2n+8 net (K x K, row-major, y = A x), and the
  * two-step maps to the 45 grid points of level m+1: W1 (plain then modified)
  * and Psi (modified twice), each 45 x K. scratch: ccs__local_maps_scratch(n)
@@ -172,7 +172,7 @@ ccs_status ccs__scheme_check(const ccs_scheme *scheme, int n);
  * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */
 void ccs__bspline16(const double *pts, double s, double t, int want, double *out);
 
-/* Level m >= 1 and cell of (u,v) != (0,0) in an EV patch (SPEC §3). */
+/* Level m >= 1 and cell of (u,v) != (0,0) in an EV patch (docs/scheme.md §3). */
 int ccs__locate(double u, double v, int *cu, int *cv, double *s, double *t);
 
 /* Evaluates an EV patch at level m >= 2 from its coefficient points
@@ -195,6 +195,11 @@ void ccs__coefficients(const ccs_table *t, const double *ctrl, double *c);
 
 void ccs__normalize3(double *v);
 void ccs__cross3(const double *a, const double *b, double *c);
+
+/* K and H from o = P, Su, Sv, Suu, Suv, Svv (xyz each), with the sign of
+ * ccsmooth.h: H > 0 where the surface bends away from the normal Su x Sv
+ * (a sphere with outward normals has H = +1/r). */
+void ccs__fundamental_forms(const double *o, double *K, double *H);
 
 
 /* ---- arena over caller memory (surface_build.c) ------------------------- */

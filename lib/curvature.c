@@ -1,4 +1,4 @@
-/* Curvature of a patch, robust near the extraordinary vertex (TUNED.md
+/* Curvature of a patch, robust near the extraordinary vertex (docs/tuned.md
  * "Numerics"). Close to the vertex the derivatives are dominated by the
  * subdominant pair c_1, c_2, which lies in the tangent plane; the normal
  * part of the second derivatives is smaller by about lambda1^m and is lost
@@ -13,8 +13,7 @@
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-/* K and H from P, Su, Sv, Suu, Suv, Svv. */
-static void fundamental(const double *o, double *K, double *H)
+void ccs__fundamental_forms(const double *o, double *K, double *H)
 {
     double n[3];
     ccs__cross3(o + 3, o + 6, n);
@@ -23,7 +22,8 @@ static void fundamental(const double *o, double *K, double *H)
     double e = dot3(o + 9, n), f = dot3(o + 12, n), g = dot3(o + 15, n);
     double d = E * G - F * F;
     *K = (e * g - f * f) / d;
-    *H = (e * G - 2.0 * f * F + g * E) / (2.0 * d);
+    /* minus: e, f, g are negative where the surface bends away from n */
+    *H = -(e * G - 2.0 * f * F + g * E) / (2.0 * d);
 }
 
 static ccs_status curvature(const ccs_table *t, int n, const double *ctrl, double u, double v,
@@ -38,7 +38,7 @@ static ccs_status curvature(const ccs_table *t, int n, const double *ctrl, doubl
     if (m == 1) {
         ccs_status st = ccs_patch_evaluate_table(t, ctrl, u, v, o);
         if (st != ccs_status_ok) return st;
-        fundamental(o, K, H);
+        ccs__fundamental_forms(o, K, H);
         return ccs_status_ok;
     }
     int Kn = t->K;
@@ -60,7 +60,7 @@ static ccs_status curvature(const ccs_table *t, int n, const double *ctrl, doubl
     c[5] = 0.0;
     c[8] = 0.0;
     ccs__ev_deep(t, c, m, cu, cv, s, tt, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o, NULL);
-    fundamental(o, K, H);
+    ccs__fundamental_forms(o, K, H);
     return ccs_status_ok;
 }
 
@@ -85,7 +85,7 @@ ccs_status ccs_patch_curvature(const ccs_scheme *scheme, int valence, const doub
         double o[18];
         st = ccs_patch_evaluate(scheme, 4, ctrl, u, v, o);
         if (st != ccs_status_ok) return st;
-        fundamental(o, out_K, out_H);
+        ccs__fundamental_forms(o, out_K, out_H);
         return ccs_status_ok;
     }
     if (!t) return ccs_status_no_static_table;

@@ -8,22 +8,6 @@
 #include <math.h>
 #include <string.h>
 
-static void fundamental_b(const double *o, double *K, double *H)
-{
-    double n[3];
-    ccs__cross3(o + 3, o + 6, n);
-    ccs__normalize3(n);
-    double E = o[3] * o[3] + o[4] * o[4] + o[5] * o[5];
-    double F = o[3] * o[6] + o[4] * o[7] + o[5] * o[8];
-    double G = o[6] * o[6] + o[7] * o[7] + o[8] * o[8];
-    double e = o[9] * n[0] + o[10] * n[1] + o[11] * n[2];
-    double f = o[12] * n[0] + o[13] * n[1] + o[14] * n[2];
-    double g = o[15] * n[0] + o[16] * n[1] + o[17] * n[2];
-    double d = E * G - F * F;
-    *K = (e * g - f * f) / d;
-    *H = (e * G - 2.0 * f * F + g * E) / (2.0 * d);
-}
-
 static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *K, double *H)
 {
     int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face];
@@ -39,7 +23,7 @@ static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *
     if (pt->valence == 4) {
         double o[18];
         ccs__bspline16(data + pt->data, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
-        fundamental_b(o, K, H);
+        ccs__fundamental_forms(o, K, H);
         return;
     }
     /* Patch frame (EV at (0,0)): rotation k as in surface_eval.c. */
@@ -56,7 +40,7 @@ static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *
         double work[2 * 3 * CCSK_FAN_NET(CCS_FAN_CAP)], o[18];
         ccsk_fan_eval(data + pt->ring, -pt->valence, pt->pad, pt->sector, ps, pt_t,
                       CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, work, o, NULL);
-        fundamental_b(o, K, H);
+        ccs__fundamental_forms(o, K, H);
         return;
     }
     int n = pt->valence;

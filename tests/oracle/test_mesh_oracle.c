@@ -1,11 +1,11 @@
 /* Mesh-level oracle test: ccs_surface_memory_bound / ccs_surface_build /
  * ccs_surface_evaluate against whole-mesh brute-force subdivision
- * (bruteforce.c) on closed meshes from ../shared/meshes.
+ * (bruteforce.c) on closed meshes from tests/data/meshes.
  *
  * Per mesh and scheme the oracle refines to level iso + k and the library
  * is sampled at
  *   - random points of exact faces, stratified by the distance of the face
- *     to the nearest extraordinary vertex (so that SPEC §3's levels near
+ *     to the nearest extraordinary vertex (so that docs/scheme.md §3's levels near
  *     the vertices are exercised as much as the regular parts),
  *   - every ptex corner that the header's ptex convention names an input
  *     vertex (quad corners, n-gon sub-face corner 0), and every
@@ -18,7 +18,7 @@
  * the oracle's face (the chain-rule factor of any evaluator). Curvature
  * (ccs_surface_curvature) is compared with K, H from the oracle's
  * derivatives. Rules: plain CC, paper at delta*(n) and at 0.5, and the
- * tuned rule (TUNED.md), whose extraordinary corners must be TUNED.md's
+ * tuned rule (docs/tuned.md), whose extraordinary corners must be docs/tuned.md's
  * limit point; the tuned rule also runs on the cages of cage.h for the
  * valences 8..32 that the shared meshes lack. */
 #include "ccsmooth.h"
@@ -56,7 +56,7 @@ static int ptex_level(const bf_mesh *m, int f)
 }
 
 /* Limit point of vertex v of a refined mesh (level >= 1): the closed form
- * of SPEC §1 (CC and paper), or TUNED.md's l . (V, avg E, avg F) at
+ * of docs/scheme.md §1 (CC and paper), or docs/tuned.md's l . (V, avg E, avg F) at
  * extraordinary vertices for the tuned rule (tab != NULL). */
 static void limit_point(const bf_mesh *m, int v, const bf_tuned *tab, double out[3])
 {
@@ -158,7 +158,8 @@ static double dot3(const double *a, const double *b)
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* K and H from the oracle's derivatives (H > 0 bending towards Su x Sv). */
+/* K and H from the oracle's derivatives (H > 0 bending away from Su x Sv,
+ * +1/r on a sphere with outward normals). */
 static int oracle_curvature(const double *r, double *K, double *H)
 {
     const double *a = r + 3, *b = r + 6;
@@ -179,7 +180,7 @@ static int oracle_curvature(const double *r, double *K, double *H)
     N = dot3(r + 15, n);
     den = E * G - F * F;
     *K = (L * N - M * M) / den;
-    *H = (E * N - 2 * F * M + G * L) / (2 * den);
+    *H = -(E * N - 2 * F * M + G * L) / (2 * den);
     return 1;
 }
 
@@ -548,7 +549,7 @@ int main(void)
         char path[512], err[256];
         int nv, nf, *sizes, *verts;
         double *pos;
-        snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_SHARED_DIR, meshes[i]);
+        snprintf(path, sizeof path, "%s/meshes/%s.obj", CCS_DATA_DIR, meshes[i]);
         if (bf_obj_load(path, &nv, &pos, &nf, &sizes, &verts, err, sizeof err)) {
             CHECK_MSG(0, "%s: %s", path, err);
             continue;
