@@ -96,19 +96,23 @@ int run_info(int argc, char **argv)
     std::vector<int> corner_face, corner_start;
     std::map<std::pair<int, int>, std::vector<int>> edges;  // (min,max) -> corners
     std::map<int, long long> sizes;
-    long long repeated = 0;
+    long long repeated = 0;  // faces, not pairs of corners
     std::vector<int> used(static_cast<size_t>(o.vertex_count), 0);
+    // last_face[v] = 1 + the last face that named v: a repeat in O(face size)
+    std::vector<int> last_face(static_cast<size_t>(o.vertex_count), 0);
     for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f) {
         int n = o.face_sizes[f];
         ++sizes[n];
         corner_start.push_back(at);
+        bool repeats = false;
         for (int k = 0; k < n; ++k) {
             int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % n];
             used[static_cast<size_t>(a)] = 1;
-            for (int j = k + 1; j < n; ++j)
-                if (o.face_vertices[at + j] == a) ++repeated;
+            if (last_face[static_cast<size_t>(a)] == f + 1) repeats = true;
+            last_face[static_cast<size_t>(a)] = f + 1;
             if (a != b) edges[{std::min(a, b), std::max(a, b)}].push_back(at + k);
         }
+        repeated += repeats;
     }
     long long boundary = 0, nonmanifold_edges = 0, flipped = 0;
     std::vector<std::vector<int>> vertex_edges(static_cast<size_t>(o.vertex_count));

@@ -60,17 +60,17 @@ int main(int argc, char **argv)
                    out);
     // Open meshes are accepted; non-manifold ones still are not, the
     // element named.
-    expect_failure("edge of 100 faces", {"tessellate", shared_mesh("catmark_nonman_edge100"), "-o", glb}, 1,
+    expect_failure("edge of 100 faces", {"tessellate", data_mesh("catmark_nonman_edge100"), "-o", glb}, 1,
                    {"catmark_nonman_edge100.obj:410:", "non_manifold_edge", "edge (200,201) is used by 100 faces"},
                    out);
-    expect_failure("two fans at a vertex", {"tessellate", shared_mesh("catmark_nonman_verts"), "-o", glb}, 1,
+    expect_failure("two fans at a vertex", {"tessellate", data_mesh("catmark_nonman_verts"), "-o", glb}, 1,
                    {"catmark_nonman_verts.obj:", "non_manifold_vertex", "vertex 1 is non-manifold"}, out);
-    expect_failure("eval non-manifold", {"eval", shared_mesh("catmark_nonman_edge100")}, 1,
+    expect_failure("eval non-manifold", {"eval", data_mesh("catmark_nonman_edge100")}, 1,
                    {"catmark_nonman_edge100.obj:410:", "non_manifold_edge"}, out);
     // `t interpolateboundary 0` (none) on an open mesh: refused unless
     // --boundary says otherwise; so is a value OpenSubdiv does not have.
     for (const char *c : {"tessellate", "eval", "curvature"}) {
-        std::vector<std::string> args = {c, shared_mesh("catmark_edgenone")};
+        std::vector<std::string> args = {c, data_mesh("catmark_edgenone")};
         if (std::string(c) == "tessellate") args.insert(args.end(), {"-o", glb});
         expect_failure(std::string(c) + " boundary none", args, 1,
                        {"catmark_edgenone.obj:4: t interpolateboundary 0 (none) is not supported", "--boundary"}, out);
@@ -125,7 +125,7 @@ int main(int argc, char **argv)
     expect_failure("missing value", {"tessellate", cage, "-o"}, 2, {"needs a value"}, out);
     expect_failure("eval without mesh", {"eval"}, 2, {"no input"}, out);
     expect_failure("info missing file", {"info", in / "nope.obj"}, 1, {"No such file or directory"}, out);
-    expect_failure("info unsupported", {"info", shared_mesh("catmark_nonman_edge100")}, 1, {}, out);
+    expect_failure("info unsupported", {"info", data_mesh("catmark_nonman_edge100")}, 1, {}, out);
 
     // Help and info succeed.
     RunResult h = run({g_tool, "tessellate", "--help"});
@@ -150,17 +150,29 @@ int main(int argc, char **argv)
     // With --boundary the tag 0 is overridden, and a warning says so; info
     // reports "supported: no" with the tag's line when it is not.
     {
-        RunResult ok0 = run({g_tool, "tessellate", shared_mesh("catmark_edgenone"), "-o", glb, "--level", "1",
+        RunResult ok0 = run({g_tool, "tessellate", data_mesh("catmark_edgenone"), "-o", glb, "--level", "1",
                              "--boundary", "edge-only"});
         CHECK_MSG(ok0.status == 0 &&
                       contains(ok0.err, "catmark_edgenone.obj:4: warning: --boundary edge-only overrides t "
                                         "interpolateboundary 0 (none, not supported)"),
                   "edgenone --boundary edge-only: exit %d: %s", ok0.status, ok0.err.c_str());
         std::remove(glb.c_str());
-        RunResult in0 = run({g_tool, "info", shared_mesh("catmark_edgenone")});
+        RunResult in0 = run({g_tool, "info", data_mesh("catmark_edgenone")});
         CHECK_MSG(in0.status == 1 && contains(in0.out, "supported: no (boundary interpolation)") &&
-                      contains(in0.out, "reason: " + shared_mesh("catmark_edgenone") + ":4: t interpolateboundary 0"),
+                      contains(in0.out, "reason: " + data_mesh("catmark_edgenone") + ":4: t interpolateboundary 0"),
                   "info edgenone: %s", in0.out.c_str());
+    }
+    // Faces repeating a vertex are counted as faces (one face of 100 000
+    // corners cycling through 3 vertices, and one square naming a vertex
+    // twice), in time linear in the face size.
+    {
+        std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf";
+        for (int k = 0; k < 100000; ++k) text += " " + std::to_string(1 + k % 3);
+        text += "\nf 1 2 4 1\nf 1 2 4 3\n";
+        write_file(in / "cycle.obj", text);
+        RunResult rc = run({g_tool, "info", in / "cycle.obj"});
+        CHECK_MSG(contains(rc.out, "faces repeating a vertex: 2\n"), "info cycle: exit %d: %s", rc.status,
+                  rc.out.c_str());
     }
     RunResult nm = run({g_tool, "info", in / "fin.obj"});
     CHECK_MSG(nm.status == 1 && contains(nm.out, "non-manifold edges (more than two faces): 1") &&
