@@ -16,16 +16,18 @@
  * CCSMOOTH_CL_DEVICE, else the default):
  *   NULL or ""     the first GPU, else the first CPU device, else the first
  *                  device of any type (platforms in ICD order)
- *   "gpu", "cpu", "accelerator"   the first device of that type
+ *   "gpu", "cpu", "accelerator"   the first device of that type (any case)
  *   "3"            the device of global index 3 (all platforms' devices in
  *                  order, as `clinfo -l` lists them)
  *   "1:0"          platform 1, its device 0
- *   anything else  the first device whose "platform name: device name"
- *                  contains it, case-insensitively (e.g. "pocl", "nvidia")
+ *   anything else  the first device whose platform name, vendor or version,
+ *                  or device name or vendor, contains it case-insensitively:
+ *                  "pocl" (PoCL's version string), "nvidia", "intel",
+ *                  "portable computing", "pthread"
  *
- * Precision: the device works in float32 (the tables, the control data and
- * the sample parameters are rounded to float; the deep-level eigen
- * coefficients c = Proj G are computed in double at upload). Host output
+ * Precision: the device works in float32 (the tables, the control data,
+ * the surface's stored eigen coefficients c = Proj G and the sample
+ * parameters are rounded to float at upload). Host output
  * buffers may be float or double. Against the double CPU path
  * (ccs_surface_evaluate) the tests require |P| error <= 1e-5 of the
  * bounding-box diagonal; see tests/opencl for the derivative tolerance.
@@ -109,14 +111,20 @@ CCS_API const char *ccs_cl_device_name(const ccs_cl_context *context);
 /* Whether the program came from the binary cache (1) or was compiled (0). */
 CCS_API int ccs_cl_program_from_cache(const ccs_cl_context *context);
 
+/* The device a selector (as ccs_cl_options.device; NULL: the default, not
+ * $CCSMOOTH_CL_DEVICE) picks, without creating a context: its global index
+ * (as ccs_cl_list_devices numbers it), or -1 when none matches, -2 when no
+ * platform exists. name (may be NULL) receives "platform: device". */
+CCS_API int ccs_cl_select_device(const char *selector, char *name, size_t size);
+
 /* Writes "index: platform: device (type)" lines for every device into buf
  * (always terminated; may be NULL with size 0) and returns the length of
  * the full text, or -1 when no platform exists. */
 CCS_API long ccs_cl_list_devices(char *buf, size_t size);
 
 /* Copies a built surface to the device: ptex and patch records, the data
- * (float32), the eigen coefficients of each extraordinary patch (computed in
- * double here) and the tables of the valences used. The ccs_surface may be
+ * (float32), including each extraordinary patch's eigen coefficients as the
+ * surface stores them, and the tables of the valences used. The ccs_surface may be
  * freed afterwards. */
 CCS_API ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *context,
                                             const ccs_surface *surface,

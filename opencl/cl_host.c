@@ -102,8 +102,16 @@ typedef struct devinfo {
     cl_device_id d;
     int pi, di;
     cl_device_type type;
-    char name[512];
+    char name[512];     /* "platform name: device name", as listed */
+    char match[1024];   /* name plus the platform's vendor and version and the
+                           device's vendor: where "pocl" or "nvidia" appears */
 } devinfo;
+
+static const char *type_name(cl_device_type t)
+{
+    return (t & CL_DEVICE_TYPE_GPU) ? "gpu" : (t & CL_DEVICE_TYPE_CPU) ? "cpu"
+         : (t & CL_DEVICE_TYPE_ACCELERATOR) ? "accelerator" : "other";
+}
 
 /* All devices of all platforms; *count = -1 when there is no platform. */
 static devinfo *enumerate(int *count)
@@ -123,28 +131,27 @@ static devinfo *enumerate(int *count)
         if (!ds || !nl) { free(ds); free(nl ? nl : list); free(ps); return NULL; }
         list = nl;
         if (clGetDeviceIDs(ps[i], CL_DEVICE_TYPE_ALL, nd, ds, NULL) != CL_SUCCESS) nd = 0;
-        char pname[200] = "", dname[200] = "";
+        char pname[200] = "", pvendor[100] = "", pversion[100] = "", dname[200] = "", dvendor[100] = "";
         clGetPlatformInfo(ps[i], CL_PLATFORM_NAME, sizeof pname, pname, NULL);
+        clGetPlatformInfo(ps[i], CL_PLATFORM_VENDOR, sizeof pvendor, pvendor, NULL);
+        clGetPlatformInfo(ps[i], CL_PLATFORM_VERSION, sizeof pversion, pversion, NULL);
         for (cl_uint j = 0; j < nd; ++j) {
             devinfo *e = list + n++;
             e->p = ps[i]; e->d = ds[j]; e->pi = (int)i; e->di = (int)j;
             e->type = 0;
             clGetDeviceInfo(ds[j], CL_DEVICE_TYPE, sizeof e->type, &e->type, NULL);
-            dname[0] = 0;
+            dname[0] = dvendor[0] = 0;
             clGetDeviceInfo(ds[j], CL_DEVICE_NAME, sizeof dname, dname, NULL);
+            clGetDeviceInfo(ds[j], CL_DEVICE_VENDOR, sizeof dvendor, dvendor, NULL);
             snprintf(e->name, sizeof e->name, "%s: %s", pname, dname);
+            snprintf(e->match, sizeof e->match, "%s %s %s %s %s", e->name, pvendor, pversion,
+                     dvendor, type_name(e->type));
         }
         free(ds);
     }
     free(ps);
     *count = n;
     return list;
-}
-
-static const char *type_name(cl_device_type t)
-{
-    return (t & CL_DEVICE_TYPE_GPU) ? "gpu" : (t & CL_DEVICE_TYPE_CPU) ? "cpu"
-         : (t & CL_DEVICE_TYPE_ACCELERATOR) ? "accelerator" : "other";
 }
 
 long ccs_cl_list_devices(char *buf, size_t size)
@@ -175,6 +182,13 @@ static int contains_ci(const char *hay, const char *needle)
     return n == 0;
 }
 
+static int equal_ci(const char *a, const char *b)
+{
+    for (; *a && *b; ++a, ++b)
+        if (tolower((unsigned char)*a) != tolower((unsigned char)*b)) return 0;
+    return *a == *b;
+}
+
 static int all_digits(const char *s)
 {
     if (!*s) return 0;
@@ -190,9 +204,9 @@ static int pick(const devinfo *l, int n, const char *sel)
         return n > 0 ? 0 : -1;
     }
     cl_device_type want = 0;
-    if (!strcmp(sel, "gpu")) want = CL_DEVICE_TYPE_GPU;
-    else if (!strcmp(sel, "cpu")) want = CL_DEVICE_TYPE_CPU;
-    else if (!strcmp(sel, "accelerator")) want = CL_DEVICE_TYPE_ACCELERATOR;
+    if (equal_ci(sel, "gpu")) want = CL_DEVICE_TYPE_GPU;
+    else if (equal_ci(sel, "cpu")) want = CL_DEVICE_TYPE_CPU;
+    else if (equal_ci(sel, "accelerator")) want = CL_DEVICE_TYPE_ACCELERATOR;
     if (want) {
         for (int i = 0; i < n; ++i) if (l[i].type & want) return i;
         return -1;
@@ -214,8 +228,20 @@ static int pick(const devinfo *l, int n, const char *sel)
             }
         }
     }
-    for (int i = 0; i < n; ++i) if (contains_ci(l[i].name, sel)) return i;
+    for (int i = 0; i < n; ++i) if (contains_ci(l[i].match, sel)) return i;
     return -1;
+}
+
+int ccs_cl_select_device(const char *selector, char *name, size_t size)
+{
+    int n;
+    devinfo *l = enumerate(&n);
+    if (name && size) name[0] = 0;
+    if (n < 0) return -2;
+    int k = pick(l, n, selector);
+    if (k >= 0 && name && size) snprintf(name, size, "%s", l[k].name);
+    free(l);
+    return k;
 }
 
 /* ---- program and binary cache --------------------------------------------- */

@@ -1,7 +1,7 @@
 /* OpenCL batch evaluator against the double CPU path (ccs_surface_evaluate).
  *
  * Meshes: catmark_cube, catmark_toroidal_tet, catmark_righthanded,
- * catmark_smoothtris0 (../shared/meshes), open meshes (catmark_xord_boundary,
+ * catmark_smoothtris0 (tests/data/meshes), open meshes (catmark_xord_boundary,
  * _edgecorner, _fvar_bound3, _quadstrips, both boundary modes) and a generated mesh whose
  * extraordinary vertices have every valence 3..max_valence and one above
  * it (run-time table): disjoint n-gonal prisms, n = 3..max+1, whose cap
@@ -116,7 +116,7 @@ static int load(const char *file, mesh *m)
 {
     char path[1024], err[256];
     ccs_obj o;
-    snprintf(path, sizeof path, "%s/meshes/%s", CCS_SHARED_DIR, file);
+    snprintf(path, sizeof path, "%s/meshes/%s", CCS_DATA_DIR, file);
     if (ccs_obj_load(path, &o, err, sizeof err)) { fprintf(stderr, "%s\n", err); return -1; }
     m->nv = o.vertex_count; m->nf = o.face_count;
     m->pos = o.positions; m->sizes = o.face_sizes; m->verts = o.face_vertices;
@@ -426,6 +426,48 @@ static void test_batches(const mesh *m)
     free(s);
 }
 
+/* The selectors ccsmooth_cl.h documents, on the devices this machine has:
+ * indices, "p:d", types in any case, and names found in the platform's
+ * name, vendor or version or the device's name ("pocl" on PoCL, whose
+ * platform is "Portable Computing Language", devices "pthread-..."). */
+static void test_selectors(void)
+{
+    char list[8192], name[600];
+    long len = ccs_cl_list_devices(list, sizeof list);
+    CHECK(len > 0 && (size_t)len < sizeof list);
+    int n = 0, first_cpu = -1, first_gpu = -1, first_pocl = -1;
+    for (char *line = list; *line; ++n) {
+        char *end = strchr(line, '\n');
+        *end = 0;
+        if (strstr(line, "(cpu)") && first_cpu < 0) first_cpu = n;
+        if (strstr(line, "(gpu)") && first_gpu < 0) first_gpu = n;
+        if (strstr(line, "Portable Computing Language") && first_pocl < 0) first_pocl = n;
+        line = end + 1;
+    }
+    for (int i = 0; i < n; ++i) {
+        char sel[16];
+        snprintf(sel, sizeof sel, "%d", i);
+        CHECK_MSG(ccs_cl_select_device(sel, name, sizeof name) == i, "selector \"%s\"", sel);
+    }
+    CHECK(ccs_cl_select_device("0:0", NULL, 0) == 0);
+    CHECK(ccs_cl_select_device("999", NULL, 0) == -1);
+    CHECK(ccs_cl_select_device("no-such-device-zz", name, sizeof name) == -1 && name[0] == 0);
+    const char *types[] = {"cpu", "CPU", "Cpu"};
+    for (int k = 0; k < 3; ++k)
+        CHECK_MSG(ccs_cl_select_device(types[k], NULL, 0) == first_cpu, "selector \"%s\"", types[k]);
+    CHECK(ccs_cl_select_device("gpu", NULL, 0) == first_gpu && ccs_cl_select_device("GPU", NULL, 0) == first_gpu);
+    CHECK(ccs_cl_select_device(NULL, NULL, 0) == (first_gpu >= 0 ? first_gpu : first_cpu >= 0 ? first_cpu : 0));
+    if (first_pocl >= 0) {
+        const char *pocl[] = {"pocl", "PoCL", "portable computing", "pthread"};
+        for (int k = 0; k < 4; ++k) {
+            int got = ccs_cl_select_device(pocl[k], name, sizeof name);
+            CHECK_MSG(got == first_pocl, "selector \"%s\" picks %d (%s), PoCL is %d", pocl[k], got, name, first_pocl);
+        }
+        printf("selectors: \"pocl\", \"portable computing\", \"pthread\" pick %s\n", name);
+    }
+    printf("selectors: %d devices, cpu %d, gpu %d\n", n, first_cpu, first_gpu);
+}
+
 static void test_errors(void)
 {
     ccs_cl_options opt;
@@ -440,6 +482,13 @@ static void test_errors(void)
     opt.device = "0:0";
     CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_ok);
     ccs_cl_context_destroy(c);
+    /* The selector of the header's example, through a context as a user
+     * writes it. */
+    if (ccs_cl_select_device("pocl", NULL, 0) >= 0) {
+        opt.device = "pocl";
+        CHECK_MSG(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_ok, "device \"pocl\": %s", ce.message);
+        ccs_cl_context_destroy(c);
+    }
     opt.device = NULL;
     opt.build_options = "-DCCS_CL_TEST_BUILD_ERROR";
     CHECK(ccs_cl_context_create(&opt, &c, &ce) == ccs_cl_status_build_failed && c == NULL);
@@ -513,6 +562,7 @@ int main(int argc, char **argv)
         free(om.pos); free(om.sizes); free(om.verts);
     }
     test_batches(&ms[0]);
+    test_selectors();
     test_errors();
     ccs_cl_context_destroy(ctx);
     for (int i = 0; i < nm; ++i) { free(ms[i].pos); free(ms[i].sizes); free(ms[i].verts); }
