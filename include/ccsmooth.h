@@ -2,13 +2,13 @@
  * ccsmooth — exact evaluation of Catmull–Clark subdivision surfaces with
  * smoother extraordinary points (the modified scheme of "Catmull-Clark
  * Subdivision Surfaces with Smoother Extra-ordinary Points", corrected by
- * SPEC.md), in dependency-free C99.
+ * docs/scheme.md), in dependency-free C99.
  *
  * Entry points, in call order:
  *
  *   Patch level (fixed memory, no mesh):
  *     ccs_patch_evaluate()      P and derivatives of one patch from its
- *                               2n+8 control points (SPEC §2 order)
+ *                               2n+8 control points (docs/scheme.md §2 order)
  *     ccs_patch_normal()        unit normal, also at the extraordinary vertex
  *     ccs_patch_evaluatef(), ccs_patch_normalf()  the same in float
  *     ccs_patch_evaluate_table()  the same with a run-time table
@@ -23,7 +23,7 @@
  *     ccs_surface_evaluate_grid() a ptex face on a uniform grid
  *     ccs_surface_bytes(), ccs_surface_ptex_face_count(), ...
  *
- * Conventions (see README.md):
+ * Conventions (docs/scheme.md §2):
  *   - ptex addressing: a quad is one face; an n-gon (n != 4) is n
  *     consecutive sub-faces, sub-face k being the quad at its k-th corner.
  *   - In a quad, (0,0) is its first vertex, u runs along its first edge
@@ -37,7 +37,7 @@
  *     limit curve, parametrised linearly from each side (a quad's full edge
  *     against an n-gon sub-face's half edge: u' = 2u).
  *
- * Build configurations (Meson options, README "Embedding"):
+ * Build configurations (Meson options, docs/embedding.md):
  *   real=double (default): static tables and the patch level in double;
  *     the float twins take and return float and compute in double.
  *   real=float: static tables in float and ccs_patch_evaluatef() /
@@ -93,7 +93,7 @@ extern "C" {
 typedef enum ccs_status {
     ccs_status_ok = 0,
     /* Success at (u,v) = (0,0) of an extraordinary patch: P is the limit
-     * point, every derivative is 0 (they tend to 0 or infinity, SPEC §9);
+     * point, every derivative is 0 (they tend to 0 or infinity, docs/scheme.md §9);
      * ccs_patch_normal() / the N output give the limit normal. */
     ccs_status_ok_corner = 1,
     ccs_status_invalid_argument = 2,  /* NULL pointer, count < 0, ... */
@@ -132,11 +132,11 @@ CCS_API const char *ccs_status_string(ccs_status status);
 typedef enum ccs_rule {
     ccs_rule_catmull_clark = 0,  /* plain Catmull–Clark; delta ignored */
     ccs_rule_paper = 1,          /* the paper's face-point blend, delta in [0,1] */
-    ccs_rule_tuned = 2           /* bounded curvature at every valence (TUNED.md);
+    ccs_rule_tuned = 2           /* bounded curvature at every valence (docs/tuned.md);
                                     delta ignored */
 } ccs_rule;
 
-/* delta value that selects the per-valence default delta*(n) of SPEC §8. */
+/* delta value that selects the per-valence default delta*(n) of docs/scheme.md §8. */
 #define CCS_DELTA_DEFAULT (-1.0)
 
 /* A scheme. All-zero is plain Catmull–Clark. Pass NULL wherever a scheme is
@@ -146,7 +146,7 @@ typedef struct ccs_scheme {
     double delta;  /* in [0,1], or CCS_DELTA_DEFAULT; 1 = plain CC */
 } ccs_scheme;
 
-/* The default delta*(n) of SPEC §8 for valence n (3 <= n <= hard cap):
+/* The default delta*(n) of docs/scheme.md §8 for valence n (3 <= n <= hard cap):
  * the delta in [0,1] bringing mu/lambda1^2 closest to 1 while lambda1 stays
  * strictly subdominant. Returns -1 for an invalid valence; 1 for n = 4.
  * Where the paper's static table of n is baked in, its delta (the same
@@ -155,7 +155,7 @@ typedef struct ccs_scheme {
  * machine's. */
 CCS_API double ccs_default_delta(int valence);
 
-/* Parameters of the tuned rule at valence n (TUNED.md): vertex rule
+/* Parameters of the tuned rule at valence n (docs/tuned.md): vertex rule
  * V' = alpha V + beta avg(E) + gamma avg(F); face filter with Fourier
  * response 1, kappa (omega = +-1), sigma (omega = +-2), 0 otherwise;
  * lambda1 the subdominant eigenvalue (cup and saddle are lambda1^2). */
@@ -181,7 +181,7 @@ CCS_API int ccs_has_static_table(const ccs_scheme *scheme, int valence);
 CCS_API int ccs_real_bytes(void);
 
 /* ------------------------------------------------------------------------ */
-/* Per-valence tables (SPEC §4, §7).                                         */
+/* Per-valence tables (docs/scheme.md §4, §7).                                         */
 
 /* A table: the eigen-structure of one (rule, delta, valence). Opaque; the
  * static ones live in read-only memory, run-time ones in caller memory. */
@@ -220,7 +220,7 @@ CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
 
 /* Evaluates one patch at (u,v) in [0,1]^2.
  *
- * ctrl: 3*(2n+8) doubles (xyz), in the order of SPEC §2:
+ * ctrl: 3*(2n+8) doubles (xyz), in the order of docs/scheme.md §2:
  *   [V, E_1..E_n, F_1..F_n, I_1..I_7]. For n = 4 these 16 points are the
  *   regular 4x4 grid (F_3 at (-1,-1)) and the patch is the plain bicubic
  *   B-spline, for every rule.
@@ -232,15 +232,15 @@ CCS_API ccs_scheme ccs_table_scheme(const ccs_table *table);
  * ccs_patch_evaluate_table). In a real=float build it computes in float
  * (see the top of this header). No allocation; stack sized by the Meson
  * option max_valence: 4.7 KB on x86-64 at the default 32, 1.5 KB on a
- * Cortex-M4F at 8 (README "Embedding"). */
+ * Cortex-M4F at 8 (docs/embedding.md). */
 CCS_API ccs_status ccs_patch_evaluate(const ccs_scheme *scheme, int valence,
                                       const double *ctrl, double u, double v,
                                       double *out);
 
 /* ccs_patch_evaluate() in float: ctrl 3*(2n+8) floats, out 18 floats.
  * Computes in float with float tables in a real=float build (P within
- * 1e-7 of the net's size, derivatives within 2e-5 relative, README
- * "Embedding"); in double, rounding the result, in a real=double build.
+ * 1e-7 of the net's size, derivatives within 2e-5 relative,
+ * docs/embedding.md); in double, rounding the result, in a real=double build.
  * No allocation, and no double arithmetic in a real=float build; stack
  * 1.1 KB on a Cortex-M4F at max_valence 8. */
 CCS_API ccs_status ccs_patch_evaluatef(const ccs_scheme *scheme, int valence,
@@ -255,9 +255,9 @@ CCS_API ccs_status ccs_patch_evaluate_table(const ccs_table *table,
 
 /* Unit normal of the patch at (u,v), from Su x Sv normalised, and at (0,0)
  * of an extraordinary patch the limit normal from the subdominant
- * eigen-components (SPEC §9). Finite for every (u,v) in [0,1]^2 unless the
- * control net is degenerate. table NULL: the static table of (scheme,
- * valence) is used as in ccs_patch_evaluate. */
+ * eigen-components (docs/scheme.md §9). Finite for every (u,v) in [0,1]^2
+ * unless the control net is degenerate. The table is the static one of
+ * (scheme, valence), as in ccs_patch_evaluate. */
 CCS_API ccs_status ccs_patch_normal(const ccs_scheme *scheme, int valence,
                                     const double *ctrl, double u, double v,
                                     double *out_normal);
@@ -272,8 +272,10 @@ CCS_API ccs_status ccs_patch_normalf(const ccs_scheme *scheme, int valence,
  * are expressed in the frame of the subdominant pair, whose normal
  * components are set to exactly 0 (a perturbation of the order of the
  * rounding of the net), so curvature keeps its relative precision down to
- * the deepest levels (TUNED.md "Numerics"). H > 0 where the surface bends
- * towards the normal Su x Sv. Static tables as ccs_patch_evaluate; see
+ * the deepest levels (docs/tuned.md "Numerics").
+ * Sign of H, everywhere in ccsmooth (library, CLI, glTF attributes):
+ * H > 0 where the surface bends away from its normal Su x Sv, so a sphere
+ * with outward normals has H = +1/r and K = 1/r^2. Static tables as ccs_patch_evaluate; see
  * ccs_patch_curvature_table for others. */
 CCS_API ccs_status ccs_patch_curvature(const ccs_scheme *scheme, int valence,
                                        const double *ctrl, double u, double v,
@@ -286,7 +288,6 @@ CCS_API ccs_status ccs_patch_curvature_table(const ccs_table *table,
 /* ------------------------------------------------------------------------ */
 /* Mesh level.                                                              */
 
-/* A control mesh described by caller arrays (read during build only). */
 /* Boundary interpolation of open meshes, as OpenSubdiv's
  * Sdc::Options::VtxBoundaryInterpolation (EDGE_AND_CORNER, EDGE_ONLY).
  * Boundary edge point = midpoint, boundary vertex point =
@@ -304,6 +305,7 @@ typedef enum ccs_boundary {
  * ccs_status_valence_too_high. */
 #define CCS_FAN_CAP 32
 
+/* A control mesh described by caller arrays (read during build only). */
 typedef struct ccs_mesh {
     int vertex_count;
     const double *positions;   /* xyz of vertex i at positions + i*stride */
@@ -355,7 +357,7 @@ CCS_API ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh,
  * ccs_surface_analysis_bytes() (the topology could be read), else the
  * bound. Non-quads and neighbouring
  * extraordinary vertices are handled by up to two plain Catmull–Clark steps
- * (SPEC §1). Run-time tables needed by the scheme are computed into the same
+ * (docs/scheme.md §1). Run-time tables needed by the scheme are computed into the same
  * memory. On success *out_surface points into `memory`; the surface uses
  * its first ccs_surface_bytes() bytes and contains no pointers into the
  * rest, so the caller may shrink the block (realloc) or memcpy the surface
@@ -408,9 +410,9 @@ typedef struct ccs_outputs {
 /* Evaluates `count` samples. Derivatives are with respect to the ptex
  * face's (u,v). All samples are checked first: on an invalid one nothing is
  * written and err->sample names it. No allocation. Stack (gcc -O2,
- * x86-64): 1.7 KB, plus 48 (2n+8) bytes for a sample within 1/8 of an
- * extraordinary vertex of valence n (12.7 KB at n = 128) or 48 (6k+3)
- * within 1/8 of a fan vertex of k faces (9.4 KB at k = CCS_FAN_CAP). */
+ * x86-64): 1.7 KB, plus 48 (6k+3) bytes for a sample within 1/8 of a fan
+ * vertex of k faces (9.4 KB at k = CCS_FAN_CAP); samples near an
+ * extraordinary vertex need no more (its eigen coefficients are stored). */
 CCS_API ccs_status ccs_surface_evaluate(const ccs_surface *surface,
                                         const ccs_sample *samples,
                                         size_t count, const ccs_outputs *out,
@@ -432,8 +434,8 @@ CCS_API ccs_status ccs_surface_evaluate_grid(const ccs_surface *surface,
  * may be NULL), computed robustly near extraordinary vertices as
  * ccs_patch_curvature() does. At an extraordinary vertex itself (the
  * corner) curvature is generally discontinuous and is reported as NaN.
- * H > 0 where the surface bends towards the normal Su x Sv. Samples are
- * checked first as in ccs_surface_evaluate(). No allocation. */
+ * Sign of H as ccs_patch_curvature(): +1/r on a sphere with outward
+ * normals. Samples are checked first as in ccs_surface_evaluate(). No allocation. */
 CCS_API ccs_status ccs_surface_curvature(const ccs_surface *surface,
                                          const ccs_sample *samples,
                                          size_t count, double *out_K,

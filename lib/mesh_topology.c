@@ -6,7 +6,6 @@
 
 #include <math.h>
 #include <stdarg.h>
-#include <stdio.h>
 #include <string.h>
 
 void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
