@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI embedded stage (issue 6, README "Embedding"). Run from .ci/run after
+# CI embedded stage (issue 6, docs/embedding.md). Run from .ci/run after
 # the main tests; assumes tools/setup-debian.sh has run (apt-get update
 # done, ./build configured) and installs gcc-arm-none-eabi,
 # libnewlib-arm-none-eabi, qemu-system-arm and gcc-multilib itself.
@@ -28,6 +28,8 @@ set -uo pipefail
 # Parsed whole before it runs, like ci-hardening.sh.
 {
 cd "$(dirname "$0")/.."
+# The Meson that configured ./build (tools/setup-debian.sh), never a bare one.
+MESON=${MESON:-python3 -m mesonbuild.mesonmain}
 STAGES=${STAGES:-"m4f-float m4f-double m4f-paper-os m4f-default m32 float-host"}
 JOBS=${JOBS:-$(nproc)}
 FAILED=""
@@ -53,7 +55,7 @@ echo "toolchain: $(arm-none-eabi-gcc --version | head -1); $(qemu-system-arm --v
 
 setup() {  # dir, options...
     local dir=$1; shift
-    if [ -d "$dir" ]; then meson setup --reconfigure "$dir" "$@"; else meson setup "$dir" "$@"; fi
+    if [ -d "$dir" ]; then $MESON setup --reconfigure "$dir" "$@"; else $MESON setup "$dir" "$@"; fi
 }
 CORE="-Dcli=disabled -Dopencl=disabled -Dopensubdiv=disabled"
 M4F="--cross-file cross/arm-cortex-m4f.ini $CORE -Dtests=false"
@@ -66,7 +68,7 @@ embedded() {  # name, dir, options...
     log=$(mktemp)
     if setup "$dir" "$@" >"$log" 2>&1 || { cat "$log"; false; }; then
         if ninja -C "$dir" -j"$JOBS" >/dev/null; then
-            meson test -C "$dir" --no-rebuild --suite embedded -v 2>&1 \
+            $MESON test -C "$dir" --no-rebuild --suite embedded -v 2>&1 \
                 | grep -vE '^(>>>|==+|-+|―+|\s*$)' | grep -vE 'MALLOC_PERTURB_|^ *[0-9]+/[0-9]+ .*RUNNING'
             [ "${PIPESTATUS[0]}" -eq 0 ] || fail "$name"
         else
@@ -102,7 +104,7 @@ if has m32; then
     log=$(mktemp)
     if setup build-m32 --cross-file cross/i686-linux-m32.ini $CORE >"$log" 2>&1 \
         && ninja -C build-m32 -j"$JOBS" >/dev/null; then
-        meson test -C build-m32 --no-rebuild --print-errorlogs --suite unit --suite oracle --suite fuzz \
+        $MESON test -C build-m32 --no-rebuild --print-errorlogs --suite unit --suite oracle --suite fuzz \
             --suite hardening --suite embedded || fail m32
         build-m32/embedded/test_target | grep -E '^(worst|stack high|PASS|FAIL)' || true
     else

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Size table of ccsmooth build directories (README "Embedding").
+"""Size table of ccsmooth build directories (docs/embedding.md).
 
 For each build directory: its configuration (real, static_rules,
 max_valence, optimisation, from lib/ccs_config.h and `meson introspect`),
@@ -18,6 +18,10 @@ import os
 import re
 import subprocess
 import sys
+
+# The Meson of tools/setup-debian.sh ($MESON, else this Python's mesonbuild),
+# never a bare `meson` (it may be missing or Debian's older one).
+MESON = os.environ.get('MESON', '').split() or [sys.executable, '-m', 'mesonbuild.mesonmain']
 
 RULES = ['cc', 'paper', 'tuned']
 
@@ -54,7 +58,7 @@ def config(build):
     text = open(os.path.join(build, 'lib', 'ccs_config.h')).read()
     val = {m.group(1): int(m.group(2)) for m in re.finditer(r'#define (\w+) (\d+)', text)}
     rules = [r for i, r in enumerate(RULES) if val['CCS_STATIC_RULE_MASK'] >> i & 1]
-    opts = json.loads(subprocess.run(['meson', 'introspect', '--buildoptions', build], check=True,
+    opts = json.loads(subprocess.run(MESON + ['introspect', '--buildoptions', build], check=True,
                                      capture_output=True, text=True).stdout)
     opt = {o['name']: o['value'] for o in opts}
     cross = opt.get('cross_file') or []
@@ -70,7 +74,7 @@ def config(build):
 def size_program(build):
     """The cross file's `size`, else the host's."""
     try:
-        info = json.loads(subprocess.run(['meson', 'introspect', '--machines', build], check=True,
+        info = json.loads(subprocess.run(MESON + ['introspect', '--machines', build], check=True,
                                          capture_output=True, text=True).stdout)
         if info['host']['system'] == 'none':
             return 'arm-none-eabi-size'
