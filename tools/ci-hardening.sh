@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CI hardening stages (issue 4). Run from .ci/run after the normal build and
-# `meson test -C build`; assumes tools/setup-debian.sh has run (./build
+# README's test command; assumes tools/setup-debian.sh has run (./build
 # exists, with the CLI when tinygltf was found) and installs clang-14,
 # libclang-rt-14-dev and valgrind itself. Budget: <= 25 minutes on 2 cores,
 # fuzzing <= 10 of them. Every stage runs; the script fails if any failed.
@@ -25,11 +25,14 @@ set -uo pipefail
 {
 cd "$(dirname "$0")/.."
 ROOT=$PWD
+# The Meson that configured ./build (tools/setup-debian.sh): never a bare
+# `meson`, which may be missing or Debian's older one.
+MESON=${MESON:-python3 -m mesonbuild.mesonmain}
 STAGES=${STAGES:-"asan valgrind tsan fuzz"}
 FUZZ_SECONDS=${FUZZ_SECONDS:-210}
 FUZZ_JOBS=${FUZZ_JOBS:-2}
 JOBS=${JOBS:-$(nproc)}
-SHARED=${SHARED:-$ROOT/../shared}
+MESHES=$ROOT/tests/data/meshes
 BUILD=${BUILD:-build}
 # Too slow under memcheck for the CI budget: long numeric sweeps (minutes
 # natively or 10+ minutes under memcheck: test_threads runs 2 x 20 rounds
@@ -64,7 +67,7 @@ fi
 
 setup() {  # dir, options...
     local dir=$1; shift
-    if [ -d "$dir" ]; then meson setup --reconfigure "$dir" "$@"; else meson setup "$dir" "$@"; fi
+    if [ -d "$dir" ]; then $MESON setup --reconfigure "$dir" "$@"; else $MESON setup "$dir" "$@"; fi
 }
 
 # ---- 1. ASan + UBSan -------------------------------------------------------
@@ -72,7 +75,7 @@ if has asan; then
     stage "asan (gcc, -Db_sanitize=address,undefined)"
     if setup build-asan -Db_sanitize=address,undefined -Db_lundef=false >/dev/null \
         && ninja -C build-asan -j"$JOBS"; then
-        meson test -C build-asan --no-rebuild --print-errorlogs --timeout-multiplier 3 || fail asan
+        $MESON test -C build-asan --no-rebuild --print-errorlogs --timeout-multiplier 3 || fail asan
     else
         fail asan-build
     fi
@@ -80,7 +83,7 @@ fi
 
 # ---- 2. valgrind -----------------------------------------------------------
 if has valgrind; then
-    stage "valgrind (meson test -C $BUILD --setup valgrind)"
+    stage "valgrind ($MESON test -C $BUILD --setup valgrind)"
     ninja -C "$BUILD" -j"$JOBS" >/dev/null || fail valgrind-build
     tests=()
     while read -r t; do
@@ -89,9 +92,9 @@ if has valgrind; then
         case " $VALGRIND_SKIP " in *" $name "*) continue;; esac
         case " $VALGRIND_SKIP_SUITES " in *" $suite "*) continue;; esac
         tests+=("$name")
-    done < <(meson test -C "$BUILD" --list 2>/dev/null | grep ' - ')
+    done < <($MESON test -C "$BUILD" --list 2>/dev/null | grep ' - ')
     echo "valgrind: ${#tests[@]} tests; skipped: $VALGRIND_SKIP, suites $VALGRIND_SKIP_SUITES"
-    meson test -C "$BUILD" --no-rebuild --setup valgrind --timeout-multiplier 10 --print-errorlogs "${tests[@]}" || fail valgrind
+    $MESON test -C "$BUILD" --no-rebuild --setup valgrind --timeout-multiplier 10 --print-errorlogs "${tests[@]}" || fail valgrind
     if [ -x "$BUILD"/cli/ccsmooth ]; then
         VG="valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible --quiet"
         out=$(mktemp -d)
@@ -105,15 +108,15 @@ if has valgrind; then
                 echo "valgrind cli: ccsmooth $* -> rc $rc, clean"
             fi
         }
-        cli 0 tessellate "$SHARED/meshes/catmark_cube.obj" -o "$out/cube.glb" --level 3
-        cli 0 tessellate "$SHARED/meshes/catmark_torus.obj" -o "$out/torus.gltf" --tolerance 0.01 --curvature
-        cli 0 tessellate "$SHARED/meshes/catmark_pyramid.obj" -o "$out/pyr.glb" --level 2 --scheme cc --ptex-uv
+        cli 0 tessellate "$MESHES/catmark_cube.obj" -o "$out/cube.glb" --level 3
+        cli 0 tessellate "$MESHES/catmark_torus.obj" -o "$out/torus.gltf" --tolerance 0.01 --curvature
+        cli 0 tessellate "$MESHES/catmark_pyramid.obj" -o "$out/pyr.glb" --level 2 --scheme cc --ptex-uv
         cli 0 tessellate "$ROOT/examples/$(ls examples | grep -m1 '\.obj$')" -o "$out/ex.glb" --level 2
-        cli 0 tessellate "$SHARED/meshes/catmark_smoothtris0.obj" -o "$out/tris.glb" --level 1 --scheme tuned
-        cli 0 info "$SHARED/meshes/catmark_toroidal_tet.obj"
-        cli 0 curvature "$SHARED/meshes/catmark_cube.obj"
+        cli 0 tessellate "$MESHES/catmark_smoothtris0.obj" -o "$out/tris.glb" --level 1 --scheme tuned
+        cli 0 info "$MESHES/catmark_toroidal_tet.obj"
+        cli 0 curvature "$MESHES/catmark_cube.obj"
         printf '0 0 0\n1 0.5 0.5\n2 1e-300 0\n' > "$out/samples"
-        $VG "$BUILD"/cli/ccsmooth eval "$SHARED/meshes/catmark_cube.obj" <"$out/samples" >"$out/eval" 2>"$out/stderr"
+        $VG "$BUILD"/cli/ccsmooth eval "$MESHES/catmark_cube.obj" <"$out/samples" >"$out/eval" 2>"$out/stderr"
         rc=$?; echo "valgrind cli: ccsmooth eval catmark_cube.obj -> rc $rc"; [ "$rc" -eq 0 ] || { cat "$out/stderr"; fail valgrind-cli; }
         # Error paths: must fail cleanly (non-zero, no memcheck error or leak).
         cli 1 tessellate "$ROOT/tests/data/bad/nonmanifold_edge.obj" -o "$out/x.glb"
@@ -133,7 +136,7 @@ if has tsan; then
             -Dopencl=disabled >/dev/null \
         && ninja -C build-tsan -j"$JOBS" tests/hardening/test_hard_threads tests/unit/test_threads; then
         TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-            meson test -C build-tsan --no-rebuild --print-errorlogs hard_threads test_threads || fail tsan
+            $MESON test -C build-tsan --no-rebuild --print-errorlogs hard_threads test_threads || fail tsan
         # The tool's threads: the surface built alongside the topology and
         # triangles, evaluation threads streaming into the file (a race in
         # them was found this way), in memory with curvature, adaptive.
@@ -191,22 +194,47 @@ if has fuzz; then
             rc=$(cat "$work/$t/rc")
             echo "fuzz: $t: ${execs:-?} executions in ${secs:-?} s, corpus $(ls "$work/$t/corpus" | wc -l) inputs, rc $rc"
             total=$((total + ${execs:-0}))
-            if [ "$rc" -ne 0 ] || [ -n "$(ls -A "$work/$t/art")" ]; then
+            # A slow unit or a timeout is a finding only if it reproduces
+            # alone: on a loaded 2-core machine libFuzzer also saves inputs
+            # that were slow only because the cores were busy.
+            real=0 load=0
+            for a in "$work/$t/art/"*; do
+                [ -e "$a" ] || continue
+                case $(basename "$a") in
+                    slow-unit-*) limit=10 ;;
+                    timeout-*) limit=20 ;;
+                    *) limit=0 ;;
+                esac
+                if [ "$limit" -gt 0 ]; then
+                    t1=$(date +%s%N)
+                    timeout 300 build-fuzz/tests/hardening/$t -timeout=300 -report_slow_units=300 -rss_limit_mb=2048 \
+                        "$a" >"$work/$t/replay" 2>&1
+                    rrc=$? ms=$(( ($(date +%s%N) - t1) / 1000000 ))
+                    if [ "$rrc" -eq 0 ] && [ "$ms" -lt $((limit * 1000)) ]; then
+                        echo "fuzz: $t: $(basename "$a") replays alone in $ms ms (limit ${limit} s): the machine was busy, not a finding"
+                        load=1
+                        continue
+                    fi
+                    echo "fuzz: $t: $(basename "$a") reproduces alone: rc $rrc in $ms ms"
+                fi
+                real=1
                 grep -E 'invariant failed|ERROR|runtime error|SUMMARY' "$work/$t/log" | head -20
                 mkdir -p "tests/fuzz/regressions/$t"
-                for a in "$work/$t/art/"*; do
-                    [ -e "$a" ] || continue
-                    dup=""
-                    for r in "tests/fuzz/regressions/$t/"*; do
-                        [ -f "$r" ] && cmp -s "$a" "$r" && dup=$r
-                    done
-                    if [ -n "$dup" ]; then
-                        echo "fuzz: $t: finding is the known regression $dup"
-                    else
-                        cp "$a" "tests/fuzz/regressions/$t/"
-                        echo "fuzz: $t: finding saved as tests/fuzz/regressions/$t/$(basename "$a")"
-                    fi
+                dup=""
+                for r in "tests/fuzz/regressions/$t/"*; do
+                    [ -f "$r" ] && cmp -s "$a" "$r" && dup=$r
                 done
+                if [ -n "$dup" ]; then
+                    echo "fuzz: $t: finding is the known regression $dup"
+                else
+                    cp "$a" "tests/fuzz/regressions/$t/"
+                    echo "fuzz: $t: finding saved as tests/fuzz/regressions/$t/$(basename "$a")"
+                fi
+            done
+            # rc != 0 with no artifact (or only load-slow ones that do not
+            # explain it) is a failure too: the log says why.
+            if [ "$real" -eq 1 ] || { [ "$rc" -ne 0 ] && [ "$load" -eq 0 ]; }; then
+                [ "$real" -eq 1 ] || tail -20 "$work/$t/log"
                 fail "fuzz-$t"
             fi
         done
