@@ -200,7 +200,7 @@ CCS_API size_t ccs_table_bytes(int valence);
 
 /* Computes the table of (scheme, valence) into memory (8-byte aligned,
  * `bytes` >= ccs_table_bytes(valence)) and checks the eigen residuals
- * (|A X - X L|, |X^-1 X - I| <= 1e-12), answering ccs_status_table_failed
+ * (|A X - X L|, |X^-1 X - I| <= 1e-10), answering ccs_status_table_failed
  * when they fail. The table does not point outside `memory`, so it may be
  * moved with memcpy. */
 CCS_API ccs_status ccs_table_compute(const ccs_scheme *scheme, int valence,
