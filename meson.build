@@ -39,6 +39,8 @@ endif
 # The OpenCL library first: the CLI's eval can use it.
 subdir('opencl')
 subdir('cli')
+# The CMake package (after opencl: it describes libccsmooth_cl too).
+subdir('cmake')
 # The suite checks double results to 1e-12 and more: a real=float build
 # is checked by embedded/ instead.
 build_tests = get_option('tests') and get_option('real') == 'double'

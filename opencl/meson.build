@@ -31,4 +31,17 @@ if cl_dep.found() and cc.has_header('CL/cl.h', dependencies: cl_dep, required: o
     include_directories: inc,
     dependencies: [cl_dep, libm])
   meson.override_dependency('ccsmooth_cl', ccsmooth_cl_dep)
+
+  # libccsmooth_cl is static only, so -lOpenCL goes into the public Libs
+  # (a plain `pkg-config --libs` link needs it too) and the core comes from
+  # Requires: ccsmooth, after -lccsmooth_cl. Written out rather than
+  # generated from the target, which would repeat -lm -lccsmooth from its
+  # link_with. cl_host.c uses no hidden core symbol, so the shared
+  # libccsmooth serves it as well as the static one (tools/ci-packaging.sh
+  # links both ways).
+  pkg.generate(
+    name: 'ccsmooth_cl',
+    description: 'OpenCL batch evaluation of ccsmooth surfaces',
+    requires: 'ccsmooth',
+    libraries: ['-L${libdir}', '-lccsmooth_cl', '-lOpenCL'])
 endif
