@@ -23,6 +23,15 @@ foreach name, opts : unit_tests
   test(name, exe, suite: 'unit', timeout: opts.get('timeout'))
 endforeach
 
+# README.md's C example, exactly as users copy it: built and run.
+readme_c = custom_target('readme_example_c',
+  input: meson.project_source_root() / 'README.md',
+  output: 'readme_example.c',
+  command: [import('python').find_installation(), files('readme_code.py'), '@INPUT@', 'c', '@OUTPUT@'])
+test('readme_example', executable('readme_example', readme_c,
+    include_directories: test_inc, dependencies: test_dep),
+  suite: 'unit', timeout: 30)
+
 if have_cpp
   test_header_cpp = executable('test_header_cpp', 'test_header_cpp.cpp',
     cpp_args: ['-Wall', '-Wextra', '-pedantic'],
