@@ -269,6 +269,34 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
 unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
                                      unsigned long long H);
 
+/* ---- patch control points (patch_gather.c) and patch data (patch_fill.c) */
+
+/* The 2n+8 vertices of the patch whose EV is the origin of h0 (docs/scheme.md
+ * §2 order). */
+void ccs__gather_net(const ccs_hemesh *m, int h0, int n, int *ids);
+/* Vertices of the 3x3 block around the origin c of half-edge h (of a quad)
+ * in h's frame, x along h and y along the reverse of prev(h): blk[y][x],
+ * c at [1][1], -1 where a face is missing (boundary). */
+void ccs__corner_block(const ccs_hemesh *m, int h, int blk[3][3]);
+/* The four corner blocks of a regular quad from half-edge h0. */
+void ccs__regular_blocks(const ccs_hemesh *m, int h0, int blk[4][3][3]);
+/* Fan flags (CCSK_FAN_*) and net ids (CCSK_FAN_NET(k) entries, -1: none)
+ * of a fan vertex v. */
+int ccs__fan_flags(const ccs_hemesh *m, int v);
+void ccs__fan_ids(const ccs_hemesh *m, int v, int *ids);
+
+/* Regular grid (48 doubles) from the corner blocks, phantoms where missing. */
+void ccs__fill_regular(const double *pos, int blk[4][3][3], double *grid);
+/* The 16 grid ids of a regular quad without missing points (0 if one is). */
+int ccs__regular_grid_ids(int blk[4][3][3], int ids[16]);
+/* Fan record (CCSK_FAN_DOUBLES(k)); work: ccs__fan_work(k) doubles. */
+void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work);
+size_t ccs__fan_work(int k);
+/* EV patch data (CCS_EV_DOUBLES(n)) from its gathered net G; C = Proj G. */
+void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double *e);
+/* Ring record (CCS_RING_DOUBLES(n)) from its 2n+1 ring ids and C. */
+void ccs__fill_ring(const double *pos, const int *ring_ids, int n, const double *C, double *r);
+
 void ccs__set_error(ccs_error *err, ccs_status st, int face, int vertex,
                     int v0, int v1, const char *fmt, ...);
 

@@ -39,6 +39,8 @@ core_sources = files(
   'curvature.c',
   'mesh_topology.c',
   'mesh_refine.c',
+  'patch_gather.c',
+  'patch_fill.c',
   'surface_build.c',
   'surface_eval.c',
   'surface_grid.c',

@@ -147,8 +147,6 @@ static size_t boundary_half_edges(const ccs_hemesh *m)
     return b;
 }
 
-/* Scratch doubles of build_fan for a fan of k faces. */
-static size_t fan_scratch(int k) { return (2 + CCSK_FAN_CELL_LEVELS + 1) * 3 * (size_t)CCSK_FAN_NET(k); }
 
 /* Exact bytes of the whole build (front and back of the arena) once the
  * level-0 mesh is known, mirroring the allocations below: level sizes
@@ -208,7 +206,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     }
     ndata += 48 * (F - evp - fanp) + evd;
     front += A8(8 * ndata);
-    unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * fan_scratch(maxk)) : 0);
+    unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * ccs__fan_work(maxk)) + A8(4ull * CCSK_FAN_NET(maxk)) : 0);
     return front + back + (table_scratch > gather ? table_scratch : gather);
 #undef A8
 }
@@ -274,171 +272,6 @@ static int isolation_level(const ccs_hemesh *m)
         if (patch_kind(m, g, &q) == PK_NOT_ISOLATED) return 1;
     }
     return 0;
-}
-
-/* The 2n+8 vertices of the patch whose EV is the origin of h0 (docs/scheme.md §2
- * order). */
-static void gather_net(const ccs_hemesh *m, int h0, int n, int *ids)
-{
-    int h = h0;
-    for (int j = 0; j < n; ++j) {
-        ids[1 + j] = ccs__dest(m, h);
-        ids[1 + n + j] = ccs__dest(m, ccs__next(m, h));
-        h = m->twin[ccs__prev(m, h)];
-    }
-    ids[0] = m->vert[h0];
-#define STEP(x) m->twin[ccs__prev(m, (x))]
-    int a = STEP(m->twin[h0]);                     /* E1 -> Fn */
-    ids[2 * n + 1] = ccs__dest(m, ccs__next(m, a)); /* I1 */
-    a = STEP(a);                                   /* E1 -> I2 */
-    ids[2 * n + 2] = ccs__dest(m, a);               /* I2 */
-    ids[2 * n + 3] = ccs__dest(m, ccs__next(m, a)); /* I3 */
-    int b = STEP(STEP(ccs__next(m, ccs__next(m, h0)))); /* F1 -> I3 */
-    ids[2 * n + 4] = ccs__dest(m, ccs__next(m, b)); /* I4 */
-    b = STEP(b);                                   /* F1 -> I5 */
-    ids[2 * n + 5] = ccs__dest(m, b);               /* I5 */
-    ids[2 * n + 6] = ccs__dest(m, ccs__next(m, b)); /* I6 */
-    int c = STEP(STEP(ccs__prev(m, h0)));          /* E2 -> I6 */
-    ids[2 * n + 7] = ccs__dest(m, ccs__next(m, c)); /* I7 */
-#undef STEP
-}
-
-/* Vertices of the 3x3 block around the origin c of half-edge h (of a quad)
- * in h's frame, x along h and y along the reverse of prev(h): blk[y][x],
- * c at [1][1], -1 where a face is missing (boundary). */
-static void corner_block(const ccs_hemesh *m, int h, int blk[3][3])
-{
-    for (int y = 0; y < 3; ++y)
-        for (int x = 0; x < 3; ++x) blk[y][x] = -1;
-    blk[1][1] = m->vert[h];
-    blk[1][2] = ccs__dest(m, h);
-    blk[2][2] = ccs__dest(m, ccs__next(m, h));
-    blk[2][1] = m->vert[ccs__prev(m, h)];
-    int t1 = m->twin[ccs__prev(m, h)];  /* c -> (1,2), face [0,1] x [1,2] */
-    if (t1 >= 0) {
-        blk[2][0] = ccs__dest(m, ccs__next(m, t1));
-        blk[1][0] = ccs__dest(m, ccs__next(m, ccs__next(m, t1)));
-        int t2 = m->twin[ccs__prev(m, t1)];  /* c -> (0,1), face [0,1]^2 */
-        if (t2 >= 0) {
-            blk[0][0] = ccs__dest(m, ccs__next(m, t2));
-            blk[0][1] = ccs__dest(m, ccs__next(m, ccs__next(m, t2)));
-        }
-    }
-    int t3 = m->twin[h];  /* (2,1) -> c, face [1,2] x [0,1] */
-    if (t3 >= 0) {
-        int u = ccs__next(m, t3);  /* c -> (1,0) */
-        blk[0][1] = ccs__dest(m, u);
-        blk[0][2] = ccs__dest(m, ccs__next(m, u));
-        int w = m->twin[u];        /* (1,0) -> c, face [0,1]^2 */
-        if (w >= 0) {
-            blk[1][0] = ccs__dest(m, ccs__next(m, w));
-            blk[0][0] = ccs__dest(m, ccs__next(m, ccs__next(m, w)));
-        }
-    }
-}
-
-/* The 4x4 B-spline grid (row-major in v, ptex-oriented from h0) of a quad
- * with four regular corners: each corner's 3x3 block, missing points
- * extrapolated across the boundary (2 P - Q, first across y = 0 then
- * across x = 0, which also gives a corner's diagonal phantom). */
-static void gather_regular(const ccs_hemesh *m, int h0, double *grid)
-{
-    static const int cx[4] = {1, 2, 2, 1}, cy[4] = {1, 1, 2, 2};
-    static const int xd[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-    int h = h0;
-    for (int r = 0; r < 4; ++r, h = ccs__next(m, h)) {
-        int blk[3][3];
-        double p[3][3][3];
-        corner_block(m, h, blk);
-        for (int y = 0; y < 3; ++y)
-            for (int x = 0; x < 3; ++x)
-                if (blk[y][x] >= 0) memcpy(p[y][x], m->pos + 3 * (size_t)blk[y][x], sizeof(double) * 3);
-        if (blk[0][1] < 0)
-            for (int x = 0; x < 3; ++x)
-                if (x > 0 || blk[1][0] >= 0)
-                    for (int c = 0; c < 3; ++c) p[0][x][c] = 2.0 * p[1][x][c] - p[2][x][c];
-        if (blk[1][0] < 0)
-            for (int y = 0; y < 3; ++y)
-                for (int c = 0; c < 3; ++c) p[y][0][c] = 2.0 * p[y][1][c] - p[y][2][c];
-        /* Block (x, y) -> grid C_r + (x-1) xdir_r + (y-1) ydir_r, ydir_r = xdir_{r+1}. */
-        for (int y = 0; y < 3; ++y)
-            for (int x = 0; x < 3; ++x) {
-                int gx = cx[r] + (x - 1) * xd[r][0] + (y - 1) * xd[(r + 1) & 3][0];
-                int gy = cy[r] + (x - 1) * xd[r][1] + (y - 1) * xd[(r + 1) & 3][1];
-                memcpy(grid + 3 * (4 * gy + gx), p[y][x], sizeof(double) * 3);
-            }
-    }
-}
-
-/* Unit normals of a fan net's sectors at their (1,1) points one level
- * down (into sec[3k]) and their normalised average. */
-static void fan_normal(const double *net, int k, int flags, double *sec, double *nsum)
-{
-    nsum[0] = nsum[1] = nsum[2] = 0.0;
-    for (int i = 0; i < k; ++i) {
-        double pts[48], o[18], *nrm = sec + 3 * i;
-        ccsk_fan_cell(net, k, flags, i, 1, 1, pts);
-        ccsk_bspline16(pts, 0.0, 0.0, CCS_WANT_P | CCS_WANT_D1, o);
-        ccs__cross3(o + 3, o + 6, nrm);
-        ccs__normalize3(nrm);
-        for (int x = 0; x < 3; ++x) nsum[x] += nrm[x];
-    }
-    ccs__normalize3(nsum);
-}
-
-/* Fan record of vertex v (fan_kernels.h): its level-0 net from each
- * sector's (1,1) block, the limit point, the nets of the stored levels
- * relative to it, and the normal at v. */
-static void build_fan(const ccs_hemesh *m, int v, double *rec, double *work)
-{
-    int k = m->valence[v], flags = (m->vflags[v] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) |
-                                   (m->vflags[v] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
-    int N = 3 * CCSK_FAN_NET(k);
-    double *net = rec + CCSK_FAN_NET_AT;
-    int h = m->out_he[v];
-    for (int i = 0; i < k; ++i) {
-        int blk[3][3];
-        /* (1,1)'s half-edge towards (0,1): x = -a, y = -b about (1,1). */
-        corner_block(m, ccs__next(m, ccs__next(m, h)), blk);
-        for (int a = 0; a <= 2; ++a)
-            for (int b = 0; b <= 2; ++b) {
-                int id = blk[2 - b][2 - a];
-                double *o = net + 3 * ccsk_fan_index(k, i, a, b);
-                if (id >= 0) memcpy(o, m->pos + 3 * (size_t)id, sizeof(double) * 3);
-            }
-        if (i + 1 < k) h = m->twin[ccs__prev(m, h)];
-    }
-    if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
-        memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
-    double *L = rec;
-    for (int x = 0; x < 3; ++x)
-        L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
-             : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
-    for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
-    /* Levels 0..3 in the scratch (the record keeps level 3), and the
-     * cells of levels 1..3 from the level before each. */
-    double *lv = work + 2 * N;
-    memcpy(lv, net, sizeof(double) * N);
-    for (int l = 1; l <= CCSK_FAN_CELL_LEVELS; ++l) {
-        ccsk_fan_step(lv + (size_t)(l - 1) * N, k, flags, lv + (size_t)l * N);
-        for (int i = 0; i < k; ++i)
-            for (int c = 1; c < 4; ++c)
-                ccsk_fan_cell(lv + (size_t)(l - 1) * N, k, flags, i, c & 1, c >> 1,
-                              rec + ccsk_fan_cell_at(k, l, i, c & 1, c >> 1));
-    }
-    memcpy(net, lv + (size_t)CCSK_FAN_CELL_LEVELS * N, sizeof(double) * N);
-    /* Normals: each sector's at (2^-40, 2^-40), where the relative net still has
-     * full precision, and their average. At some boundary vertices the normals of
-     * the surface approach their limit only like d^0.1 at distance d, so a
-     * closed-form limit would not be what any tessellation shows. */
-    double *a = work, *b = work + N, nsum[3];
-    memcpy(a, net, sizeof(double) * N);
-    for (int l = CCSK_FAN_CELL_LEVELS; l < 39; ++l) {  /* net of level 39: cells of level 40 */
-        ccsk_fan_step(a, k, flags, b);
-        double *t = a; a = b; b = t;
-    }
-    fan_normal(a, k, flags, rec + CCSK_FAN_NORMALS_AT(k), nsum);
-    memcpy(rec + 3, nsum, sizeof nsum);
 }
 
 static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_arena *a,
@@ -559,7 +392,8 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     /* Gather scratch: 2n+8 ids and two nets; two fan nets. */
     int *ids = ccs__back(a, sizeof(int) * CCS_NET_SIZE(maxn));
     double *G = ccs__back(a, sizeof(double) * 6 * CCS_NET_SIZE(maxn));
-    double *fanwork = maxk ? ccs__back(a, sizeof(double) * fan_scratch(maxk)) : NULL;
+    double *fanwork = maxk ? ccs__back(a, sizeof(double) * ccs__fan_work(maxk)) : NULL;
+    int *fanids = maxk ? ccs__back(a, sizeof(int) * CCSK_FAN_NET(maxk)) : NULL;
     if (a->failed) return ccs_status_workspace_too_small;
     double *C = G + 3 * CCS_NET_SIZE(maxn);
 
@@ -573,7 +407,9 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         pt->pad = 0;
         if (kind == PK_REGULAR) {
             /* Regular: the grid from the cell's (0,0) corner, ptex-oriented. */
-            gather_regular(m, 4 * g + ((4 - pi.r) & 3), data + at);
+            int blk[4][3][3];
+            ccs__regular_blocks(m, 4 * g + ((4 - pi.r) & 3), blk);
+            ccs__fill_regular(m->pos, blk, data + at);
             pt->valence = 4; pt->rot = 0; pt->sector = 0; pt->ring = 0;
             at += 48;
             continue;
@@ -588,7 +424,8 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         if (kind == PK_FAN) {
             if (ring_of[ev] == counted) {
                 ring_of[ev] = at;
-                build_fan(m, ev, data + at, fanwork);
+                ccs__fan_ids(m, ev, fanids);
+                ccs__fill_fan(m->pos, fanids, n, ccs__fan_flags(m, ev), data + at, fanwork);
                 at += CCSK_FAN_DOUBLES(n);
             }
             pt->valence = -n;
@@ -598,41 +435,21 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         }
         int K = CCS_NET_SIZE(n);
         const ccs_table *t = ccs__surface_table(s, n);
-        gather_net(m, h0, n, ids);
+        ccs__gather_net(m, h0, n, ids);
         for (int k = 0; k < K; ++k) memcpy(G + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
         pt->valence = n;
-        ccs__coefficients(t, G, C);
         /* The vertex's ring record starts at the first patch seen, in the
-         * order of its ring from out_he. */
-        if (ring_of[ev] == counted) {
-            ring_of[ev] = at;
-            double *r = data + at;
-            gather_net(m, m->out_he[ev], n, ids);
-            for (int k = 0; k < 2 * n + 1; ++k) memcpy(r + 6 + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-            ccs__ev_corner(C, r, r + 3);
-            at += CCS_RING_DOUBLES(n);
-        }
+         * order of its ring from out_he; its limit point and normal come
+         * from that patch's c. */
+        int first = ring_of[ev] == counted;
+        if (first) { ring_of[ev] = at; at += CCS_RING_DOUBLES(n); }
         pt->ring = ring_of[ev];
         pt->data = at;
-        double *e = data + at;
-        const double *td = ccs__table_data(t);
-        const double *phi45 = td + K + (size_t)K * K, *w1 = phi45 + 45u * K;
-        const double *lambda = td;
-        for (int r = 0; r < CCS_NET45; ++r)
-            for (int x = 0; x < 3; ++x) {
-                /* net(m) = Phi45 Lambda^(m-2) c for m = 2, 3; W1 G for m = 1. */
-                double s1 = 0.0, s2 = 0.0, s3 = 0.0;
-                for (int j = 0; j < K; ++j) {
-                    s1 += w1[(size_t)r * K + j] * G[3 * j + x];
-                    s2 += phi45[(size_t)r * K + j] * C[3 * j + x];
-                    s3 += phi45[(size_t)r * K + j] * lambda[j] * C[3 * j + x];
-                }
-                e[CCS_EV_NET1 + 3 * r + x] = s1;
-                e[CCS_EV_NET2 + 3 * r + x] = s2;
-                e[CCS_EV_NET3 + 3 * r + x] = s3;
-            }
-        memcpy(e + CCS_EV_I, G + 3 * (2 * n + 1), sizeof(double) * 21);
-        memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
+        ccs__fill_ev(t, n, G, C, data + at);
+        if (first) {
+            ccs__gather_net(m, m->out_he[ev], n, ids);
+            ccs__fill_ring(m->pos, ids, n, C, data + pt->ring);
+        }
         at += CCS_EV_DOUBLES(n);
     }
     (void)at;
