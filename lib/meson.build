@@ -41,6 +41,7 @@ core_sources = files(
   'mesh_refine.c',
   'patch_gather.c',
   'patch_fill.c',
+  'surface_layout.c',
   'surface_build.c',
   'surface_eval.c',
   'surface_grid.c',

@@ -58,4 +58,37 @@ static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
     return r->ptr ? r->ptr : (r->off ? CCS_CAT(s, r->off, ccs_table) : NULL);
 }
 
+/* ---- the static part of a surface (surface_layout.c) -------------------- */
+
+/* Kinds of vertices at the patch level and of patches. */
+enum { VK_REGULAR, VK_EV, VK_FAN };
+enum { PK_REGULAR, PK_EV, PK_FAN, PK_NOT_ISOLATED };
+
+/* Regular: interior valence 4, boundary of two faces, corner of one face;
+ * EV: other interior smooth vertices; fan: other boundary vertices and
+ * corners. */
+int ccs__vertex_kind(const ccs_hemesh *m, int v);
+/* Kind of the patch of quad g, with the corner q of its special vertex. */
+int ccs__patch_kind(const ccs_hemesh *m, int g, int *corner);
+/* Plain steps before every quad forms a patch (0..2). */
+int ccs__isolation_level(const ccs_hemesh *m0);
+/* Bytes of a run-time table of valence n inside a surface. */
+size_t ccs__table_total(int n);
+/* Index of the patch record of level-L face g. */
+int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g);
+
+typedef struct ccs_layout {
+    size_t ndata;         /* doubles of the data array */
+    int maxn, maxk;       /* largest EV valence (>= 4) and fan size (0: none) */
+    unsigned char *info;  /* per level-L face: kind | first << 2 | corner << 3,
+                             first: it writes its vertex's ring or fan record */
+} ccs_layout;
+
+/* Lays out the surface s (its header, tables and base-ptex array already at
+ * the front of the arena) over the level-L mesh m: ptex arrays, patch
+ * records, run-time tables (front), info (back). The data array comes next,
+ * at the front, from the caller. */
+ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
+                               const int *base_ptex, ccs_arena *a, ccs_surface *s, ccs_layout *lo, ccs_error *err);
+
 #endif

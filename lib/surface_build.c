@@ -60,7 +60,6 @@ static ccs_status read_counts(const ccs_mesh *m, counts *c)
     return ccs_status_ok;
 }
 
-static size_t table_total(int n) { return ALIGN8(sizeof(ccs_table)) + 8 * CCS_TABLE_DOUBLES(CCS_NET_SIZE(n)); }
 
 /* Whether valence n of this scheme has a static table. */
 static int has_static(const ccs_scheme *scheme, int n)
@@ -102,7 +101,7 @@ static unsigned long long bound_bytes(const counts *c, const ccs_scheme *scheme)
     unsigned long long budget = 2 * H0;
     for (int n = (int)nmax; n >= 3 && budget >= (unsigned long long)n; --n) {
         if (n == 4 || has_static(scheme, n)) continue;
-        sum += table_total(n);
+        sum += ccs__table_total(n);
         budget -= (unsigned long long)n;
     }
     return sum + 1024;
@@ -121,23 +120,6 @@ ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *sche
     *out_bytes = (size_t)b;
     return ccs_status_ok;
 }
-
-/* Kinds of vertices at the patch level. */
-enum { VK_REGULAR, VK_EV, VK_FAN };
-
-/* Regular: interior valence 4, boundary of two faces, corner of one face;
- * EV: other interior smooth vertices (eigen patches of the scheme's rule);
- * fan: other boundary vertices and corners (exact local subdivision). */
-static int vertex_kind(const ccs_hemesh *m, int v)
-{
-    unsigned f = m->vflags[v];
-    int n = m->valence[v];
-    if (f & CCS_VF_CORNER) return (f & CCS_VF_BOUNDARY) && n == 1 ? VK_REGULAR : VK_FAN;
-    if (f & CCS_VF_BOUNDARY) return n == 2 ? VK_REGULAR : VK_FAN;
-    return n == 4 ? VK_REGULAR : VK_EV;
-}
-
-static int interior_regular(const ccs_hemesh *m, int v) { return !m->vflags[v] && m->valence[v] == 4; }
 
 /* Boundary half-edges of a mesh. */
 static size_t boundary_half_edges(const ccs_hemesh *m)
@@ -182,7 +164,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
         for (int i = 0; i < count; ++i) {
             int n = pass == 0 ? m0->valence[i] : mesh->face_sizes[i];
             if (n == 0) continue;
-            int kind = pass == 0 ? vertex_kind(m0, i) : (n == 4 ? VK_REGULAR : VK_EV);
+            int kind = pass == 0 ? ccs__vertex_kind(m0, i) : (n == 4 ? VK_REGULAR : VK_EV);
             if (kind == VK_FAN) {
                 fanp += (unsigned long long)n;
                 ndata += CCSK_FAN_DOUBLES(n);
@@ -197,7 +179,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
             if (!used[n]) {
                 used[n] = 1;
                 if (!ccs_static_table(scheme, n)) {
-                    front += table_total(n);
+                    front += ccs__table_total(n);
                     unsigned long long ts = A8(8ull * ccs__table_scratch(n));
                     if (ts > table_scratch) table_scratch = ts;
                 }
@@ -207,71 +189,9 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     ndata += 48 * (F - evp - fanp) + evd;
     front += A8(8 * ndata);
     unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * ccs__fan_work(maxk)) + A8(4ull * CCSK_FAN_NET(maxk)) : 0);
+    gather += A8(F);  /* the layout's per-face info, taken after the table scratch is free */
     return front + back + (table_scratch > gather ? table_scratch : gather);
 #undef A8
-}
-
-/* Patch kinds of a quad. */
-enum { PK_REGULAR, PK_EV, PK_FAN, PK_NOT_ISOLATED };
-
-/* Kind of the patch of quad g, with the corner q of its special vertex.
- * An EV needs a 1-ring of interior regular vertices (its 2n+8 net then
- * subdivides by the eigen-analysed matrix); a fan vertex needs each
- * sector's (1,1) interior regular and its edge neighbours regular, on the
- * boundary exactly when their edge is (the fan net then subdivides by the
- * plain rules, and the sub-cells are B-splines). */
-static int patch_kind(const ccs_hemesh *m, int g, int *corner)
-{
-    int q = -1, kind = VK_REGULAR;
-    *corner = -1;
-    for (int k = 0; k < 4; ++k) {
-        int vk = vertex_kind(m, m->vert[4 * g + k]);
-        if (vk == VK_REGULAR) continue;
-        if (q >= 0) return PK_NOT_ISOLATED;
-        q = k; kind = vk;
-    }
-    *corner = q;
-    if (q < 0) return PK_REGULAR;
-    int v = m->vert[4 * g + q], h = m->out_he[v], n = m->valence[v];
-    for (int j = 0; j < n && h >= 0; ++j) {
-        int e = ccs__dest(m, h), d = ccs__dest(m, ccs__next(m, h)), p = m->vert[ccs__prev(m, h)];
-        if (!interior_regular(m, d)) return PK_NOT_ISOLATED;
-        if (kind == VK_EV) {
-            if (!interior_regular(m, e)) return PK_NOT_ISOLATED;
-        } else {
-            int ends[2] = {e, p}, bnd[2] = {m->twin[h] < 0, m->twin[ccs__prev(m, h)] < 0};
-            for (int x = 0; x < 2; ++x) {
-                int y = ends[x];
-                if (vertex_kind(m, y) != VK_REGULAR || (m->vflags[y] & CCS_VF_CORNER)) return PK_NOT_ISOLATED;
-                if (!!(m->vflags[y] & CCS_VF_BOUNDARY) != bnd[x]) return PK_NOT_ISOLATED;
-            }
-        }
-        h = m->twin[ccs__prev(m, h)];
-    }
-    return kind == VK_EV ? PK_EV : PK_FAN;
-}
-
-/* Isolation level (docs/scheme.md §1 "In a whole mesh"): 0 when the level-0 quads
- * already form patches; 2 when a non-quad has a corner that is special or
- * on the boundary (the centre and that corner share a level-1 face, or the
- * centre's level-1 ring touches the boundary); else 1 (after one step every
- * special vertex is surrounded by edge points and face centres). */
-static int isolation_level(const ccs_hemesh *m)
-{
-    int all_quads = 1;
-    for (int f = 0; f < m->F; ++f) {
-        int s = m->face_start[f], n = m->face_start[f + 1] - s;
-        if (n == 4) continue;
-        all_quads = 0;
-        for (int k = 0; k < n; ++k)
-            if (!interior_regular(m, m->vert[s + k])) return 2;
-    }
-    if (!all_quads) return 1;
-    for (int g = 0; g < m->F; ++g) {
-        int q;
-        if (patch_kind(m, g, &q) == PK_NOT_ISOLATED) return 1;
-    }
-    return 0;
 }
 
 static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_arena *a,
@@ -295,7 +215,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
                            "vertex %d has valence %d: valences below 3 are not supported", v, lv[0].valence[v]);
             return ccs_status_invalid_valence;
         }
-    int L = isolation_level(&lv[0]);
+    int L = ccs__isolation_level(&lv[0]);
     unsigned long long need64 = exact_bytes(mesh, &lv[0], L, scheme);
     if (need64 > (unsigned long long)SIZE_MAX) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
@@ -313,158 +233,56 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
     const ccs_hemesh *m = &lv[L];
 
-    int P = base_ptex[mesh->face_count];
-    int *ptex_base = ccs__front(a, sizeof(int) * (size_t)P);
-    int *ptex_patch = ccs__front(a, sizeof(int) * ((size_t)P + 1));
-    unsigned char *ptex_depth = ccs__front(a, (size_t)P);
-    ccs_patch *patches = ccs__front(a, sizeof(ccs_patch) * (size_t)m->F);
-    size_t *ring_of = ccs__back(a, sizeof(size_t) * (size_t)m->V);
-    if (a->failed) return ccs_status_workspace_too_small;
-    for (int f = 0, p = 0; f < mesh->face_count; ++f) {
-        int n = mesh->face_sizes[f];
-        for (int k = 0; k < (n == 4 ? 1 : n); ++k, ++p) {
-            ptex_base[p] = f;
-            ptex_depth[p] = (unsigned char)(n == 4 ? L : L - 1);
-        }
-    }
-    ptex_patch[0] = 0;
-    for (int p = 0; p < P; ++p) ptex_patch[p + 1] = ptex_patch[p] + (1 << (2 * ptex_depth[p]));
-    if (ptex_patch[P] != m->F) return ccs_status_invalid_argument; /* cannot happen */
-
-    /* Sizes of the data array; valences and their tables. */
-    size_t ndata = 0;
-    int maxn = 4, maxk = 0;
-    const size_t unseen = (size_t)-1, counted = (size_t)-2;
-    for (int v = 0; v < m->V; ++v) ring_of[v] = unseen;
-    for (int g = 0; g < m->F; ++g) {
-        int q, kind = patch_kind(m, g, &q);
-        if (kind == PK_REGULAR) { ndata += 48; continue; }
-        int ev = q >= 0 ? m->vert[4 * g + q] : -1;
-        for (int k = 0; k < 4 && ev < 0; ++k)
-            if (vertex_kind(m, m->vert[4 * g + k]) != VK_REGULAR) ev = m->vert[4 * g + k];
-        int n = m->valence[ev], ev0 = ev < mesh->vertex_count ? ev : -1;
-        if (kind != PK_FAN && !(m->vflags[ev]) && n < 3) {
-            ccs__set_error(err, ccs_status_invalid_valence, -1, ev0, -1, -1,
-                           "vertex %d has valence %d: valences below 3 are not supported", ev, n);
-            return ccs_status_invalid_valence;
-        }
-        if (kind == PK_NOT_ISOLATED) {
-            /* The isolation level guarantees patches; reaching this is a bug. */
-            ccs__set_error(err, ccs_status_invalid_argument, -1, ev0, -1, -1,
-                           "internal error: vertex %d is not isolated after %d steps", ev, L);
-            return ccs_status_invalid_argument;
-        }
-        if (kind == PK_FAN) {
-            if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCSK_FAN_DOUBLES(n); }
-            if (n > maxk) maxk = n;
-            continue;
-        }
-        if (n > CCS_VALENCE_HARD_CAP) {
-            ccs__set_error(err, ccs_status_valence_too_high, -1, ev0, -1, -1,
-                           "a vertex or face of valence %d exceeds the limit %d", n, CCS_VALENCE_HARD_CAP);
-            return ccs_status_valence_too_high;
-        }
-        ndata += CCS_EV_DOUBLES(n);
-        if (n > maxn) maxn = n;
-        if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCS_RING_DOUBLES(n); }
-        if (!tabs[n].ptr && !tabs[n].off) {
-            const ccs_table *t = ccs_static_table(scheme, n);
-            if (t) { tabs[n].ptr = t; continue; }
-            ccs_rule_params rp;
-            if ((st = ccs__rule_params(scheme, n, &rp)) != ccs_status_ok) return st;
-            ccs_table *rt = ccs__front(a, table_total(n));
-            size_t mark = a->back;
-            double *scr = ccs__back(a, 8 * ccs__table_scratch(n));
-            if (a->failed) return ccs_status_workspace_too_small;
-            double *data = (double *)((char *)rt + ALIGN8(sizeof(ccs_table)));
-            if ((st = ccs__table_fill(&rp, rt, data, scr, CCS_TABLE_TOL_RUNTIME, NULL)) != ccs_status_ok) {
-                ccs__set_error(err, st, -1, -1, -1, -1, "table for valence %d failed its residual check", n);
-                return st;
-            }
-            a->back = mark;
-            rt->data = NULL;
-            rt->data_offset = ALIGN8(sizeof(ccs_table));
-            rt->size = table_total(n);
-            tabs[n].off = (size_t)((char *)rt - (char *)s);
-        }
-    }
-    double *data = ccs__front(a, sizeof(double) * ndata);
-    /* Gather scratch: 2n+8 ids and two nets; two fan nets. */
+    ccs_layout lo;
+    if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, a, s, &lo, err)) != ccs_status_ok) return st;
+    double *data = ccs__front(a, sizeof(double) * lo.ndata);
+    /* Gather scratch: 2n+8 ids and two nets; a fan's ids and work. */
+    int maxn = lo.maxn, maxk = lo.maxk;
     int *ids = ccs__back(a, sizeof(int) * CCS_NET_SIZE(maxn));
     double *G = ccs__back(a, sizeof(double) * 6 * CCS_NET_SIZE(maxn));
     double *fanwork = maxk ? ccs__back(a, sizeof(double) * ccs__fan_work(maxk)) : NULL;
     int *fanids = maxk ? ccs__back(a, sizeof(int) * CCSK_FAN_NET(maxk)) : NULL;
     if (a->failed) return ccs_status_workspace_too_small;
     double *C = G + 3 * CCS_NET_SIZE(maxn);
+    const ccs_patch *patches = CCS_CAT(s, s->off_patches, ccs_patch);
 
-    size_t at = 0;
     for (int g = 0; g < m->F; ++g) {
-        ccs_ptexinfo pi = m->pinfo[g];
-        int d = ptex_depth[pi.ptex];
-        ccs_patch *pt = patches + ptex_patch[pi.ptex] + ((int)pi.cj << d) + pi.ci;
-        int q, kind = patch_kind(m, g, &q);
-        pt->data = at;
-        pt->pad = 0;
+        const ccs_patch *pt = patches + ccs__patch_of(s, m, g);
+        int kind = lo.info[g] & 3, first = lo.info[g] >> 2 & 1, q = lo.info[g] >> 3;
         if (kind == PK_REGULAR) {
             /* Regular: the grid from the cell's (0,0) corner, ptex-oriented. */
             int blk[4][3][3];
-            ccs__regular_blocks(m, 4 * g + ((4 - pi.r) & 3), blk);
-            ccs__fill_regular(m->pos, blk, data + at);
-            pt->valence = 4; pt->rot = 0; pt->sector = 0; pt->ring = 0;
-            at += 48;
+            ccs__regular_blocks(m, 4 * g + ((4 - m->pinfo[g].r) & 3), blk);
+            ccs__fill_regular(m->pos, blk, data + pt->data);
             continue;
         }
         int h0 = 4 * g + q, ev = m->vert[h0], n = m->valence[ev];
-        pt->rot = (q + pi.r) & 3;
-        /* The sector is the patch's position in its vertex's fan or ring,
-         * counted from out_he (the boundary half-edge of an open fan). */
-        int h = m->out_he[ev], sec = 0;
-        while (h != h0 && sec < n) { h = m->twin[ccs__prev(m, h)]; ++sec; }
-        pt->sector = sec;
         if (kind == PK_FAN) {
-            if (ring_of[ev] == counted) {
-                ring_of[ev] = at;
+            if (first) {
                 ccs__fan_ids(m, ev, fanids);
-                ccs__fill_fan(m->pos, fanids, n, ccs__fan_flags(m, ev), data + at, fanwork);
-                at += CCSK_FAN_DOUBLES(n);
+                ccs__fill_fan(m->pos, fanids, n, ccs__fan_flags(m, ev), data + pt->ring, fanwork);
             }
-            pt->valence = -n;
-            pt->pad = (m->vflags[ev] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) | (m->vflags[ev] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
-            pt->data = pt->ring = ring_of[ev];
             continue;
         }
+        /* EV: its data, and the ring record (limit point and normal from
+         * the first patch's c) with the vertex's first patch. */
         int K = CCS_NET_SIZE(n);
-        const ccs_table *t = ccs__surface_table(s, n);
         ccs__gather_net(m, h0, n, ids);
         for (int k = 0; k < K; ++k) memcpy(G + 3 * k, m->pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-        pt->valence = n;
-        /* The vertex's ring record starts at the first patch seen, in the
-         * order of its ring from out_he; its limit point and normal come
-         * from that patch's c. */
-        int first = ring_of[ev] == counted;
-        if (first) { ring_of[ev] = at; at += CCS_RING_DOUBLES(n); }
-        pt->ring = ring_of[ev];
-        pt->data = at;
-        ccs__fill_ev(t, n, G, C, data + at);
+        ccs__fill_ev(ccs__surface_table(s, n), n, G, C, data + pt->data);
         if (first) {
             ccs__gather_net(m, m->out_he[ev], n, ids);
             ccs__fill_ring(m->pos, ids, n, C, data + pt->ring);
         }
-        at += CCS_EV_DOUBLES(n);
     }
-    (void)at;
     s->magic = CCS_SURFACE_MAGIC;
     s->version = 1;
     s->base_faces = mesh->face_count;
-    s->ptex_count = P;
     s->patch_count = m->F;
     s->isolation = L;
+    s->ptex_count = base_ptex[mesh->face_count];
     if (scheme) s->scheme = *scheme;
     else { s->scheme.rule = ccs_rule_paper; s->scheme.delta = CCS_DELTA_DEFAULT; }
-    s->off_ptex_base = (size_t)((char *)ptex_base - (char *)s);
-    s->off_ptex_patch = (size_t)((char *)ptex_patch - (char *)s);
-    s->off_ptex_depth = (size_t)((char *)ptex_depth - (char *)s);
-    s->off_patches = (size_t)((char *)patches - (char *)s);
     s->off_data = (size_t)((char *)data - (char *)s);
     s->bytes = a->front;
     *out = s;
