@@ -18,7 +18,10 @@
  *     ccs_table_bytes()  ->  ccs_table_compute()
  *
  *   Mesh level (caller-owned memory, no allocation inside):
- *     ccs_surface_memory_bound()  ->  ccs_surface_build()
+ *     ccs_surface_build()         one call for a static mesh
+ *     ccs_topology_scratch_bytes() -> ccs_topology_measure() ->
+ *     ccs_topology_build() -> ccs_surface_update() per frame (deforming
+ *                                 meshes; exact sizes, one topology)
  *     ccs_surface_evaluate()      batch of (face, u, v) samples
  *     ccs_surface_evaluate_grid() a ptex face on a uniform grid
  *     ccs_surface_bytes(), ccs_surface_ptex_face_count(), ...
@@ -389,6 +392,93 @@ CCS_API int ccs_surface_ptex_first(const ccs_surface *surface, int base_face);
 
 /* Plain Catmull–Clark steps the build applied before forming patches (0..2). */
 CCS_API int ccs_surface_isolation_level(const ccs_surface *surface);
+
+/* Deforming meshes: topology once, positions every frame.
+ *
+ * A topology holds everything about a mesh that does not depend on the
+ * positions: validation, isolation steps, ptex map, patch records, tables,
+ * and which positions each stored number is made of. A surface is then
+ * made (or remade in place) from new positions with no topology work and
+ * no allocation; it evaluates to exactly the values a ccs_surface_build()
+ * of the same mesh and positions gives, bit for bit.
+ *
+ *   size_t scratch = ccs_topology_scratch_bytes(&mesh);
+ *   ccs_topology_measure(&mesh, scheme, s, scratch, &tbytes, &sbytes, &err);
+ *   ccs_topology_build(&mesh, scheme, tmem, tbytes, s, scratch, &topo, &err);
+ *   (scratch is free again)
+ *   every frame: ccs_surface_update(topo, positions, 0, smem, sbytes, &surf, &err);
+ *
+ * Double-buffering: update one block while threads evaluate another. One
+ * update may be shared by threads: ccs_surface_update_begin() once, then
+ * ccs_surface_update_part() for parts 0..parts-1 from any threads, in any
+ * order, concurrently; the surface is ready when every part has returned.
+ * Topology and surfaces are relocatable (memcpy) and hold no pointers to
+ * each other; a surface made by an update is usable with everything that
+ * takes a ccs_surface. Bytes: docs/embedding.md. */
+typedef struct ccs_topology ccs_topology;
+
+/* Scratch bytes for ccs_topology_measure() and ccs_topology_build(), from
+ * the counts and face sizes only (0 when the counts are invalid). */
+CCS_API size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh);
+
+/* Validates the mesh (positions are not read; mesh->positions may be
+ * NULL) and gives the exact bytes of its topology and of every surface
+ * made from it (the memory ccs_surface_update() needs: the surface itself,
+ * ccs_surface_bytes(), plus the refined positions an update computes,
+ * which follow it). Errors as ccs_surface_build(). */
+CCS_API ccs_status ccs_topology_measure(const ccs_mesh *mesh, const ccs_scheme *scheme,
+                                        void *scratch, size_t scratch_bytes,
+                                        size_t *out_topology_bytes, size_t *out_surface_bytes,
+                                        ccs_error *err);
+
+/* Builds the topology into `memory` (8-byte aligned, at least the measured
+ * bytes; the topology starts at `memory`). mesh->positions is not read (may
+ * be NULL); scratch is free again on return. */
+CCS_API ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme,
+                                      void *memory, size_t bytes, void *scratch, size_t scratch_bytes,
+                                      ccs_topology **out_topology, ccs_error *err);
+
+/* The surface for these positions (vertex i at positions + i*stride
+ * bytes; stride 0 = 3 doubles), made or remade in place in `memory`
+ * (8-byte aligned, at least the measured surface bytes); *out_surface
+ * points to `memory`. All positions are checked first: a NaN or infinity
+ * answers ccs_status_non_finite_coordinate naming the vertex, and a
+ * surface that `memory` held stays valid and unchanged. No topology work,
+ * no allocation; stack: docs/embedding.md. */
+CCS_API ccs_status ccs_surface_update(const ccs_topology *topology,
+                                      const double *positions, size_t position_stride,
+                                      void *memory, size_t bytes, ccs_surface **out_surface,
+                                      ccs_error *err);
+/* The same from float positions (stride 0 = 3 floats); the values are
+ * those of a double update with the same numbers. */
+CCS_API ccs_status ccs_surface_updatef(const ccs_topology *topology,
+                                       const float *positions, size_t position_stride,
+                                       void *memory, size_t bytes, ccs_surface **out_surface,
+                                       ccs_error *err);
+
+/* A shared update: begin checks the positions (as ccs_surface_update) and
+ * does the part that cannot be split (the copy of the positions and the
+ * isolation steps); then every part 0..parts-1 must be run once (any
+ * threads, any order, concurrently) before the surface is used. begin's
+ * failure leaves `memory` unchanged. */
+CCS_API ccs_status ccs_surface_update_begin(const ccs_topology *topology,
+                                            const double *positions, size_t position_stride,
+                                            void *memory, size_t bytes, ccs_surface **out_surface,
+                                            ccs_error *err);
+CCS_API ccs_status ccs_surface_update_beginf(const ccs_topology *topology,
+                                             const float *positions, size_t position_stride,
+                                             void *memory, size_t bytes, ccs_surface **out_surface,
+                                             ccs_error *err);
+CCS_API void ccs_surface_update_part(const ccs_topology *topology, ccs_surface *surface,
+                                     int part, int parts);
+
+/* Bytes the topology occupies; the topology copied to `memory` (checks a
+ * magic tag, NULL otherwise); the control vertices an update reads; the
+ * ptex faces of its surfaces. */
+CCS_API size_t ccs_topology_bytes(const ccs_topology *topology);
+CCS_API ccs_topology *ccs_topology_at(void *memory);
+CCS_API int ccs_topology_vertex_count(const ccs_topology *topology);
+CCS_API int ccs_topology_ptex_face_count(const ccs_topology *topology);
 
 /* One evaluation request. */
 typedef struct ccs_sample {

@@ -202,13 +202,16 @@ void ccs__cross3(const double *a, const double *b, double *c);
 void ccs__fundamental_forms(const double *o, double *K, double *H);
 
 
-/* ---- arena over caller memory (surface_build.c) ------------------------- */
+/* ---- arena over caller memory (arena.c) ---------------------------------- */
 
-/* Persistent data grows from the front, scratch from the back. */
+/* Persistent data grows from the front, scratch from the back; with fbase
+ * set the front is a region of its own (fbase, fcap). */
 typedef struct ccs_arena {
     char *base;
     size_t cap, front, back; /* back: bytes used at the end */
     int failed;
+    char *fbase;
+    size_t fcap;
 } ccs_arena;
 
 void *ccs__front(ccs_arena *a, size_t bytes);
@@ -256,15 +259,23 @@ static inline int ccs__prev(const ccs_hemesh *m, int h)
 static inline int ccs__dest(const ccs_hemesh *m, int h) { return m->vert[ccs__next(m, h)]; }
 
 /* Validates the input and builds its half-edge mesh in scratch (positions
- * copied, ptex info of quads set). Fills err on failure. */
+ * checked and copied unless mesh->positions is NULL, then pos is NULL;
+ * ptex info of quads set). Fills err on failure. */
 ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *out,
                             int *ptex_first, ccs_error *err);
 /* Bytes of scratch ccs__mesh_level0 takes for these counts. */
 unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H);
 
-/* One plain Catmull–Clark step of a closed mesh (any polygons) into quads.
+/* One plain Catmull–Clark step of a mesh (any polygons) into quads; the
+ * positions too when in->pos is set (else out->pos is NULL).
  * ptex_first: first ptex face of each input face (for sub-faces of n-gons). */
 ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out);
+/* The edge index of each half-edge (both of a pair share one); returns the
+ * number of edges. */
+int ccs__edge_ids(const ccs_hemesh *in, int *edge_of);
+/* The positions of one step: Q (V + E + F points: vertex points, edge
+ * points, face points) from P, with in's connectivity (pos unused). */
+void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, const double *P, double *Q);
 /* Bytes of scratch ccs__refine takes for the refined counts. */
 unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
                                      unsigned long long H);

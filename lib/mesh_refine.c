@@ -19,32 +19,20 @@ unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E,
          + 4 * H /* edge ids */ + 9 * 8;
 }
 
-ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out)
+int ccs__edge_ids(const ccs_hemesh *in, int *edge_of)
 {
-    int V = in->V, F = in->F, H = in->H;
-    int *edge_of = ccs__back(a, sizeof(int) * (size_t)H);
-    if (a->failed) return ccs_status_workspace_too_small;
     int E = 0;
-    for (int h = 0; h < H; ++h) {
+    for (int h = 0; h < in->H; ++h) {
         if (in->twin[h] < 0) edge_of[h] = E++;
         else if (in->twin[h] > h) { edge_of[h] = E; edge_of[in->twin[h]] = E; ++E; }
     }
-    int V1 = V + E + F, F1 = H, H1 = 4 * H;
-    out->V = V1; out->F = F1; out->H = H1;
-    out->pos = ccs__back(a, sizeof(double) * 3 * (size_t)V1);
-    int *vert = ccs__back(a, sizeof(int) * (size_t)H1);
-    out->face_start = ccs__back(a, sizeof(int) * ((size_t)F1 + 1));
-    out->face_of = ccs__back(a, sizeof(int) * (size_t)H1);
-    out->twin = ccs__back(a, sizeof(int) * (size_t)H1);
-    out->valence = ccs__back(a, sizeof(int) * (size_t)V1);
-    out->out_he = ccs__back(a, sizeof(int) * (size_t)V1);
-    out->vflags = ccs__back(a, (size_t)V1);
-    out->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F1);
-    if (a->failed) return ccs_status_workspace_too_small;
-    out->vert = vert;
+    return E;
+}
 
-    const double *P = in->pos;
-    double *Q = out->pos, *FP = Q + 3 * (size_t)(V + E), *EP = Q + 3 * (size_t)V;
+void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, const double *P, double *Q)
+{
+    int V = in->V, F = in->F, H = in->H;
+    double *FP = Q + 3 * (size_t)(V + E), *EP = Q + 3 * (size_t)V;
     /* Face points. */
     for (int f = 0; f < F; ++f) {
         int s = in->face_start[f], n = in->face_start[f + 1] - s;
@@ -93,6 +81,29 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
             for (int x = 0; x < 3; ++x) q[x] += w * p[x];
         }
     }
+
+}
+
+ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out)
+{
+    int V = in->V, F = in->F, H = in->H;
+    int *edge_of = ccs__back(a, sizeof(int) * (size_t)H);
+    if (a->failed) return ccs_status_workspace_too_small;
+    int E = ccs__edge_ids(in, edge_of);
+    int V1 = V + E + F, F1 = H, H1 = 4 * H;
+    out->V = V1; out->F = F1; out->H = H1;
+    out->pos = in->pos ? ccs__back(a, sizeof(double) * 3 * (size_t)V1) : NULL;
+    int *vert = ccs__back(a, sizeof(int) * (size_t)H1);
+    out->face_start = ccs__back(a, sizeof(int) * ((size_t)F1 + 1));
+    out->face_of = ccs__back(a, sizeof(int) * (size_t)H1);
+    out->twin = ccs__back(a, sizeof(int) * (size_t)H1);
+    out->valence = ccs__back(a, sizeof(int) * (size_t)V1);
+    out->out_he = ccs__back(a, sizeof(int) * (size_t)V1);
+    out->vflags = ccs__back(a, (size_t)V1);
+    out->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F1);
+    if (a->failed) return ccs_status_workspace_too_small;
+    out->vert = vert;
+    if (in->pos) ccs__refine_positions(in, edge_of, E, in->pos, out->pos);
 
     for (int v = 0; v < V1; ++v) { out->valence[v] = 0; out->out_he[v] = -1; out->vflags[v] = 0; }
     for (int v = 0; v < V; ++v) out->vflags[v] = in->vflags[v];

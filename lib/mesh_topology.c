@@ -84,7 +84,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
         H += n;
     }
     ptex_first[F] = P;
-    for (int v = 0; v < V; ++v) {
+    for (int v = 0; v < V && mesh->positions; ++v) {
         const double *p = (const double *)((const char *)mesh->positions + (size_t)v * stride);
         if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))) {
             ccs__set_error(err, ccs_status_non_finite_coordinate, -1, v, -1, -1, "vertex %d has a non-finite coordinate", v);
@@ -93,7 +93,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     }
 
     m->V = V; m->F = F; m->H = (int)H;
-    m->pos = ccs__back(a, sizeof(double) * 3 * (size_t)V);
+    m->pos = mesh->positions ? ccs__back(a, sizeof(double) * 3 * (size_t)V) : NULL;
     m->face_start = ccs__back(a, sizeof(int) * ((size_t)F + 1));
     m->face_of = ccs__back(a, sizeof(int) * (size_t)H);
     m->twin = ccs__back(a, sizeof(int) * (size_t)H);
@@ -107,8 +107,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     m->vert = fv;
 
     for (int v = 0; v < V; ++v) {
-        const double *p = (const double *)((const char *)mesh->positions + (size_t)v * stride);
-        memcpy(m->pos + 3 * (size_t)v, p, sizeof(double) * 3);
+        if (m->pos) memcpy(m->pos + 3 * (size_t)v, (const char *)mesh->positions + (size_t)v * stride, sizeof(double) * 3);
         m->valence[v] = 0;
         m->out_he[v] = -1;
         m->vflags[v] = 0;

@@ -35,9 +35,13 @@ typedef struct ccs_patch {
 /* Ring record: limit point, limit normal, V, E_0..E_{n-1}, F_0..F_{n-1}. */
 #define CCS_RING_DOUBLES(n) (6 + 3 * (2 * (n) + 1))
 
+/* Layout version (in-process only; bumped when the layout changes). */
+#define CCS_SURFACE_VERSION 2
+
 struct ccs_surface {
     unsigned magic, version;
     size_t bytes;
+    unsigned long long topology_id; /* the topology an update made it from, 0: a build */
     int base_faces, ptex_count, patch_count, isolation;
     ccs_scheme scheme;
     size_t off_tables;     /* ccs_tref[CCS_VALENCE_HARD_CAP + 1] */
@@ -57,6 +61,11 @@ static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
     const ccs_tref *r = CCS_CAT(s, s->off_tables, ccs_tref) + n;
     return r->ptr ? r->ptr : (r->off ? CCS_CAT(s, r->off, ccs_table) : NULL);
 }
+
+/* Counts and flags read from the face sizes only (surface_build.c);
+ * positions must be given when need_positions is set. */
+typedef struct ccs_counts { size_t V, F, H, P, maxface; int all_quads; } ccs_counts;
+ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c);
 
 /* ---- the static part of a surface (surface_layout.c) -------------------- */
 
@@ -82,13 +91,16 @@ typedef struct ccs_layout {
     int maxn, maxk;       /* largest EV valence (>= 4) and fan size (0: none) */
     unsigned char *info;  /* per level-L face: kind | first << 2 | corner << 3,
                              first: it writes its vertex's ring or fan record */
+    size_t table_bytes;   /* run-time tables sized but not laid out (dry) */
 } ccs_layout;
 
 /* Lays out the surface s (its header, tables and base-ptex array already at
  * the front of the arena) over the level-L mesh m: ptex arrays, patch
  * records, run-time tables (front), info (back). The data array comes next,
- * at the front, from the caller. */
+ * at the front, from the caller. dry_tables: run-time tables are only
+ * sized (lo->table_bytes), their references left unusable. */
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
-                               const int *base_ptex, ccs_arena *a, ccs_surface *s, ccs_layout *lo, ccs_error *err);
+                               const int *base_ptex, int dry_tables, ccs_arena *a, ccs_surface *s, ccs_layout *lo,
+                               ccs_error *err);
 
 #endif

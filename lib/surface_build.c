@@ -15,30 +15,10 @@
 
 #define ALIGN8(x) (((x) + 7u) & ~(size_t)7u)
 
-void *ccs__front(ccs_arena *a, size_t bytes)
-{
-    bytes = ALIGN8(bytes);
-    if (a->failed || bytes > a->cap - a->front - a->back) { a->failed = 1; return NULL; }
-    void *p = a->base + a->front;
-    a->front += bytes;
-    return p;
-}
-
-void *ccs__back(ccs_arena *a, size_t bytes)
-{
-    bytes = ALIGN8(bytes);
-    if (a->failed || bytes > a->cap - a->front - a->back) { a->failed = 1; return NULL; }
-    a->back += bytes;
-    return a->base + a->cap - a->back;
-}
-
-/* Counts and flags read from the face sizes only. */
-typedef struct counts { size_t V, F, H, P, maxface; int all_quads; } counts;
-
-static ccs_status read_counts(const ccs_mesh *m, counts *c)
+ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c)
 {
     if (!m || m->vertex_count < 0 || m->face_count < 0) return ccs_status_invalid_argument;
-    if ((m->face_count && (!m->face_sizes || !m->face_vertices)) || (m->vertex_count && !m->positions))
+    if ((m->face_count && (!m->face_sizes || !m->face_vertices)) || (need_positions && m->vertex_count && !m->positions))
         return ccs_status_invalid_argument;
     if (m->position_stride && m->position_stride < 3 * sizeof(double)) return ccs_status_invalid_argument;
     if ((m->boundary != ccs_boundary_edge_and_corner && m->boundary != ccs_boundary_edge_only) ||
@@ -68,7 +48,7 @@ static int has_static(const ccs_scheme *scheme, int n)
 }
 
 /* In 64 bits: on a 32-bit target the figure may exceed size_t. */
-static unsigned long long bound_bytes(const counts *c, const ccs_scheme *scheme)
+static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *scheme)
 {
     int L = c->all_quads ? 1 : 2;
     unsigned long long V = c->V, F = c->F, H = c->H, sum = 0;
@@ -109,10 +89,10 @@ static unsigned long long bound_bytes(const counts *c, const ccs_scheme *scheme)
 
 ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *scheme, size_t *out_bytes)
 {
-    counts c;
+    ccs_counts c;
     ccs_status st;
     if (!out_bytes) return ccs_status_invalid_argument;
-    if ((st = read_counts(mesh, &c)) != ccs_status_ok) return st;
+    if ((st = ccs__read_counts(mesh, 1, &c)) != ccs_status_ok) return st;
     ccs_rule_params p;
     if ((st = ccs__rule_params(scheme, 5, &p)) != ccs_status_ok) return st;
     unsigned long long b = bound_bytes(&c, scheme);
@@ -234,7 +214,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     const ccs_hemesh *m = &lv[L];
 
     ccs_layout lo;
-    if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, a, s, &lo, err)) != ccs_status_ok) return st;
+    if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, 0, a, s, &lo, err)) != ccs_status_ok) return st;
     double *data = ccs__front(a, sizeof(double) * lo.ndata);
     /* Gather scratch: 2n+8 ids and two nets; a fan's ids and work. */
     int maxn = lo.maxn, maxk = lo.maxk;
@@ -276,7 +256,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         }
     }
     s->magic = CCS_SURFACE_MAGIC;
-    s->version = 1;
+    s->version = CCS_SURFACE_VERSION;
     s->base_faces = mesh->face_count;
     s->patch_count = m->F;
     s->isolation = L;
@@ -292,7 +272,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
 ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, void *memory,
                              size_t bytes, ccs_surface **out_surface, ccs_error *err)
 {
-    counts c;
+    ccs_counts c;
     ccs_status st;
     ccs_rule_params rp;
     if (err) { ccs__set_error(err, ccs_status_ok, -1, -1, -1, -1, "ok"); err->bytes_needed = 0; }
@@ -300,14 +280,14 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
         ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "NULL or misaligned argument");
         return ccs_status_invalid_argument;
     }
-    if ((st = read_counts(mesh, &c)) != ccs_status_ok ||
+    if ((st = ccs__read_counts(mesh, 1, &c)) != ccs_status_ok ||
         (st = ccs__rule_params(scheme, 5, &rp)) != ccs_status_ok) {
         ccs__set_error(err, st, -1, -1, -1, -1, "%s", st == ccs_status_invalid_scheme ? "invalid scheme (rule or delta)" :
                        st == ccs_status_mesh_too_large ? "mesh too large for 32-bit indices" : "invalid mesh description");
         return st;
     }
     /* Scratch is taken from the end: keep it 8-byte aligned. */
-    ccs_arena a = {(char *)memory, memory ? bytes & ~(size_t)7u : 0, 0, 0, 0};
+    ccs_arena a = {(char *)memory, memory ? bytes & ~(size_t)7u : 0, 0, 0, 0, NULL, 0};
     st = build(mesh, scheme, &a, out_surface, err);
     if (st == ccs_status_workspace_too_small && !(err && err->bytes_needed)) {
         unsigned long long b = bound_bytes(&c, scheme);
@@ -321,8 +301,8 @@ ccs_status ccs_surface_build(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
 
 size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh)
 {
-    counts c;
-    if (read_counts(mesh, &c) != ccs_status_ok) return 0;
+    ccs_counts c;
+    if (ccs__read_counts(mesh, 1, &c) != ccs_status_ok) return 0;
     unsigned long long b = ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
                          + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H);
     return b > (unsigned long long)SIZE_MAX ? 0 : (size_t)b;

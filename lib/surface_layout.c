@@ -96,9 +96,11 @@ int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g)
 }
 
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
-                               const int *base_ptex, ccs_arena *a, ccs_surface *s, ccs_layout *lo, ccs_error *err)
+                               const int *base_ptex, int dry_tables, ccs_arena *a, ccs_surface *s, ccs_layout *lo,
+                               ccs_error *err)
 {
     ccs_status st;
+    lo->table_bytes = 0;
     ccs_tref *tabs = CCS_AT(s, s->off_tables, ccs_tref);
     int P = base_ptex[mesh->face_count];
     int *ptex_base = ccs__front(a, sizeof(int) * (size_t)P);
@@ -159,6 +161,11 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
             if (t) { tabs[n].ptr = t; continue; }
             ccs_rule_params rp;
             if ((st = ccs__rule_params(scheme, n, &rp)) != ccs_status_ok) return st;
+            if (dry_tables) {  /* sized, not computed (a topology's measure) */
+                lo->table_bytes += ccs__table_total(n);
+                tabs[n].off = 1;
+                continue;
+            }
             ccs_table *rt = ccs__front(a, ccs__table_total(n));
             size_t mark = a->back;
             double *scr = ccs__back(a, 8 * ccs__table_scratch(n));

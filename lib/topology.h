@@ -1,0 +1,52 @@
+/* Layout of a topology (private to topology_build.c / surface_update.c).
+ * Like a surface it is addressed by byte offsets from itself, so it may be
+ * moved with memcpy. It holds:
+ *   - the template: the first static_bytes of every surface made from it
+ *     (header, table references, run-time tables, ptex arrays, patch
+ *     records), copied into a surface block once;
+ *   - the connectivity of the levels before the last, for the isolation
+ *     steps of the positions (ccs__refine_positions);
+ *   - which level-L positions each stored number is made of: interior
+ *     regular patches as 16 grid ids, every other piece as a job. */
+#ifndef CCS_TOPOLOGY_H
+#define CCS_TOPOLOGY_H
+
+#include "surface.h"
+
+#define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
+#define CCS_TOPOLOGY_VERSION 1
+
+/* Connectivity of one level (arrays as in ccs_hemesh, offsets in bytes). */
+typedef struct ccs_tlevel {
+    int V, F, H, E;
+    size_t vert, face_start, face_of, twin, valence, out_he, vflags, edge_of;
+} ccs_tlevel;
+
+/* Job kinds: a boundary regular patch (36 ids: its corner blocks, phantoms
+ * where -1), an EV patch (2n+8 net ids, then with CCS_JOB_RING its
+ * vertex's 2n+1 ring ids), a fan record (CCSK_FAN_NET(n) ids). */
+enum { CCS_JOB_REGB = 1, CCS_JOB_EV = 2, CCS_JOB_FAN = 3 };
+#define CCS_JOB_RING 1
+
+typedef struct ccs_job {
+    int kind, n, flags, pad;
+    size_t ids;   /* first entry in the id array */
+    size_t data;  /* doubles into the surface's data array */
+    size_t ring;  /* EV with CCS_JOB_RING: its ring record */
+} ccs_job;
+
+struct ccs_topology {
+    unsigned magic, version;
+    size_t bytes;
+    unsigned long long id;        /* stamps its surfaces (never 0) */
+    int vertex_count, levels, ptex_count, pad;
+    ccs_tlevel lv[2];             /* levels 0..levels-1 */
+    size_t off_template, static_bytes;
+    size_t surface_bytes;         /* the surface proper: ccs_surface_bytes() */
+    size_t update_bytes;          /* plus the level positions after it */
+    size_t off_pos[3];            /* level l positions, from the surface start */
+    size_t reg_count, off_reg, off_reg_ids;  /* size_t data[], int ids[16][] */
+    size_t job_count, off_jobs, off_ids;     /* ccs_job[], int[] */
+};
+
+#endif
