@@ -16,7 +16,7 @@
 #                suite replays it) and fails the stage
 #
 # Environment: STAGES (default "asan valgrind tsan fuzz"), FUZZ_SECONDS
-# (per target, default 210 with FUZZ_JOBS=2 -> 7 minutes), FUZZ_JOBS,
+# (per target, default 180 with FUZZ_JOBS=2: 5 targets -> 9 minutes), FUZZ_JOBS,
 # VALGRIND_SKIP (test names), VALGRIND_SKIP_SUITES, JOBS (ninja -j, default: nproc), BUILD (the
 # plain build dir the valgrind stage uses, default build).
 set -uo pipefail
@@ -29,7 +29,7 @@ ROOT=$PWD
 # `meson`, which may be missing or Debian's older one.
 MESON=${MESON:-python3 -m mesonbuild.mesonmain}
 STAGES=${STAGES:-"asan valgrind tsan fuzz"}
-FUZZ_SECONDS=${FUZZ_SECONDS:-210}
+FUZZ_SECONDS=${FUZZ_SECONDS:-180}
 FUZZ_JOBS=${FUZZ_JOBS:-2}
 JOBS=${JOBS:-$(nproc)}
 MESHES=$ROOT/tests/data/meshes
@@ -161,7 +161,7 @@ fi
 # ---- 4. libFuzzer ----------------------------------------------------------
 if has fuzz; then
     stage "fuzz (clang-14 libFuzzer + ASan + UBSan, ${FUZZ_SECONDS}s per target, $FUZZ_JOBS at a time)"
-    targets="fuzz_obj fuzz_build fuzz_eval fuzz_patch"
+    targets="fuzz_obj fuzz_build fuzz_eval fuzz_patch fuzz_update"
     if CC=clang-14 CXX=clang++-14 setup build-fuzz -Db_sanitize=address,undefined -Db_lundef=false \
             -Dc_args=-fsanitize=fuzzer-no-link -Dbuildtype=debugoptimized \
             -Dcli=disabled -Dopensubdiv=disabled -Dopencl=disabled -Dtests=true >/dev/null \

@@ -127,4 +127,77 @@ static inline void fz_build_and_check(const ccs_mesh *m, const ccs_scheme *sch, 
     free(mem);
 }
 
+/* A mesh decoded from fuzz_build's input format (fuzz_build.c); owns its
+ * arrays. */
+typedef struct fz_mesh_input {
+    ccs_mesh m;
+    ccs_scheme sch;
+    int null_scheme, tame;
+    unsigned small;
+    size_t step;          /* doubles per vertex in pos (3, or 4 with padding) */
+    int *sizes, *idx;
+    double *pos;
+    int corners[15];
+} fz_mesh_input;
+
+static inline void fz_mesh_input_free(fz_mesh_input *in)
+{
+    free(in->sizes);
+    free(in->idx);
+    free(in->pos);
+}
+
+/* Returns 0 (nothing to free) when the input asks for more than it pays for. */
+static inline int fz_read_mesh(fz_reader *r, size_t size, fz_mesh_input *in)
+{
+    int rule;
+    double delta;
+    memset(in, 0, sizeof *in);
+    fz_scheme(r, &rule, &delta);
+    unsigned mode = fz_u8(r);
+    in->small = fz_u8(r);
+    int nv = (int)fz_u16(r), nf = (int)fz_u16(r);
+    in->sch.rule = (ccs_rule)rule;
+    in->sch.delta = delta;
+    in->null_scheme = (mode & 4u) != 0;
+
+    /* Keep one execution small: the input must pay for what it asks. */
+    if ((size_t)nf > size || (size_t)nv > 4 * size + 64) return 0;
+    in->sizes = (int *)malloc(sizeof(int) * (size_t)(nf ? nf : 1));
+    long long total = 0;
+    for (int f = 0; f < nf; ++f) {
+        unsigned s = fz_u8(r);
+        if (s == 255) s = fz_u16(r);
+        in->sizes[f] = (int)s;
+        total += s;
+    }
+    if (total > (long long)size + 4096) { free(in->sizes); return 0; }
+    in->idx = (int *)malloc(sizeof(int) * (size_t)(total ? total : 1));
+    for (long long i = 0; i < total; ++i) in->idx[i] = (int)fz_u16(r) - 2;
+    size_t stride = (mode & 2u) ? 32 : 0, step = (mode & 2u) ? 4 : 3;
+    in->step = step;
+    in->pos = (double *)malloc(sizeof(double) * step * (size_t)(nv ? nv : 1));
+    int raw = (int)(mode & 1u);
+    in->tame = 1;
+    for (int v = 0; v < nv; ++v) {
+        for (int c = 0; c < 3; ++c) in->pos[step * v + c] = fz_coord(r, raw);
+        if (step == 4) in->pos[step * v + 3] = NAN;  /* padding must never be read */
+        for (int c = 0; c < 3; ++c) {
+            if (!(fabs(in->pos[step * v + c]) <= 1e6)) in->tame = 0;
+        }
+    }
+    ccs_mesh *m = &in->m;
+    m->vertex_count = nv;
+    m->positions = in->pos;
+    m->position_stride = stride;
+    m->face_count = nf;
+    m->face_sizes = in->sizes;
+    m->face_vertices = in->idx;
+    m->boundary = (mode & 8u) ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner;
+    m->corner_count = (int)(mode >> 4);
+    for (int i = 0; i < m->corner_count; ++i) in->corners[i] = (int)fz_u16(r) - 2;
+    m->corner_vertices = in->corners;
+    return 1;
+}
+
 #endif

@@ -90,6 +90,25 @@ def main():
     vs, fs = parse_obj(hand['tetra.obj'])
     write('fuzz_build', 'tetra_paper.bin', enc_build(vs, fs, 1 | (3 << 1)))
 
+    # fuzz_update: fuzz_build's mesh, then frames [kind][vertex u16][dx dy dz]
+    # (kind & 3: 0 translate, 1 move one vertex, 2 NaN, 3 Inf; & 4 float).
+    def frames(*fr):
+        out = bytes([len(fr) - 1])
+        for kind, v, d in fr:
+            out += bytes([kind]) + struct.pack('<H', v) + struct.pack('<hhh', *d)
+        return out
+    moves = frames((1, 0, (0, 0, 0)), (0, 3, (64, -32, 16)), (1, 2, (200, 0, -90)), (2, 1, (0, 0, 0)),
+                   (5, 4, (10, 20, 30)), (3, 0, (0, 0, 0)), (4, 5, (-7, 7, 0)))
+    for path in sorted(glob.glob(os.path.join(meshes, '*.obj'))):
+        if os.path.getsize(path) > 2048:
+            continue
+        base = os.path.basename(path)[:-4]
+        vs, fs = parse_obj(open(path).read())
+        if len(vs) < 65536 and all(len(f) < 65536 for f in fs):
+            write('fuzz_update', base + '.bin', bytes(enc_build(vs, fs, scheme=(len(vs) % 8) << 1, mode=(len(fs) & 1) << 3)) + moves)
+    vs, fs = parse_obj(CUBE)
+    write('fuzz_update', 'cube_stride.bin', bytes(enc_build(vs, fs, 2, mode=2)) + moves)
+
     # fuzz_eval: [mesh][scheme][mask][count] then samples [face sel][u][v]
     # (fz_param: 0 -> 0, 1 -> 1, 2 -> denormal, 4 -> 1e-300, 13 -> u32).
     def p_u32(x):

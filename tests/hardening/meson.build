@@ -38,7 +38,7 @@ endforeach
 # binaries fuzz_<target> are defined too (not built by default; the CI
 # stage builds them in a clang ASan+UBSan build dir, see tests/fuzz/README.md).
 fuzz_dir = meson.project_source_root() / 'tests' / 'fuzz'
-fuzz_targets = ['fuzz_obj', 'fuzz_build', 'fuzz_eval', 'fuzz_patch']
+fuzz_targets = ['fuzz_obj', 'fuzz_build', 'fuzz_eval', 'fuzz_patch', 'fuzz_update']
 have_libfuzzer = cc.get_id() == 'clang' and cc.links('''
 #include <stddef.h>
 #include <stdint.h>
