@@ -4,16 +4,13 @@
 
 #include "ccsmooth.h"
 #include "ccs_config.h"
+#include "patch_layout.h"
 
 #include <stdarg.h>
 #include <stddef.h>
 
 #define CCS_HIDDEN
 
-/* Size of the local control net of a valence-n patch (docs/scheme.md §2). */
-#define CCS_NET_SIZE(n) (2 * (n) + 8)
-/* Points of the level m+1 grid that the 12 subpatches of level m use (docs/scheme.md §3). */
-#define CCS_NET45 45
 
 #define CCS_TABLE_MAGIC 0x43435354u   /* "CCST" */
 /* Static tables of a real=float build ("CCSt"): float data, never handed
@@ -162,11 +159,6 @@ ccs_status ccs__scheme_check(const ccs_scheme *scheme, int n);
 
 /* ---- evaluation kernels (patch_eval.c) ---------------------------------- */
 
-/* What to compute: bit 0 P, bit 1 first derivatives, bit 2 second. */
-#define CCS_WANT_P 1
-#define CCS_WANT_D1 2
-#define CCS_WANT_D2 4
-#define CCS_WANT_N 8  /* unit normal (else nrm is Su x Sv unnormalised) */
 
 /* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
  * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled). */

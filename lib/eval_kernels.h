@@ -14,213 +14,27 @@
  * they meet, and the lambda = 1 term is left out of derivatives (docs/scheme.md §4
  * Numerics).
  *
- * The macro layer (the only difference between the compilations):
- *   ccsk_real   double in C (float with CCSK_C_FLOAT: the patch level of
- *               real=float builds, lib/patch_evalf.c, math through
- *               <tgmath.h> so that no double operation is left); float in
- *               OpenCL C (double with CCSK_REAL)
- *   CCSK_G      address space of surface data and tables: empty / __global
- *   CCSK_C      address space of constant tables: empty / __constant
- *   CCSK_K(x)   a real literal: x / x##f
- *   CCSK_FN     static inline
- * Pointers without a qualifier are private (stack) memory in both.
+ * The macro layer and the B-splines are kernel_base.h; the record and
+ * data layout patch_layout.h; fan patches fan_kernels.h. Each kernel header
+ * includes what it needs at its top, nothing mid-file, and relies on
+ * nothing its includer defined (tests/unit/include_check.py).
  *
- * In C this file is included after ccs_internal.h and surface.h. For
- * OpenCL the build (opencl/cl_embed.c) prepends the #defines it needs
- * (CCS_NET45, CCS_WANT_*, CCS_EV_*, the cell point table) and embeds it,
+ * For OpenCL the build (opencl/cl_embed.c) embeds it with the headers it
+ * includes, after the configuration #defines and the cell point table,
  * followed by opencl/ccs_eval.cl, as a string in the OpenCL library. The C
  * results are bit-identical to the core's before this file existed: every
  * expression keeps its order of operations. */
 #ifndef CCS_EVAL_KERNELS_H
 #define CCS_EVAL_KERNELS_H
 
-#ifdef __OPENCL_VERSION__
-#  ifndef CCSK_REAL
-#    define CCSK_REAL float
-#    define CCSK_K(x) x##f
-#  else
-#    define CCSK_K(x) x
-#  endif
-#  define CCSK_G __global
-#  define CCSK_C __constant
-#  define CCSK_CELL_POINTS ccsk_cell_points
-#else
-#  ifdef CCSK_C_FLOAT
-#    include <tgmath.h>
-/* <tgmath.h> brings <complex.h>, whose I and complex C99 lets a program
- * undefine; the kernels have a variable named I. */
-#    undef I
-#    undef complex
-#    define CCSK_REAL float
-#    define CCSK_K(x) x##f
-#  else
-#    include <math.h>
-#    define CCSK_REAL double
-#    define CCSK_K(x) x
-#  endif
-#  include <string.h>
-#  define CCSK_G
-#  define CCSK_C
-#  define CCSK_CELL_POINTS ccs__cell_points
+#include "kernel_base.h"
+#include "patch_layout.h"
+#include "fan_kernels.h"
+
+#ifndef __OPENCL_VERSION__
+/* The 16 net45 indices of cell (cu,cv) (lib/sector_net.c). */
+extern const signed char ccs__cell_points[4][4][16];
 #endif
-#define CCSK_FN static inline
-#ifdef __OPENCL_VERSION__
-#  define FLT_OR_DBL_MAX MAXFLOAT
-#  define CCSK_TINY 1e-19f
-#else
-#  include <float.h>
-#  ifdef CCSK_C_FLOAT
-#    define FLT_OR_DBL_MAX FLT_MAX
-#    define CCSK_TINY 1e-19f
-#  else
-#    define FLT_OR_DBL_MAX DBL_MAX
-#    define CCSK_TINY 1e-150
-#  endif
-#endif
-
-typedef CCSK_REAL ccsk_real;
-
-/* Normalises v in place; the zero vector becomes (0,0,1); an overflowing
- * length is rescaled first. */
-CCSK_FN void ccsk_normalize3(ccsk_real *v)
-{
-    ccsk_real l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (l > CCSK_K(0.0) && isfinite(l)) { v[0] /= l; v[1] /= l; v[2] /= l; }
-    else if (!(l > CCSK_K(0.0))) { v[0] = v[1] = CCSK_K(0.0); v[2] = CCSK_K(1.0); }
-    else {
-        ccsk_real m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
-        v[0] /= m; v[1] /= m; v[2] /= m;
-        /* Now 1 <= |v| <= sqrt(3): the first branch (no recursion in CL). */
-        l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        v[0] /= l; v[1] /= l; v[2] /= l;
-    }
-}
-
-CCSK_FN void ccsk_cross3(const ccsk_real *a, const ccsk_real *b, ccsk_real *c)
-{
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-/* 1/6 rounded: a product instead of four divisions per basis (a division
- * costs ~4x a multiply here); the basis moves by at most an ulp. */
-#define CCSK_SIXTH (CCSK_K(1.0) / CCSK_K(6.0))
-
-/* Cubic B-spline basis N_0..N_3 of docs/scheme.md §2 and its first two derivatives. */
-CCSK_FN void ccsk_basis(ccsk_real t, ccsk_real *N, ccsk_real *D, ccsk_real *DD)
-{
-    ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
-    N[0] = s * s * s * CCSK_SIXTH;
-    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) * CCSK_SIXTH;
-    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) * CCSK_SIXTH;
-    N[3] = t3 * CCSK_SIXTH;
-    D[0] = CCSK_K(-0.5) * s * s;
-    D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
-    D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
-    D[3] = CCSK_K(0.5) * t2;
-    DD[0] = s;
-    DD[1] = CCSK_K(3.0) * t - CCSK_K(2.0);
-    DD[2] = CCSK_K(1.0) - CCSK_K(3.0) * t;
-    DD[3] = t;
-}
-
-/* Cubic B-spline basis and first derivative only (the common P + Su + Sv
- * request). */
-CCSK_FN void ccsk_basis1(ccsk_real t, ccsk_real *N, ccsk_real *D)
-{
-    ccsk_real t2 = t * t, t3 = t2 * t, s = CCSK_K(1.0) - t;
-    N[0] = s * s * s * CCSK_SIXTH;
-    N[1] = (CCSK_K(3.0) * t3 - CCSK_K(6.0) * t2 + CCSK_K(4.0)) * CCSK_SIXTH;
-    N[2] = (CCSK_K(-3.0) * t3 + CCSK_K(3.0) * t2 + CCSK_K(3.0) * t + CCSK_K(1.0)) * CCSK_SIXTH;
-    N[3] = t3 * CCSK_SIXTH;
-    D[0] = CCSK_K(-0.5) * s * s;
-    D[1] = CCSK_K(1.5) * t2 - CCSK_K(2.0) * t;
-    D[2] = CCSK_K(-1.5) * t2 + t + CCSK_K(0.5);
-    D[3] = CCSK_K(0.5) * t2;
-}
-
-/* Bicubic B-spline of 16 xyz points (row-major in v: k = 4*b + a) at (s,t):
- * out[18] = P, Ss, St, Sss, Sst, Stt (unscaled; the second derivatives
- * are 0 unless want has CCS_WANT_D2). Contracted along u first. */
-CCSK_FN void ccsk_bspline16(const ccsk_real *pts, ccsk_real s, ccsk_real t, int want, ccsk_real *out)
-{
-    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4];
-    if (!(want & CCS_WANT_D2)) {
-        ccsk_basis1(s, Ns, Ds);
-        ccsk_basis1(t, Nt, Dt);
-        /* Along v first, over the 12 contiguous reals of a row (vector
-         * friendly), then along u over the 4 points of the contracted
-         * rows. */
-        ccsk_real q0[12], q1[12];
-        for (int k = 0; k < 12; ++k) {
-            q0[k] = Nt[0] * pts[k] + Nt[1] * pts[12 + k] + Nt[2] * pts[24 + k] + Nt[3] * pts[36 + k];
-            q1[k] = Dt[0] * pts[k] + Dt[1] * pts[12 + k] + Dt[2] * pts[24 + k] + Dt[3] * pts[36 + k];
-        }
-        for (int x = 0; x < 3; ++x) {
-            out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
-            out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
-            out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
-            out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
-        }
-        return;
-    }
-    ccsk_real DDs[4], DDt[4];
-    ccsk_basis(s, Ns, Ds, DDs);
-    ccsk_basis(t, Nt, Dt, DDt);
-    /* The same order as above, so that P, Su and Sv do not depend on
-     * whether second derivatives were asked for (bit for bit). */
-    ccsk_real q0[12], q1[12], q2[12];
-    for (int k = 0; k < 12; ++k) {
-        q0[k] = Nt[0] * pts[k] + Nt[1] * pts[12 + k] + Nt[2] * pts[24 + k] + Nt[3] * pts[36 + k];
-        q1[k] = Dt[0] * pts[k] + Dt[1] * pts[12 + k] + Dt[2] * pts[24 + k] + Dt[3] * pts[36 + k];
-        q2[k] = DDt[0] * pts[k] + DDt[1] * pts[12 + k] + DDt[2] * pts[24 + k] + DDt[3] * pts[36 + k];
-    }
-    for (int x = 0; x < 3; ++x) {
-        out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
-        out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
-        out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
-        out[9 + x] = DDs[0] * q0[x] + DDs[1] * q0[3 + x] + DDs[2] * q0[6 + x] + DDs[3] * q0[9 + x];
-        out[12 + x] = Ds[0] * q1[x] + Ds[1] * q1[3 + x] + Ds[2] * q1[6 + x] + Ds[3] * q1[9 + x];
-        out[15 + x] = Ns[0] * q2[x] + Ns[1] * q2[3 + x] + Ns[2] * q2[6 + x] + Ns[3] * q2[9 + x];
-    }
-}
-
-/* ccsk_bspline16 for P + Su + Sv on the 16 points base + 3 idx[k] of a
- * 45-point net (or a patch's own 16, idx the identity), read in place: no
- * gather copy, which on OpenCL CPU devices also keeps the points out of
- * private memory (PoCL: 1.5x faster for regular patches). */
-CCSK_FN void ccsk_bspline16_at(CCSK_G const ccsk_real *base, CCSK_C const signed char *idx, ccsk_real s, ccsk_real t,
-                               ccsk_real *out)
-{
-    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], q0[12], q1[12];
-    ccsk_basis1(s, Ns, Ds);
-    ccsk_basis1(t, Nt, Dt);
-    /* Along v first, as ccsk_bspline16 (the same bits as its gathered
-     * copy). */
-    for (int a = 0; a < 4; ++a) {
-        CCSK_G const ccsk_real *p0 = base + 3 * idx[a], *p1 = base + 3 * idx[4 + a];
-        CCSK_G const ccsk_real *p2 = base + 3 * idx[8 + a], *p3 = base + 3 * idx[12 + a];
-        for (int x = 0; x < 3; ++x) {
-            q0[3 * a + x] = Nt[0] * p0[x] + Nt[1] * p1[x] + Nt[2] * p2[x] + Nt[3] * p3[x];
-            q1[3 * a + x] = Dt[0] * p0[x] + Dt[1] * p1[x] + Dt[2] * p2[x] + Dt[3] * p3[x];
-        }
-    }
-    for (int x = 0; x < 3; ++x) {
-        out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
-        out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
-        out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
-        out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
-    }
-}
-
-#ifdef __OPENCL_VERSION__
-/* A regular patch's 16 points in their own order, for ccsk_bspline16_at. */
-__constant signed char ccsk_identity16[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
-#endif
-
-/* x * 2^e for 0 <= e < 64 (exact): cheaper than ldexp's library call. */
-CCSK_FN ccsk_real ccsk_pow2(int e) { return (ccsk_real)(1ull << e); }
 
 /* Level m >= 1 and cell (cu,cv), local (s,t), of (u,v) != (0,0) in an EV
  * patch (docs/scheme.md §3). */
@@ -261,13 +75,6 @@ CCSK_FN ccsk_real ccsk_ipow(ccsk_real b, unsigned e)
         }
     }
     return r;
-}
-
-CCSK_FN void ccsk_scale_out(ccsk_real *out, ccsk_real d1, ccsk_real d2, int want)
-{
-    for (int k = 3; k < 9; ++k) out[k] *= d1;
-    if (want & CCS_WANT_D2)
-        for (int k = 9; k < 18; ++k) out[k] *= d2;
 }
 
 /* Subpatch cell of a 45-point net (a stored level m = 1..3): out[18] in patch
@@ -368,8 +175,6 @@ CCSK_FN void ccsk_from_patch(int k, ccsk_real *o)
     }
 }
 
-#include "fan_kernels.h"
-
 /* One patch of a built surface, decoded from its record (surface.h). */
 typedef struct ccsk_patchv {
     int valence;   /* 4: regular, data = its 4x4 grid; -k: a fan patch of
@@ -381,6 +186,18 @@ typedef struct ccsk_patchv {
     CCSK_G const ccsk_real *ring;  /* EV: ring record (CCS_RING_DOUBLES) */
     CCSK_G const ccsk_real *coef;  /* EV: c = Proj G, K x 3 (CCS_EV_COEF) */
 } ccsk_patchv;
+
+/* A patch record (patch_layout.h) over the surface's data array. */
+CCSK_FN void ccsk_patch_decode(int word, int data, int ring, int coef, CCSK_G const ccsk_real *base, ccsk_patchv *pv)
+{
+    pv->valence = CCS_REC_VALENCE(word);
+    pv->flags = CCS_REC_FLAGS(word);
+    pv->rot = CCS_REC_ROT(word);
+    pv->sector = CCS_REC_SECTOR(word);
+    pv->data = base + data;
+    pv->ring = base + ring;
+    pv->coef = coef ? base + coef : 0;
+}
 
 /* The parts of a valence's table the evaluation reads. */
 typedef struct ccsk_tablev {

@@ -1,5 +1,5 @@
 /* Patches at boundary and corner vertices, evaluated by exact local
- * subdivision (included by eval_kernels.h, shared with OpenCL).
+ * subdivision (shared with OpenCL, like eval_kernels.h).
  *
  * A fan is the k quads around a vertex B that is a boundary vertex of
  * other than two faces, a corner of more than one face, or an interior
@@ -19,6 +19,8 @@
  * every level. */
 #ifndef CCS_FAN_KERNELS_H
 #define CCS_FAN_KERNELS_H
+
+#include "kernel_base.h"
 
 #define CCSK_FAN_NET(k) (6 * (k) + 3)
 #define CCSK_FAN_OPEN 1

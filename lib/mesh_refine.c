@@ -10,13 +10,17 @@
 
 #include <string.h>
 
-/* In 64 bits: on a 32-bit target the figure may exceed size_t. */
+#define A8(x) (((unsigned long long)(x) + 7u) & ~7ull)
+
+/* The arena allocations of ccs__refine below, each rounded to 8 (in 64
+ * bits: on a 32-bit target the figure may exceed size_t). */
 unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
                                      unsigned long long H)
 {
     unsigned long long V1 = V + E + F, F1 = H, H1 = 4 * H;
-    return 8 * 3 * V1 + 4 * (F1 + 1) + 4 * H1 * 3 + 4 * V1 * 2 + V1 + sizeof(ccs_ptexinfo) * F1
-         + 4 * H /* edge ids */ + 9 * 8;
+    /* edge ids, pos, vert, face_start, face_of, twin, valence, out_he, vflags, pinfo */
+    return A8(4 * H) + A8(8 * 3 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1) + A8(V1)
+         + A8(sizeof(ccs_ptexinfo) * F1);
 }
 
 int ccs__edge_ids(const ccs_hemesh *in, int *edge_of)

@@ -31,12 +31,14 @@ static unsigned long long hash_size(unsigned long long H)
     return t;
 }
 
+#define A8(x) (((unsigned long long)(x) + 7u) & ~7ull)
+
+/* The arena allocations of ccs__mesh_level0 below, each rounded to 8. */
 unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H)
 {
-    /* pos, face_start, face_of, twin, valence, out_he, pinfo, hash; each
-     * rounded up to 8 bytes by the arena. */
-    return 8 * (3 * V) + 4 * (F + 1) + 4 * H + 4 * H + 4 * V + 4 * V + V
-         + sizeof(ccs_ptexinfo) * F + 4 * hash_size(H) + 9 * 8;
+    /* pos, face_start, face_of, twin, valence, out_he, vflags, pinfo, hash */
+    return A8(8 * 3 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(V) + A8(sizeof(ccs_ptexinfo) * F)
+         + A8(4 * hash_size(H));
 }
 
 static size_t edge_hash(int a, int b, size_t mask)

@@ -11,29 +11,7 @@ typedef struct ccs_tref {
     size_t off;            /* run-time table at this offset, 0 = none */
 } ccs_tref;
 
-typedef struct ccs_patch {
-    int valence;   /* 4: regular (48 doubles: the 4x4 grid in ptex orientation) */
-    int rot;       /* EV at cell corner rot (0..3) */
-    int sector;    /* EV: the patch's E_1 is the ring's E_{sector} */
-    int pad;
-    size_t data;   /* offset in doubles into the data array */
-    size_t ring;   /* EV: offset in doubles of its vertex's ring record */
-} ccs_patch;
-
-/* EV patch data: the 45-point nets of levels 1, 2 and 3 (63/64 of the
- * patch), the 7 I points, and the coefficients c = Proj G (2n+8 points)
- * from which the deeper levels are expanded (stored: per sample they were
- * a (2n+8)^2 product, and two (2n+8)-point arrays on the stack). */
-#define CCS_EV_NET1 0
-#define CCS_EV_NET2 (3 * CCS_NET45)
-#define CCS_EV_I (6 * CCS_NET45)
-#define CCS_EV_NET3 (6 * CCS_NET45 + 21)
-#define CCS_EV_COEF (9 * CCS_NET45 + 21)
-#define CCS_EV_DOUBLES(n) (CCS_EV_COEF + 3 * CCS_NET_SIZE(n))
-/* Deepest level served by a stored net. */
-#define CCS_EV_CACHED_LEVELS 3
-/* Ring record: limit point, limit normal, V, E_0..E_{n-1}, F_0..F_{n-1}. */
-#define CCS_RING_DOUBLES(n) (6 + 3 * (2 * (n) + 1))
+/* Patch records and patch data: patch_layout.h. */
 
 /* Layout version (in-process only; bumped when the layout changes). */
 #define CCS_SURFACE_VERSION 2

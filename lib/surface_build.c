@@ -123,15 +123,11 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     unsigned long long B = boundary_half_edges(m0), P = 0, front = 0, back = 0;
     for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
     front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
-    back += A8(24 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(V) + A8(sizeof(ccs_ptexinfo) * F);
-    unsigned long long T = 16;
-    while (T < 2 * H) T <<= 1;
-    back += A8(4 * T);
+    back += ccs__level0_bytes(V, F, H);
     for (int l = 0; l < L; ++l) {
-        unsigned long long V1 = V + (H + B) / 2 + F, F1 = H, H1 = 4 * H;
-        back += A8(4 * H) + A8(24 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1) + A8(V1)
-              + A8(sizeof(ccs_ptexinfo) * F1);
-        V = V1; F = F1; H = H1; B = 2 * B;
+        unsigned long long E = (H + B) / 2;
+        back += ccs__refine_bytes(V, E, F, H);
+        V = V + E + F; F = H; H = 4 * H; B = 2 * B;
     }
     front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
     back += A8(sizeof(size_t) * V);

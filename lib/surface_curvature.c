@@ -1,7 +1,7 @@
 /* Mesh-level curvature: each sample's patch is found as in surface_eval.c;
  * extraordinary patches go through the robust frame of curvature.c
  * (K and H do not depend on the parametrisation, so the patch rotation and
- * the ptex scaling drop out). */
+ * the ptex scaling drop out). The record and the frames are eval_kernels.h's. */
 #include "surface.h"
 #include "eval_kernels.h"
 
@@ -10,45 +10,37 @@
 
 static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *K, double *H)
 {
-    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face];
-    int side = 1 << d;
-    double U = ldexp(q->u, d), V = ldexp(q->v, d);
-    int ci = (int)U, cj = (int)V;
-    if (ci >= side) ci = side - 1;
-    if (cj >= side) cj = side - 1;
-    double a = U - ci, b = V - cj;
+    int d = CCS_CAT(s, s->off_ptex_depth, unsigned char)[q->face], ci, cj;
+    double a, b;
+    ccsk_ptex_cell(d, q->u, q->v, &ci, &cj, &a, &b);
     const ccs_patch *pt = CCS_CAT(s, s->off_patches, ccs_patch)
                         + CCS_CAT(s, s->off_ptex_patch, int)[q->face] + (cj << d) + ci;
-    const double *data = CCS_CAT(s, s->off_data, double);
-    if (pt->valence == 4) {
+    ccsk_patchv pv;
+    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double), &pv);
+    if (pv.valence == 4) {
         double o[18];
-        ccs__bspline16(data + pt->data, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
+        ccs__bspline16(pv.data, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
         ccs__fundamental_forms(o, K, H);
         return;
     }
-    /* Patch frame (EV at (0,0)): rotation k as in surface_eval.c. */
+    /* Patch frame (EV at (0,0)), as the evaluation's. */
     double ps, pt_t;
-    switch (pt->rot) {
-    case 0: ps = a; pt_t = b; break;
-    case 1: ps = b; pt_t = 1.0 - a; break;
-    case 2: ps = 1.0 - a; pt_t = 1.0 - b; break;
-    default: ps = 1.0 - b; pt_t = a; break;
-    }
+    ccsk_to_patch(pv.rot, a, b, &ps, &pt_t);
     if (ps == 0.0 && pt_t == 0.0) { *K = *H = NAN; return; }
-    if (pt->valence < 0) {
+    if (pv.valence < 0) {
         /* Fan patch: plain B-spline sub-cells, the usual formulas. */
         double work[2 * 3 * CCSK_FAN_NET(CCS_FAN_CAP)], o[18];
-        ccsk_fan_eval(data + pt->ring, -pt->valence, pt->pad, pt->sector, ps, pt_t,
+        ccsk_fan_eval(pv.ring, -pv.valence, pv.flags, pv.sector, ps, pt_t,
                       CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, work, o, NULL);
         ccs__fundamental_forms(o, K, H);
         return;
     }
-    int n = pt->valence;
+    int n = pv.valence;
     double G[3 * CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];
-    const double *r = data + pt->ring + 6, *I = data + pt->data + CCS_EV_I;
+    const double *r = pv.ring + 6, *I = pv.data + CCS_EV_I;
     memcpy(G, r, sizeof(double) * 3);
     for (int j = 0; j < n; ++j) {
-        int k = (j + pt->sector) % n;
+        int k = (j + pv.sector) % n;
         memcpy(G + 3 * (1 + j), r + 3 * (1 + k), sizeof(double) * 3);
         memcpy(G + 3 * (1 + n + j), r + 3 * (1 + n + k), sizeof(double) * 3);
     }

@@ -27,14 +27,11 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     int d;
     double a, b;
     const ccs_patch *pt = sample_patch(s, face, u, v, &d, &a, &b);
-    const double *data = CCS_CAT(s, s->off_data, double);
     ccsk_patchv pv;
     ccsk_tablev tv;
-    pv.valence = pt->valence; pv.flags = pt->pad; pv.rot = pt->rot; pv.sector = pt->sector;
-    pv.data = data + pt->data; pv.ring = data + pt->ring; pv.coef = NULL;
-    if (pt->valence != 4 && pt->valence > 0) {
-        const ccs_table *t = ccs__surface_table(s, pt->valence);
-        pv.coef = pv.data + CCS_EV_COEF;
+    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double), &pv);
+    if (pv.valence != 4 && pv.valence > 0) {
+        const ccs_table *t = ccs__surface_table(s, pv.valence);
         const double *td = ccs__table_data(t);
         tv.K = t->K; tv.L = t->lambda_max;
         tv.lambda = td; tv.phi = td + t->K + (size_t)t->K * t->K;
@@ -66,15 +63,15 @@ static void prefetch_data(const ccs_surface *s, const ccs_sample *q)
     double a, b;
     const ccs_patch *pt = sample_patch(s, q->face, q->u, q->v, &d, &a, &b);
     const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
-    if (pt->valence == 4) {
+    if (CCS_REC_REGULAR(pt->word)) {
         for (int k = 0; k < 48; k += 8) CCS_PREFETCH(p + k);
         CCS_PREFETCH(p + 47);
         return;
     }
-    if (pt->valence < 0) return;
+    if (CCS_REC_FAN(pt->word)) return;
     double ps, pq, ss, tt;
     int cu, cv;
-    ccsk_to_patch(pt->rot, a, b, &ps, &pq);
+    ccsk_to_patch(CCS_REC_ROT(pt->word), a, b, &ps, &pq);
     if (ps == 0.0 && pq == 0.0) return;
     int m = ccsk_locate(ps, pq, &cu, &cv, &ss, &tt);
     if (m > 3) return;

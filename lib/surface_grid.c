@@ -143,7 +143,7 @@ ccs_status ccs_surface_evaluate_grid(const ccs_surface *s, int face, int res, co
             if (cj == side - 1) j1 = res;
             if (i0 > i1 || j0 > j1) continue;
             const ccs_patch *pt = patches + (cj << d) + ci;
-            if (pt->valence == 4 && res >= side) {
+            if (CCS_REC_REGULAR(pt->word) && res >= side) {
                 int r = res / side;
                 if (r != basis_r) {
                     basis_r = r;

@@ -192,37 +192,40 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     /* Records in face order; a vertex's ring or fan record sits before the
      * data of the first of its patches. */
     size_t at = 0;
+    if (ndata > (size_t)CCS_REC_MAX_DATA) {
+        ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
+                       "the surface needs %zu reals of data; records address at most %d", ndata, CCS_REC_MAX_DATA);
+        return ccs_status_mesh_too_large;
+    }
     for (int g = 0; g < m->F; ++g) {
         ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         ccs_ptexinfo pi = m->pinfo[g];
         int q, kind = ccs__patch_kind(m, g, &q), first = 0;
-        pt->data = at;
-        pt->pad = 0;
         if (kind == PK_REGULAR) {
-            pt->valence = 4; pt->rot = 0; pt->sector = 0; pt->ring = 0;
+            pt->word = CCS_REC_WORD(4, 0, 0, 0, 0);
+            pt->data = (int)at; pt->ring = 0; pt->coef = 0;
             at += 48;
             info[g] = PK_REGULAR;
             continue;
         }
         int h0 = 4 * g + q, ev = m->vert[h0], n = m->valence[ev];
-        pt->rot = (q + pi.r) & 3;
         /* The sector is the patch's position in its vertex's fan or ring,
          * counted from out_he (the boundary half-edge of an open fan). */
         int h = m->out_he[ev], sec = 0;
         while (h != h0 && sec < n) { h = m->twin[ccs__prev(m, h)]; ++sec; }
-        pt->sector = sec;
         if ((first = ring_of[ev] == counted)) {
             ring_of[ev] = at;
             at += kind == PK_FAN ? CCSK_FAN_DOUBLES(n) : CCS_RING_DOUBLES(n);
         }
-        pt->ring = ring_of[ev];
+        pt->ring = (int)ring_of[ev];
         if (kind == PK_FAN) {
-            pt->valence = -n;
-            pt->pad = ccs__fan_flags(m, ev);
+            pt->word = CCS_REC_WORD(n, (q + pi.r) & 3, ccs__fan_flags(m, ev), 1, sec);
             pt->data = pt->ring;
+            pt->coef = 0;
         } else {
-            pt->valence = n;
-            pt->data = at;
+            pt->word = CCS_REC_WORD(n, (q + pi.r) & 3, 0, 0, sec);
+            pt->data = (int)at;
+            pt->coef = (int)(at + CCS_EV_COEF);
             at += CCS_EV_DOUBLES(n);
         }
         info[g] = (unsigned char)(kind | first << 2 | q << 3);

@@ -5,10 +5,9 @@
  *
  * Device layout (uploaded by cl_host.c from a built surface, surface.h):
  *   ptex[p]     = (first patch, depth) of ptex face p
- *   patches[i]  = (valence | rot << 9 | fan flags << 11 | fan << 13 |
- *                 sector << 14, data, ring, coef): offsets in reals into
- *                 `data`; coef: EV patches' c = Proj G; a fan patch's ring
- *                 is its vertex's fan record and its valence the faces k
+ *   patches[i]  = the surface's patch records as they are (int4: word,
+ *                 data, ring, coef; lib/patch_layout.h), offsets in reals
+ *                 into `data`
  *   data        = the surface's data array in float (an EV patch's c
  *                 included)
  *   tables      = per used valence n at taboff[n]: lambda_max, lambda[K],
@@ -68,21 +67,12 @@ __attribute__((always_inline)) static inline unsigned ccsk_sample(
     int4 rec = patches[pi.x + (cj << d) + ci];
     ccsk_patchv pv;
     ccsk_tablev tv;
-    pv.valence = rec.x & 511;
-    pv.rot = (rec.x >> 9) & 3;
-    pv.flags = (rec.x >> 11) & 3;
-    pv.sector = rec.x >> 14;
-    int fan = (rec.x >> 13) & 1;
-    pv.data = data + rec.y;
-    pv.ring = data + rec.z;
-    pv.coef = data + rec.w;
-    tv.K = CCS_NET_SIZE(pv.valence);
+    ccsk_patch_decode(rec.x, rec.y, rec.z, rec.w, data, &pv);
+    tv.K = CCS_NET_SIZE(CCS_REC_N(rec.x));
     tv.L = 1.0f;
     tv.lambda = tables;
     tv.phi = tables;
-    if (fan) {
-        pv.valence = -pv.valence;
-    } else if (pv.valence != 4) {
+    if (pv.valence > 0 && pv.valence != 4) {
         __global const float *t = tables + taboff[pv.valence];
         tv.L = t[0];
         tv.lambda = t + 1;

@@ -480,16 +480,16 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     size_t ndata = 0;
     int used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int i = 0; i < np; ++i) {
-        int n = pts[i].valence;
-        if (n < 0) {  /* fan patch: its vertex's fan record */
-            size_t end = pts[i].ring + CCSK_FAN_DOUBLES(-n);
+        int w = pts[i].word, n = CCS_REC_N(w);
+        if (CCS_REC_FAN(w)) {  /* fan patch: its vertex's fan record */
+            size_t end = (size_t)pts[i].ring + CCSK_FAN_DOUBLES(n);
             if (end > ndata) ndata = end;
             continue;
         }
-        size_t end = pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES(n));
+        size_t end = (size_t)pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES(n));
         if (end > ndata) ndata = end;
         if (n != 4) {
-            end = pts[i].ring + CCS_RING_DOUBLES(n);
+            end = (size_t)pts[i].ring + CCS_RING_DOUBLES(n);
             if (end > ndata) ndata = end;
             used[n] = 1;
         }
@@ -501,12 +501,11 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (used[n]) ntab += 1u + 46u * (size_t)CCS_NET_SIZE(n);
     float *fdata = malloc(sizeof(float) * (nf ? nf : 1));
-    cl_int *prec = malloc(sizeof(cl_int) * 4 * (size_t)(np ? np : 1));
     cl_int *pinfo = malloc(sizeof(cl_int) * 2 * (size_t)(nptex ? nptex : 1));
     float *ftab = malloc(sizeof(float) * (ntab ? ntab : 1));
     ccs_cl_surface *s = calloc(1, sizeof *s);
     ccs_cl_status st = ccs_cl_status_ok;
-    if (!fdata || !prec || !pinfo || !ftab || !s) {
+    if (!fdata || !pinfo || !ftab || !s) {
         st = fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
         goto done;
     }
@@ -528,18 +527,9 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
         for (int j = 0; j < K; ++j) ftab[at++] = (float)td[j];
         for (size_t j = 0; j < 45u * (size_t)K; ++j) ftab[at++] = (float)phi[j];
     }
-    for (int i = 0; i < np; ++i) {
-        const ccs_patch *pt = pts + i;
-        /* valence (9 bits) | rot << 9 | fan flags << 11 | fan << 13 | sector << 14 */
-        int fan = pt->valence < 0;
-        prec[4 * i] = (fan ? -pt->valence : pt->valence) | (pt->rot << 9) | (pt->pad << 11) | (fan << 13) |
-                      (pt->sector << 14);
-        prec[4 * i + 1] = (cl_int)pt->data;
-        prec[4 * i + 2] = (cl_int)pt->ring;
-        prec[4 * i + 3] = pt->valence == 4 || fan ? 0 : (cl_int)(pt->data + CCS_EV_COEF);
-    }
     s->ptex = make_buffer(s, pinfo, sizeof(cl_int) * 2 * (size_t)nptex, err, &st, "ptex records");
-    s->patches = make_buffer(s, prec, sizeof(cl_int) * 4 * (size_t)np, err, &st, "patch records");
+    /* The records as the surface holds them (patch_layout.h: four int32). */
+    s->patches = make_buffer(s, pts, sizeof(ccs_patch) * (size_t)np, err, &st, "patch records");
     s->data = make_buffer(s, fdata, sizeof(float) * nf, err, &st, "patch data");
     s->tables = make_buffer(s, ftab, sizeof(float) * ntab, err, &st, "tables");
     s->taboff = make_buffer(s, taboff, sizeof taboff, err, &st, "table offsets");
@@ -552,7 +542,7 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
         if (e != CL_SUCCESS) st = cl_fail(err, e, "clFinish (upload)");
     }
 done:
-    free(fdata); free(prec); free(pinfo); free(ftab);
+    free(fdata); free(pinfo); free(ftab);
     if (st != ccs_cl_status_ok) { ccs_cl_surface_release(s); return st; }
     *out = s;
     return ccs_cl_status_ok;
