@@ -49,6 +49,8 @@ if get_option('tests') and not build_tests
 endif
 if build_tests
   subdir('tests')
+  # The frame-loop example, built and run as a test (suite unit).
+  subdir('examples')
 endif
 subdir('embedded')
 

@@ -1,11 +1,22 @@
 # Benchmarks: built, not registered as tests. Run e.g.
 #   build/tests/bench/bench_eval            (4M samples, OpenSubdiv level 3)
+#   build/tests/bench/bench_deform          (per-frame update vs OpenSubdiv)
 if have_cpp
   bench_args = have_osd ? ['-DCCS_HAVE_OSD=1'] : []
   bench_eval = executable('bench_eval', 'bench_eval.cpp',
     cpp_args: bench_args,
     include_directories: test_inc,
     dependencies: test_dep + (have_osd ? [osd_dep] : []),
+    build_by_default: true)
+endif
+# build/tests/bench/bench_deform [passes] [osd_isolation_level]: the per-frame
+# cost of a deforming mesh: ccs_surface_update against a full build and
+# OpenSubdiv's stencil evaluation (only with OpenSubdiv).
+if have_cpp and have_osd
+  bench_deform = executable('bench_deform', 'bench_deform.cpp',
+    cpp_args: ['-DCCS_HAVE_OSD=1'],
+    include_directories: test_inc,
+    dependencies: test_dep + [osd_dep, dependency('threads')],
     build_by_default: true)
 endif
 subdir('cl')
