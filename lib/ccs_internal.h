@@ -297,6 +297,9 @@ void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *
 size_t ccs__fan_work(int k);
 /* EV patch data (CCS_EV_DOUBLES(n)) from its gathered net G; C = Proj G. */
 void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double *e);
+/* The same, bit for bit, from the table's W1 and Phi45 transposed (K x 45). */
+void ccs__fill_ev_t(const ccs_table *t, int n, const double *w1t, const double *phit, const double *G, double *C,
+                    double *e);
 /* Ring record (CCS_RING_DOUBLES(n)) from its 2n+1 ring ids and C. */
 void ccs__fill_ring(const double *pos, const int *ring_ids, int n, const double *C, double *r);
 

@@ -145,6 +145,41 @@ void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double 
     memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
 }
 
+/* The same numbers as ccs__fill_ev with the table's W1 and Phi45 given
+ * transposed (K x 45): each of the 45 x 3 sums still adds its terms in the
+ * order j = 0..K-1 with the same products, so the result is bit-identical,
+ * but the loop over the 45 rows is contiguous and vectorises. */
+void ccs__fill_ev_t(const ccs_table *t, int n, const double *w1t, const double *phit, const double *G, double *C,
+                    double *e)
+{
+    int K = CCS_NET_SIZE(n);
+    ccs__coefficients(t, G, C);
+    const double *lambda = ccs__table_data(t);
+    double s1[3][CCS_NET45], s2[3][CCS_NET45], s3[3][CCS_NET45];
+    for (int x = 0; x < 3; ++x)
+        for (int r = 0; r < CCS_NET45; ++r) s1[x][r] = s2[x][r] = s3[x][r] = 0.0;
+    for (int j = 0; j < K; ++j) {
+        const double *w = w1t + (size_t)CCS_NET45 * j, *p = phit + (size_t)CCS_NET45 * j;
+        double l = lambda[j];
+        for (int x = 0; x < 3; ++x) {
+            double g = G[3 * j + x], c = C[3 * j + x];
+            for (int r = 0; r < CCS_NET45; ++r) {
+                s1[x][r] += w[r] * g;
+                s2[x][r] += p[r] * c;
+                s3[x][r] += p[r] * l * c;
+            }
+        }
+    }
+    for (int r = 0; r < CCS_NET45; ++r)
+        for (int x = 0; x < 3; ++x) {
+            e[CCS_EV_NET1 + 3 * r + x] = s1[x][r];
+            e[CCS_EV_NET2 + 3 * r + x] = s2[x][r];
+            e[CCS_EV_NET3 + 3 * r + x] = s3[x][r];
+        }
+    memcpy(e + CCS_EV_I, G + 3 * (2 * n + 1), sizeof(double) * 21);
+    memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
+}
+
 /* A vertex's ring record (surface.h) from the ids of its ring (the first
  * 2n+1 of a net gathered from out_he) and the coefficients C of one of its
  * patches (for the limit point and normal). */

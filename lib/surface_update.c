@@ -106,12 +106,14 @@ ccs_status ccs_surface_update_beginf(const ccs_topology *t, const float *positio
 
 /* An EV patch: its net gathered, then the build's fill; the ring record
  * with the vertex's first patch. */
-static void ev_job(const ccs_surface *s, const ccs_job *j, const int *ids, const double *pos, double *data)
+static void ev_job(const ccs_topology *t, const ccs_surface *s, const ccs_job *j, const int *ids, const double *pos,
+                   double *data)
 {
     int n = j->n, K = CCS_NET_SIZE(n);
     double G[3 * K], C[3 * K];
+    const double *tr = CCS_CAT(t, t->off_tr[n], double);
     for (int k = 0; k < K; ++k) memcpy(G + 3 * k, pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-    ccs__fill_ev(ccs__surface_table(s, n), n, G, C, data + j->data);
+    ccs__fill_ev_t(ccs__surface_table(s, n), n, tr, tr + (size_t)CCS_NET45 * K, G, C, data + j->data);
     if (j->flags & CCS_JOB_RING) ccs__fill_ring(pos, ids + K, n, C, data + j->ring);
 }
 
@@ -146,7 +148,7 @@ void ccs_surface_update_part(const ccs_topology *t, ccs_surface *s, int part, in
         } else if (j->kind == CCS_JOB_FAN) {
             fan_job(j, ids + j->ids, pos, data);
         } else {
-            ev_job(s, j, ids + j->ids, pos, data);
+            ev_job(t, s, j, ids + j->ids, pos, data);
         }
     }
 }

@@ -47,6 +47,9 @@ struct ccs_topology {
     size_t off_pos[3];            /* level l positions, from the surface start */
     size_t reg_count, off_reg, off_reg_ids;  /* size_t data[], int ids[16][] */
     size_t job_count, off_jobs, off_ids;     /* ccs_job[], int[] */
+    /* Per EV valence used: its table's W1 and Phi45 transposed (K x 45
+     * each), so that an update fills EV nets row-vectorised; 0: unused. */
+    size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
 };
 
 #endif

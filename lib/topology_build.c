@@ -65,7 +65,7 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     return ccs_status_ok;
 }
 
-typedef struct emitted { size_t R, J, N; } emitted;
+typedef struct emitted { size_t R, J, N; unsigned char used[CCS_VALENCE_HARD_CAP + 1]; } emitted;
 
 /* Walks the patches in the build's order and emits (or, with NULL arrays,
  * counts) the interior regular patches' grid ids and the jobs with theirs. */
@@ -76,6 +76,7 @@ static void emit(const prepared *p, size_t *reg, int *reg_ids, ccs_job *jobs, in
     const ccs_patch *patches = CCS_CAT(s, s->off_patches, ccs_patch);
     int tmp[CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];  /* >= 36 and >= a fan net */
     size_t R = 0, J = 0, N = 0;
+    memset(c->used, 0, sizeof c->used);
     for (int g = 0; g < m->F; ++g) {
         const ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         int kind = p->lo.info[g] & 3, first = p->lo.info[g] >> 2 & 1, q = p->lo.info[g] >> 3;
@@ -107,6 +108,7 @@ static void emit(const prepared *p, size_t *reg, int *reg_ids, ccs_job *jobs, in
             continue;
         }
         int K = CCS_NET_SIZE(n);
+        c->used[n] = 1;
         if (jobs) {
             ccs_job j = {CCS_JOB_EV, n, first ? CCS_JOB_RING : 0, 0, N, pt->data, pt->ring};
             jobs[J] = j;
@@ -142,6 +144,8 @@ static void measure_sizes(const prepared *p, int vertex_count, sizes *z)
     for (int l = 0; l < p->L; ++l) t += level_bytes(&p->lv[l]);
     t += A8(sizeof(size_t) * z->e.R) + A8(sizeof(int) * 16 * z->e.R);
     t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N);
+    for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
+        if (z->e.used[n]) t += 2 * A8(sizeof(double) * CCS_NET45 * (size_t)CCS_NET_SIZE(n));
     z->topology = t;
     z->surface = p->s->bytes;
     unsigned long long u = z->surface + A8(24ull * (unsigned)vertex_count);
@@ -295,6 +299,19 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     t->job_count = z.e.J;
     t->off_jobs = put(&a, t, NULL, sizeof(ccs_job) * z.e.J);
     t->off_ids = put(&a, t, NULL, sizeof(int) * z.e.N);
+    for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
+        if (!z.e.used[n]) continue;
+        int K = CCS_NET_SIZE(n);
+        const ccs_table *tab = ccs__surface_table(p.s, n);
+        const double *td = ccs__table_data(tab), *phi45 = td + K + (size_t)K * K, *w1 = phi45 + 45u * K;
+        t->off_tr[n] = put(&a, t, NULL, 2 * sizeof(double) * CCS_NET45 * (size_t)K);
+        double *tr = a.failed ? NULL : CCS_AT(t, t->off_tr[n], double);
+        for (int j = 0; tr && j < K; ++j)
+            for (int r = 0; r < CCS_NET45; ++r) {
+                tr[CCS_NET45 * j + r] = w1[(size_t)r * K + j];
+                tr[(size_t)CCS_NET45 * K + CCS_NET45 * j + r] = phi45[(size_t)r * K + j];
+            }
+    }
     if (a.failed || head + a.front != tbytes) {
         ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "internal error: topology size mismatch");
         return ccs_status_invalid_argument;
