@@ -63,20 +63,20 @@
 
 typedef CCSK_REAL ccsk_real;
 
-/* Normalises v in place; the zero vector becomes (0,0,1); an overflowing
- * length is rescaled first. */
+/* Normalises v in place; the zero vector (and NaN) becomes (0,0,1). A
+ * length that overflows, or is so small that the squares lose precision
+ * in the subnormal range (below CCSK_TINY), is rescaled by the largest
+ * component first. */
 CCSK_FN void ccsk_normalize3(ccsk_real *v)
 {
     ccsk_real l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (l > CCSK_K(0.0) && isfinite(l)) { v[0] /= l; v[1] /= l; v[2] /= l; }
-    else if (!(l > CCSK_K(0.0))) { v[0] = v[1] = CCSK_K(0.0); v[2] = CCSK_K(1.0); }
-    else {
-        ccsk_real m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
-        v[0] /= m; v[1] /= m; v[2] /= m;
-        /* Now 1 <= |v| <= sqrt(3): the first branch (no recursion in CL). */
-        l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        v[0] /= l; v[1] /= l; v[2] /= l;
-    }
+    if (l > CCSK_TINY && isfinite(l)) { v[0] /= l; v[1] /= l; v[2] /= l; return; }
+    ccsk_real m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+    if (l != l || !(m > CCSK_K(0.0))) { v[0] = v[1] = CCSK_K(0.0); v[2] = CCSK_K(1.0); return; }
+    v[0] /= m; v[1] /= m; v[2] /= m;
+    /* Now 1 <= |v| <= sqrt(3): the plain division (no recursion in CL). */
+    l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    v[0] /= l; v[1] /= l; v[2] /= l;
 }
 
 CCSK_FN void ccsk_cross3(const ccsk_real *a, const ccsk_real *b, ccsk_real *c)
