@@ -134,9 +134,15 @@ if has tsan; then
     stage "tsan (gcc, -Db_sanitize=thread)"
     if setup build-tsan -Db_sanitize=thread -Db_lundef=false -Dcli=auto -Dopensubdiv=disabled \
             -Dopencl=disabled >/dev/null \
-        && ninja -C build-tsan -j"$JOBS" tests/hardening/test_hard_threads tests/unit/test_threads; then
+        && ninja -C build-tsan -j"$JOBS" tests/hardening/test_hard_threads tests/unit/test_threads \
+            tests/unit/test_update; then
         TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
             $MESON test -C build-tsan --no-rebuild --print-errorlogs hard_threads test_threads || fail tsan
+        # Shared updates (ccs_surface_update_part from several threads) and
+        # double buffering: the thread section of test_update.
+        CCS_TEST_THREADS_ONLY=1 TSAN_OPTIONS=halt_on_error=1:exitcode=66 build-tsan/tests/unit/test_update \
+            >build-tsan/test_update_tsan.log 2>&1 || { tail -40 build-tsan/test_update_tsan.log; fail tsan-update; }
+        grep -cE 'identical|no interference' build-tsan/test_update_tsan.log | sed 's/^/tsan: test_update thread checks passed: /'
         # The tool's threads: the surface built alongside the topology and
         # triangles, evaluation threads streaming into the file (a race in
         # them was found this way), in memory with curvature, adaptive.

@@ -12,6 +12,7 @@ unit_tests = {
   'test_size_query': {'timeout': 300},
   'test_grid': {'timeout': 120},
   'test_threads': {'timeout': 120, 'deps': [threads_dep]},
+  'test_update': {'timeout': 300, 'deps': [threads_dep]},
 }
 
 foreach name, opts : unit_tests
@@ -22,6 +23,12 @@ foreach name, opts : unit_tests
     dependencies: test_dep + opts.get('deps', []))
   test(name, exe, suite: 'unit', timeout: opts.get('timeout'))
 endforeach
+
+# The include structure of lib/ and opencl/: no cycle; kernel headers
+# layered, includes at their top, each compiling alone.
+test('include_check', import('python').find_installation(),
+  args: [files('include_check.py'), meson.project_source_root()] + cc.cmd_array(),
+  suite: 'unit', timeout: 60)
 
 # README.md's C example, exactly as users copy it: built and run.
 readme_c = custom_target('readme_example_c',
