@@ -1019,7 +1019,8 @@ static void run_config(const tmesh *tm, int mi, int ri, int bmode, int cset, mst
     }
 
     st = make_topology(&m, sc, &tp, &err, ctx);
-    if (st != ccs_status_ok || !tp.t || tp.tbytes > ((size_t)1 << 40) || tp.sbytes > ((size_t)1 << 40)) {
+    if (st != ccs_status_ok || !tp.t || (unsigned long long)tp.tbytes > (1ull << 40) ||
+        (unsigned long long)tp.sbytes > (1ull << 40)) {
         CHECK_MSG(0, "%s: topology failed: %s", ctx, ccs_status_string(st));
         free_topology(&tp);
         free_built(&b);
@@ -1075,7 +1076,7 @@ static void run_config(const tmesh *tm, int mi, int ri, int bmode, int cset, mst
     {
         size_t tn = tp.tbytes;
         tcopy = block(tn + 8, 44);
-        if (tn <= ((size_t)1 << 40)) memcpy(tcopy + 8, tp.mem, tn);
+        if ((unsigned long long)tn <= (1ull << 40)) memcpy(tcopy + 8, tp.mem, tn); /* a bound for gcc's -Wstringop-overflow; 32-bit safe */
     }
     fill_garbage(tp.mem, tp.tbytes, 45);
     free(tp.mem);
