@@ -72,9 +72,16 @@ typedef struct ccs_layout {
     size_t table_bytes;   /* run-time tables sized but not laid out (dry) */
 } ccs_layout;
 
+/* The surface header, its table references and base-ptex array, first at
+ * the front of the arena (zeroed). */
+ccs_status ccs__surface_begin(const ccs_mesh *mesh, ccs_arena *a, ccs_surface **s, int **base_ptex);
+/* ccs_status_invalid_valence naming an interior vertex of valence 1 or 2. */
+ccs_status ccs__check_valences(const ccs_hemesh *m0, ccs_error *err);
+
 /* Lays out the surface s (its header, tables and base-ptex array already at
  * the front of the arena) over the level-L mesh m: ptex arrays, patch
- * records, run-time tables (front), info (back). The data array comes next,
+ * records, run-time tables (front), info (back), and the header's counts
+ * and scheme; off_data and bytes are the caller's. The data array comes next,
  * at the front, from the caller. dry_tables: run-time tables are only
  * sized (lo->table_bytes), their references left unusable. */
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,

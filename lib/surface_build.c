@@ -174,23 +174,13 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
                         ccs_surface **out, ccs_error *err)
 {
     ccs_status st;
-    ccs_surface *s = ccs__front(a, sizeof(ccs_surface));
-    ccs_tref *tabs = ccs__front(a, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
-    int *base_ptex = ccs__front(a, sizeof(int) * ((size_t)mesh->face_count + 1));
-    if (a->failed) return ccs_status_workspace_too_small;
-    memset(s, 0, sizeof *s);
-    memset(tabs, 0, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
-    s->off_tables = (size_t)((char *)tabs - (char *)s);
-    s->off_base_ptex = (size_t)((char *)base_ptex - (char *)s);
+    ccs_surface *s;
+    int *base_ptex;
+    if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
 
     ccs_hemesh lv[3];
     if ((st = ccs__mesh_level0(mesh, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
-    for (int v = 0; v < lv[0].V; ++v)
-        if (!lv[0].vflags[v] && lv[0].valence[v] > 0 && lv[0].valence[v] < 3) {
-            ccs__set_error(err, ccs_status_invalid_valence, -1, v, -1, -1,
-                           "vertex %d has valence %d: valences below 3 are not supported", v, lv[0].valence[v]);
-            return ccs_status_invalid_valence;
-        }
+    if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
     int L = ccs__isolation_level(&lv[0]);
     unsigned long long need64 = exact_bytes(mesh, &lv[0], L, scheme);
     if (need64 > (unsigned long long)SIZE_MAX) {
@@ -251,14 +241,6 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
             ccs__fill_ring(m->pos, ids, n, C, data + pt->ring);
         }
     }
-    s->magic = CCS_SURFACE_MAGIC;
-    s->version = CCS_SURFACE_VERSION;
-    s->base_faces = mesh->face_count;
-    s->patch_count = m->F;
-    s->isolation = L;
-    s->ptex_count = base_ptex[mesh->face_count];
-    if (scheme) s->scheme = *scheme;
-    else { s->scheme.rule = ccs_rule_paper; s->scheme.delta = CCS_DELTA_DEFAULT; }
     s->off_data = (size_t)((char *)data - (char *)s);
     s->bytes = a->front;
     *out = s;

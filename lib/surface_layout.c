@@ -95,6 +95,32 @@ int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g)
     return CCS_CAT(s, s->off_ptex_patch, int)[pi.ptex] + ((int)pi.cj << d) + pi.ci;
 }
 
+ccs_status ccs__surface_begin(const ccs_mesh *mesh, ccs_arena *a, ccs_surface **out_s, int **out_base_ptex)
+{
+    ccs_surface *s = ccs__front(a, sizeof(ccs_surface));
+    ccs_tref *tabs = ccs__front(a, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
+    int *base_ptex = ccs__front(a, sizeof(int) * ((size_t)mesh->face_count + 1));
+    if (a->failed) return ccs_status_workspace_too_small;
+    memset(s, 0, sizeof *s);
+    memset(tabs, 0, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
+    s->off_tables = (size_t)((char *)tabs - (char *)s);
+    s->off_base_ptex = (size_t)((char *)base_ptex - (char *)s);
+    *out_s = s;
+    *out_base_ptex = base_ptex;
+    return ccs_status_ok;
+}
+
+ccs_status ccs__check_valences(const ccs_hemesh *m0, ccs_error *err)
+{
+    for (int v = 0; v < m0->V; ++v)
+        if (!m0->vflags[v] && m0->valence[v] > 0 && m0->valence[v] < 3) {
+            ccs__set_error(err, ccs_status_invalid_valence, -1, v, -1, -1,
+                           "vertex %d has valence %d: valences below 3 are not supported", v, m0->valence[v]);
+            return ccs_status_invalid_valence;
+        }
+    return ccs_status_ok;
+}
+
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
                                const int *base_ptex, int dry_tables, ccs_arena *a, ccs_surface *s, ccs_layout *lo,
                                ccs_error *err)
@@ -231,6 +257,14 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
         info[g] = (unsigned char)(kind | first << 2 | q << 3);
     }
     if (at != ndata) return ccs_status_invalid_argument; /* cannot happen */
+    s->magic = CCS_SURFACE_MAGIC;
+    s->version = CCS_SURFACE_VERSION;
+    s->base_faces = mesh->face_count;
+    s->ptex_count = P;
+    s->patch_count = m->F;
+    s->isolation = L;
+    if (scheme) s->scheme = *scheme;
+    else { s->scheme.rule = ccs_rule_paper; s->scheme.delta = CCS_DELTA_DEFAULT; }
     lo->ndata = ndata;
     lo->maxn = maxn;
     lo->maxk = maxk;

@@ -27,36 +27,18 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     ccs_status st;
     ccs_mesh m0 = *mesh;
     m0.positions = NULL;  /* never read */
-    ccs_surface *s = ccs__front(a, sizeof(ccs_surface));
-    ccs_tref *tabs = ccs__front(a, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
-    int *base_ptex = ccs__front(a, sizeof(int) * ((size_t)mesh->face_count + 1));
-    if (a->failed) return ccs_status_workspace_too_small;
-    memset(s, 0, sizeof *s);
-    memset(tabs, 0, sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1));
-    s->off_tables = (size_t)((char *)tabs - (char *)s);
-    s->off_base_ptex = (size_t)((char *)base_ptex - (char *)s);
+    ccs_surface *s;
+    int *base_ptex;
+    if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
 
     ccs_hemesh *lv = p->lv;
     if ((st = ccs__mesh_level0(&m0, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
-    for (int v = 0; v < lv[0].V; ++v)
-        if (!lv[0].vflags[v] && lv[0].valence[v] > 0 && lv[0].valence[v] < 3) {
-            ccs__set_error(err, ccs_status_invalid_valence, -1, v, -1, -1,
-                           "vertex %d has valence %d: valences below 3 are not supported", v, lv[0].valence[v]);
-            return ccs_status_invalid_valence;
-        }
+    if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
     int L = ccs__isolation_level(&lv[0]);
     for (int l = 0; l < L; ++l)
         if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
     if ((st = ccs__surface_layout(mesh, scheme, &lv[L], L, base_ptex, dry, a, s, &p->lo, err)) != ccs_status_ok)
         return st;
-    s->magic = CCS_SURFACE_MAGIC;
-    s->version = CCS_SURFACE_VERSION;
-    s->base_faces = mesh->face_count;
-    s->ptex_count = base_ptex[mesh->face_count];
-    s->patch_count = lv[L].F;
-    s->isolation = L;
-    if (scheme) s->scheme = *scheme;
-    else { s->scheme.rule = ccs_rule_paper; s->scheme.delta = CCS_DELTA_DEFAULT; }
     /* The template is the front so far; the data array follows it. */
     s->off_data = a->front + (dry ? p->lo.table_bytes : 0);
     s->bytes = s->off_data + sizeof(double) * p->lo.ndata;
