@@ -297,9 +297,15 @@ void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *
 size_t ccs__fan_work(int k);
 /* EV patch data (CCS_EV_DOUBLES(n)) from its gathered net G; C = Proj G. */
 void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double *e);
-/* The same, bit for bit, from the table's W1 and Phi45 transposed (K x 45). */
-void ccs__fill_ev_t(const ccs_table *t, int n, const double *w1t, const double *phit, const double *G, double *C,
-                    double *e);
+/* The same, bit for bit, from the table transposed by ccs__ev_transpose:
+ * W1, Phi45 and Phi45 Lambda as K rows of CCS_EV_TR_ROWS each (45 padded
+ * with zeros), Proj as K rows of CCS_EV_TR_KP(K), so that the per-frame
+ * update's loops run along rows. */
+#define CCS_EV_TR_ROWS 48
+#define CCS_EV_TR_KP(K) (((K) + 7) & ~7)
+size_t ccs__ev_transpose_doubles(int n);
+void ccs__ev_transpose(const ccs_table *t, double *tr);
+void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G, double *C, double *e);
 /* Ring record (CCS_RING_DOUBLES(n)) from its 2n+1 ring ids and C. */
 void ccs__fill_ring(const double *pos, const int *ring_ids, int n, const double *C, double *r);
 

@@ -177,18 +177,22 @@ CCSK_FN void ccsk_from_patch(int k, ccsk_real *o)
 
 /* One patch of a built surface, decoded from its record (surface.h). */
 typedef struct ccsk_patchv {
-    int valence;   /* 4: regular, data = its 4x4 grid; -k: a fan patch of
-                      k faces, ring = its fan record (fan_kernels.h) */
+    int valence;   /* 4: regular, data = its 4x4 grid (or, with grid, the
+                      positions); -k: a fan patch of k faces, ring = its
+                      fan record (fan_kernels.h) */
     int flags;     /* fan: CCSK_FAN_OPEN | CCSK_FAN_CORNER */
     int rot;       /* EV at cell corner rot */
     int sector;    /* EV: E_1 is the ring's E_sector */
     CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES(n) (nets, I, c) */
     CCSK_G const ccsk_real *ring;  /* EV: ring record (CCS_RING_DOUBLES) */
     CCSK_G const ccsk_real *coef;  /* EV: c = Proj G, K x 3 (CCS_EV_COEF) */
+    CCSK_G const int *grid;        /* CCS_REC_GRID: 16 point ids into data; else 0 */
 } ccsk_patchv;
 
-/* A patch record (patch_layout.h) over the surface's data array. */
-CCSK_FN void ccsk_patch_decode(int word, int data, int ring, int coef, CCSK_G const ccsk_real *base, ccsk_patchv *pv)
+/* A patch record (patch_layout.h) over the surface's data array and grid
+ * ids. */
+CCSK_FN void ccsk_patch_decode(int word, int data, int ring, int coef, CCSK_G const ccsk_real *base,
+                               CCSK_G const int *grid_ids, ccsk_patchv *pv)
 {
     pv->valence = CCS_REC_VALENCE(word);
     pv->flags = CCS_REC_FLAGS(word);
@@ -197,6 +201,16 @@ CCSK_FN void ccsk_patch_decode(int word, int data, int ring, int coef, CCSK_G co
     pv->data = base + data;
     pv->ring = base + ring;
     pv->coef = coef ? base + coef : 0;
+    pv->grid = CCS_REC_IS_GRID(word) ? grid_ids + ring : 0;
+}
+
+/* A regular patch's 16 points (48 reals) in grid order. */
+CCSK_FN void ccsk_regular_points(const ccsk_patchv *pv, ccsk_real *pts)
+{
+    for (int k = 0; k < 16; ++k) {
+        CCSK_G const ccsk_real *p = pv->grid ? pv->data + 3 * pv->grid[k] : pv->data + 3 * k;
+        pts[3 * k] = p[0]; pts[3 * k + 1] = p[1]; pts[3 * k + 2] = p[2];
+    }
 }
 
 /* The parts of a valence's table the evaluation reads. */
@@ -236,14 +250,23 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
     if (pv->valence == 4) {
 #ifdef __OPENCL_VERSION__
         if (!(want & CCS_WANT_D2)) {
-            ccsk_bspline16_at(pv->data, ccsk_identity16, a, b, o);
+            if (pv->grid) ccsk_bspline16_ids(pv->data, pv->grid, a, b, o);
+            else ccsk_bspline16_at(pv->data, ccsk_identity16, a, b, o);
         } else {
             ccsk_real pts[48];
-            for (int k = 0; k < 48; ++k) pts[k] = pv->data[k];
+            ccsk_regular_points(pv, pts);
             ccsk_bspline16(pts, a, b, want, o);
         }
 #else
-        ccsk_bspline16(pv->data, a, b, want, o);
+        if (pv->grid && !(want & CCS_WANT_D2)) {
+            ccsk_bspline16_ids(pv->data, pv->grid, a, b, o);
+        } else if (pv->grid) {
+            ccsk_real pts[48];
+            ccsk_regular_points(pv, pts);
+            ccsk_bspline16(pts, a, b, want, o);
+        } else {
+            ccsk_bspline16(pv->data, a, b, want, o);
+        }
 #endif
         ccsk_cross3(o + 3, o + 6, nrm);
     } else {

@@ -197,6 +197,30 @@ CCSK_FN void ccsk_bspline16_at(CCSK_G const ccsk_real *base, CCSK_C const signed
     }
 }
 
+/* ccsk_bspline16_at with the 16 points at base + 3 ids[k] (a regular
+ * patch read through its grid ids, patch_layout.h), in the same order. */
+CCSK_FN void ccsk_bspline16_ids(CCSK_G const ccsk_real *base, CCSK_G const int *ids, ccsk_real s, ccsk_real t,
+                                ccsk_real *out)
+{
+    ccsk_real Ns[4], Ds[4], Nt[4], Dt[4], q0[12], q1[12];
+    ccsk_basis1(s, Ns, Ds);
+    ccsk_basis1(t, Nt, Dt);
+    for (int a = 0; a < 4; ++a) {
+        CCSK_G const ccsk_real *p0 = base + 3 * ids[a], *p1 = base + 3 * ids[4 + a];
+        CCSK_G const ccsk_real *p2 = base + 3 * ids[8 + a], *p3 = base + 3 * ids[12 + a];
+        for (int x = 0; x < 3; ++x) {
+            q0[3 * a + x] = Nt[0] * p0[x] + Nt[1] * p1[x] + Nt[2] * p2[x] + Nt[3] * p3[x];
+            q1[3 * a + x] = Dt[0] * p0[x] + Dt[1] * p1[x] + Dt[2] * p2[x] + Dt[3] * p3[x];
+        }
+    }
+    for (int x = 0; x < 3; ++x) {
+        out[x] = Ns[0] * q0[x] + Ns[1] * q0[3 + x] + Ns[2] * q0[6 + x] + Ns[3] * q0[9 + x];
+        out[3 + x] = Ds[0] * q0[x] + Ds[1] * q0[3 + x] + Ds[2] * q0[6 + x] + Ds[3] * q0[9 + x];
+        out[6 + x] = Ns[0] * q1[x] + Ns[1] * q1[3 + x] + Ns[2] * q1[6 + x] + Ns[3] * q1[9 + x];
+        out[9 + x] = out[12 + x] = out[15 + x] = CCSK_K(0.0);
+    }
+}
+
 #ifdef __OPENCL_VERSION__
 /* A regular patch's 16 points in their own order, for ccsk_bspline16_at. */
 __constant signed char ccsk_identity16[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};

@@ -145,39 +145,83 @@ void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double 
     memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
 }
 
-/* The same numbers as ccs__fill_ev with the table's W1 and Phi45 given
- * transposed (K x 45): each of the 45 x 3 sums still adds its terms in the
- * order j = 0..K-1 with the same products, so the result is bit-identical,
- * but the loop over the 45 rows is contiguous and vectorises. */
-void ccs__fill_ev_t(const ccs_table *t, int n, const double *w1t, const double *phit, const double *G, double *C,
-                    double *e)
+/* The same numbers as ccs__fill_ev from the table transposed
+ * (ccs__ev_transpose): every sum still adds its terms in the same order
+ * with the same products, so the result is bit-identical, but the loops run
+ * along contiguous rows and vectorise, with the sums of a block of rows held
+ * in registers. On x86-64 with GCC it is also compiled for AVX2 and
+ * AVX-512, chosen when the program loads: wider vectors of the same
+ * multiplies and adds (no FMA contraction in ISO C mode), the same bits. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && !defined(CCS_NO_TARGET_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G, double *C, double *e)
 {
-    int K = CCS_NET_SIZE(n);
-    ccs__coefficients(t, G, C);
-    const double *lambda = ccs__table_data(t);
-    double s1[3][CCS_NET45], s2[3][CCS_NET45], s3[3][CCS_NET45];
+    enum { B = 16 };
+    int K = CCS_NET_SIZE(n), KP = CCS_EV_TR_KP(K);
+    const double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *phlt = phit + (size_t)CCS_EV_TR_ROWS * K;
+    const double *projt = phlt + (size_t)CCS_EV_TR_ROWS * K;
+    /* C = Proj G: c_j = sum over q of Proj[j][q] G_q, q ascending. */
     for (int x = 0; x < 3; ++x)
-        for (int r = 0; r < CCS_NET45; ++r) s1[x][r] = s2[x][r] = s3[x][r] = 0.0;
-    for (int j = 0; j < K; ++j) {
-        const double *w = w1t + (size_t)CCS_NET45 * j, *p = phit + (size_t)CCS_NET45 * j;
-        double l = lambda[j];
-        for (int x = 0; x < 3; ++x) {
-            double g = G[3 * j + x], c = C[3 * j + x];
-            for (int r = 0; r < CCS_NET45; ++r) {
-                s1[x][r] += w[r] * g;
-                s2[x][r] += p[r] * c;
-                s3[x][r] += p[r] * l * c;
+        for (int j0 = 0; j0 < KP; j0 += 8) {
+            double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            for (int q = 0; q < K; ++q) {
+                const double *pq = projt + (size_t)KP * q + j0;
+                double g = G[3 * q + x];
+                for (int i = 0; i < 8; ++i) a[i] += pq[i] * g;
             }
+            for (int i = 0; i < 8 && j0 + i < K; ++i) C[3 * (j0 + i) + x] = a[i];
         }
-    }
-    for (int r = 0; r < CCS_NET45; ++r)
-        for (int x = 0; x < 3; ++x) {
-            e[CCS_EV_NET1 + 3 * r + x] = s1[x][r];
-            e[CCS_EV_NET2 + 3 * r + x] = s2[x][r];
-            e[CCS_EV_NET3 + 3 * r + x] = s3[x][r];
+    /* net(1) = W1 G, net(2) = Phi45 c, net(3) = Phi45 Lambda c, j ascending
+     * (the products phi lambda_j rounded once, in the table, as ccs__fill_ev
+     * rounds them). */
+    for (int x = 0; x < 3; ++x)
+        for (int r0 = 0; r0 < CCS_EV_TR_ROWS; r0 += B) {
+            double s1[B], s2[B], s3[B];
+            for (int i = 0; i < B; ++i) s1[i] = s2[i] = s3[i] = 0.0;
+            for (int j = 0; j < K; ++j) {
+                size_t at = (size_t)CCS_EV_TR_ROWS * j + (size_t)r0;
+                const double *w = w1t + at, *p = phit + at, *pl = phlt + at;
+                double g = G[3 * j + x], c = C[3 * j + x];
+                for (int i = 0; i < B; ++i) {
+                    s1[i] += w[i] * g;
+                    s2[i] += p[i] * c;
+                    s3[i] += pl[i] * c;
+                }
+            }
+            for (int i = 0; i < B && r0 + i < CCS_NET45; ++i) {
+                int r = r0 + i;
+                e[CCS_EV_NET1 + 3 * r + x] = s1[i];
+                e[CCS_EV_NET2 + 3 * r + x] = s2[i];
+                e[CCS_EV_NET3 + 3 * r + x] = s3[i];
+            }
         }
     memcpy(e + CCS_EV_I, G + 3 * (2 * n + 1), sizeof(double) * 21);
     memcpy(e + CCS_EV_COEF, C, sizeof(double) * 3 * (size_t)K);
+}
+
+size_t ccs__ev_transpose_doubles(int n)
+{
+    int K = CCS_NET_SIZE(n);
+    return 3 * (size_t)CCS_EV_TR_ROWS * K + (size_t)CCS_EV_TR_KP(K) * K;
+}
+
+void ccs__ev_transpose(const ccs_table *t, double *tr)
+{
+    int K = t->K, KP = CCS_EV_TR_KP(K);
+    const double *td = ccs__table_data(t), *proj = td + K, *phi45 = proj + (size_t)K * K, *w1 = phi45 + 45u * K;
+    memset(tr, 0, sizeof(double) * ccs__ev_transpose_doubles((K - 8) / 2));
+    double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *phlt = phit + (size_t)CCS_EV_TR_ROWS * K;
+    double *projt = phlt + (size_t)CCS_EV_TR_ROWS * K;
+    for (int j = 0; j < K; ++j) {
+        for (int r = 0; r < CCS_NET45; ++r) {
+            size_t at = (size_t)CCS_EV_TR_ROWS * j + (size_t)r;
+            w1t[at] = w1[(size_t)r * K + j];
+            phit[at] = phi45[(size_t)r * K + j];
+            phlt[at] = phi45[(size_t)r * K + j] * td[j];
+        }
+        for (int q = 0; q < K; ++q) projt[(size_t)KP * q + j] = proj[(size_t)j * K + q];
+    }
 }
 
 /* A vertex's ring record (surface.h) from the ids of its ring (the first

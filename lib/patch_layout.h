@@ -4,16 +4,24 @@
  * OpenCL program (embedded by opencl/cl_embed.c) include the same text.
  *
  * A patch record is four 32-bit ints:
- *   word  n | rot << 9 | fan flags << 11 | fan << 13 | sector << 14
+ *   word  n | rot << 9 | flags << 11 | fan << 13 | sector << 14
  *         n: 4 for a regular patch, the valence of an extraordinary
  *         vertex (EV), or the faces k of a fan (boundary or corner vertex);
- *         rot: the cell corner (0..3) where that vertex is; sector: the
- *         patch's position in its vertex's ring or fan
- *   data  offset in reals of its data: a regular patch's 4x4 grid (48),
- *         an EV patch's nets, I points and c (CCS_EV_DOUBLES(n)), a fan
+ *         rot: the cell corner (0..3) where that vertex is; flags: a fan's
+ *         CCSK_FAN_OPEN | CCSK_FAN_CORNER, a regular patch's CCS_REC_GRID;
+ *         sector: the patch's position in its vertex's ring or fan
+ *   data  offset in reals of its data: a regular patch's 4x4 grid (48
+ *         reals), or with CCS_REC_GRID the level's positions (offset 0);
+ *         an EV patch's nets, I points and c (CCS_EV_DOUBLES(n)); a fan
  *         patch's fan record
- *   ring  an EV patch: its vertex's ring record; a fan patch: the fan record
+ *   ring  an EV patch: its vertex's ring record; a fan patch: the fan
+ *         record; a CCS_REC_GRID patch: its first entry in the grid ids
+ *         (16 per patch, the positions of its 4x4 grid in order)
  *   coef  an EV patch: its c = Proj G (data + CCS_EV_COEF); else 0
+ * The data array starts with the positions of the patch level's vertices
+ * (3 reals each): interior regular patches, most of a surface, read their
+ * grid through ids there and store nothing of their own, so a per-frame
+ * update writes only those positions for them.
  * In OpenCL a record is an int4 (x, y, z, w). */
 #ifndef CCS_PATCH_LAYOUT_H
 #define CCS_PATCH_LAYOUT_H
@@ -25,6 +33,9 @@
 #define CCS_REC_FAN(w) (((w) >> 13) & 1)
 #define CCS_REC_SECTOR(w) ((w) >> 14)
 #define CCS_REC_REGULAR(w) (CCS_REC_N(w) == 4 && !CCS_REC_FAN(w))
+/* A regular patch read through grid ids (flags of a regular record). */
+#define CCS_REC_GRID 1
+#define CCS_REC_IS_GRID(w) (CCS_REC_REGULAR(w) && (CCS_REC_FLAGS(w) & CCS_REC_GRID))
 /* 4 regular, n an EV patch, -k a fan patch (ccsk_patchv.valence). */
 #define CCS_REC_VALENCE(w) (CCS_REC_FAN(w) ? -CCS_REC_N(w) : CCS_REC_N(w))
 /* Offsets are int32: a surface holds at most this many reals. */

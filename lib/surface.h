@@ -14,7 +14,7 @@ typedef struct ccs_tref {
 /* Patch records and patch data: patch_layout.h. */
 
 /* Layout version (in-process only; bumped when the layout changes). */
-#define CCS_SURFACE_VERSION 2
+#define CCS_SURFACE_VERSION 3
 
 struct ccs_surface {
     unsigned magic, version;
@@ -28,7 +28,10 @@ struct ccs_surface {
     size_t off_ptex_patch; /* int[ptex_count + 1] */
     size_t off_ptex_depth; /* unsigned char[ptex_count] */
     size_t off_patches;    /* ccs_patch[patch_count] */
-    size_t off_data;       /* double[] */
+    size_t off_grid;       /* int[16 * grid_count]: grid ids (patch_layout.h) */
+    size_t grid_count;     /* patches read through grid ids */
+    size_t level_vertices; /* positions at the start of the data array */
+    size_t off_data;       /* double[]: 3 * level_vertices positions, then patch data */
 };
 
 #define CCS_AT(s, off, type) ((type *)((char *)(s) + (off)))
@@ -55,6 +58,9 @@ enum { PK_REGULAR, PK_EV, PK_FAN, PK_NOT_ISOLATED };
  * EV: other interior smooth vertices; fan: other boundary vertices and
  * corners. */
 int ccs__vertex_kind(const ccs_hemesh *m, int v);
+/* Whether quad g has no corner on the boundary (a regular one is then
+ * read through grid ids). */
+int ccs__interior_quad(const ccs_hemesh *m, int g);
 /* Kind of the patch of quad g, with the corner q of its special vertex. */
 int ccs__patch_kind(const ccs_hemesh *m, int g, int *corner);
 /* Plain steps before every quad forms a patch (0..2). */
@@ -65,10 +71,12 @@ size_t ccs__table_total(int n);
 int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g);
 
 typedef struct ccs_layout {
-    size_t ndata;         /* doubles of the data array */
+    size_t ndata;         /* doubles of the data array (positions included) */
     int maxn, maxk;       /* largest EV valence (>= 4) and fan size (0: none) */
     unsigned char *info;  /* per level-L face: kind | first << 2 | corner << 3,
-                             first: it writes its vertex's ring or fan record */
+                             first: it writes its vertex's ring or fan
+                             record; a regular one: PK_REGULAR | grid << 2,
+                             grid: read through grid ids (nothing to fill) */
     size_t table_bytes;   /* run-time tables sized but not laid out (dry) */
 } ccs_layout;
 
@@ -80,12 +88,16 @@ ccs_status ccs__check_valences(const ccs_hemesh *m0, ccs_error *err);
 
 /* Lays out the surface s (its header, tables and base-ptex array already at
  * the front of the arena) over the level-L mesh m: ptex arrays, patch
- * records, run-time tables (front), info (back), and the header's counts
- * and scheme; off_data and bytes are the caller's. The data array comes next,
- * at the front, from the caller. dry_tables: run-time tables are only
- * sized (lo->table_bytes), their references left unusable. */
+ * records, run-time tables, grid ids (front), info (back), and the
+ * header's counts and scheme; off_data and bytes are the caller's. The data
+ * array comes next, at the front, from the caller. dry_tables: run-time
+ * tables are only sized (lo->table_bytes), their references left
+ * unusable. use_grids: interior regular patches are read through grid ids
+ * into the level's positions, which then start the data array (a
+ * topology's surfaces: nothing to write for them per frame); else they
+ * keep their 48 reals (a build's: one contiguous read per sample). */
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
-                               const int *base_ptex, int dry_tables, ccs_arena *a, ccs_surface *s, ccs_layout *lo,
-                               ccs_error *err);
+                               const int *base_ptex, int dry_tables, int use_grids, ccs_arena *a, ccs_surface *s,
+                               ccs_layout *lo, ccs_error *err);
 
 #endif

@@ -200,7 +200,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     const ccs_hemesh *m = &lv[L];
 
     ccs_layout lo;
-    if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, 0, a, s, &lo, err)) != ccs_status_ok) return st;
+    if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, 0, 0, a, s, &lo, err)) != ccs_status_ok) return st;
     double *data = ccs__front(a, sizeof(double) * lo.ndata);
     /* Gather scratch: 2n+8 ids and two nets; a fan's ids and work. */
     int maxn = lo.maxn, maxk = lo.maxk;

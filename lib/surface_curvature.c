@@ -16,10 +16,12 @@ static void sample_curvature(const ccs_surface *s, const ccs_sample *q, double *
     const ccs_patch *pt = CCS_CAT(s, s->off_patches, ccs_patch)
                         + CCS_CAT(s, s->off_ptex_patch, int)[q->face] + (cj << d) + ci;
     ccsk_patchv pv;
-    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double), &pv);
+    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double),
+                      CCS_CAT(s, s->off_grid, int), &pv);
     if (pv.valence == 4) {
-        double o[18];
-        ccs__bspline16(pv.data, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
+        double o[18], pts[48];
+        ccsk_regular_points(&pv, pts);
+        ccs__bspline16(pts, a, b, CCS_WANT_P | CCS_WANT_D1 | CCS_WANT_D2, o);
         ccs__fundamental_forms(o, K, H);
         return;
     }

@@ -29,7 +29,8 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
     const ccs_patch *pt = sample_patch(s, face, u, v, &d, &a, &b);
     ccsk_patchv pv;
     ccsk_tablev tv;
-    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double), &pv);
+    ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, CCS_CAT(s, s->off_data, double),
+                      CCS_CAT(s, s->off_grid, int), &pv);
     if (pv.valence != 4 && pv.valence > 0) {
         const ccs_table *t = ccs__surface_table(s, pv.valence);
         const double *td = ccs__table_data(t);
@@ -43,10 +44,11 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
 }
 
 /* Random samples spend most of their time waiting for patch data (a
- * 10k-patch surface is ~20 MB, beyond L2): the batch loop prefetches two
- * stages ahead, the patch record of sample i + 2D and the data of sample
- * i + D, whose record is then already near. Hints only: no effect on
- * results. */
+ * 10k-patch surface is several MB, beyond L2): the batch loop prefetches
+ * three stages ahead, the patch record of sample i + 3D, then what the
+ * record points to at i + 2D (a grid patch's ids, or the data), then a
+ * grid patch's points at i + D, whose ids are then already near. Hints
+ * only: no effect on results. */
 #if defined(__GNUC__) || defined(__clang__)
 #  define CCS_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
 #else
@@ -54,15 +56,33 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
 #endif
 #define CCS_PF_DIST 4
 
-/* The lines a sample will read: a regular patch's 384 bytes, or the four
- * rows of its cell in the 45-point net of an EV sample's level (levels
- * 1..3 hold 63/64 of the patch). */
+/* A grid patch's 16 points, its ids read (stage 1). */
+static void prefetch_points(const ccs_surface *s, const ccs_sample *q)
+{
+    int d;
+    double a, b;
+    const ccs_patch *pt = sample_patch(s, q->face, q->u, q->v, &d, &a, &b);
+    if (!CCS_REC_IS_GRID(pt->word)) return;
+    const int *ids = CCS_CAT(s, s->off_grid, int) + pt->ring;
+    const double *p = CCS_CAT(s, s->off_data, double);
+    for (int k = 0; k < 16; ++k) CCS_PREFETCH(p + 3 * ids[k]);
+}
+
+/* The lines a sample will read first (stage 2): a grid patch's ids, a
+ * boundary regular patch's 384 bytes, or the four rows of its cell in the
+ * 45-point net of an EV sample's level (levels 1..3 hold 63/64 of the
+ * patch). */
 static void prefetch_data(const ccs_surface *s, const ccs_sample *q)
 {
     int d;
     double a, b;
     const ccs_patch *pt = sample_patch(s, q->face, q->u, q->v, &d, &a, &b);
     const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
+    if (CCS_REC_IS_GRID(pt->word)) {
+        CCS_PREFETCH(CCS_CAT(s, s->off_grid, int) + pt->ring);
+        CCS_PREFETCH(CCS_CAT(s, s->off_grid, int) + pt->ring + 15);
+        return;
+    }
     if (CCS_REC_REGULAR(pt->word)) {
         for (int k = 0; k < 48; k += 8) CCS_PREFETCH(p + k);
         CCS_PREFETCH(p + 47);
@@ -109,13 +129,14 @@ ccs_status ccs_surface_evaluate(const ccs_surface *s, const ccs_sample *samples,
                ((out->Suu || out->Suv || out->Svv) ? CCS_WANT_D2 : 0) | (out->N ? CCS_WANT_N : 0);
     for (size_t i = 0; i < count; ++i) {
         double o[18], nrm[3];
-        if (i + 2 * CCS_PF_DIST < count) {
-            const ccs_sample *q = samples + i + 2 * CCS_PF_DIST;
+        if (i + 3 * CCS_PF_DIST < count) {
+            const ccs_sample *q = samples + i + 3 * CCS_PF_DIST;
             int d;
             double a, b;
             CCS_PREFETCH(sample_patch(s, q->face, q->u, q->v, &d, &a, &b));
         }
-        if (i + CCS_PF_DIST < count) prefetch_data(s, samples + i + CCS_PF_DIST);
+        if (i + 2 * CCS_PF_DIST < count) prefetch_data(s, samples + i + 2 * CCS_PF_DIST);
+        if (i + CCS_PF_DIST < count) prefetch_points(s, samples + i + CCS_PF_DIST);
         unsigned fl = eval_one(s, samples[i].face, samples[i].u, samples[i].v, want, o, nrm);
         if (out->P) memcpy(out->P + 3 * i, o, sizeof(double) * 3);
         if (out->Su) memcpy(out->Su + 3 * i, o + 3, sizeof(double) * 3);

@@ -150,7 +150,11 @@ ccs_status ccs_surface_evaluate_grid(const ccs_surface *s, int face, int res, co
                     for (int i = 0; i <= r && r <= BASIS_MAX; ++i)
                         ccsk_basis((double)i / r, basis + 12 * i, basis + 12 * i + 4, basis + 12 * i + 8);
                 }
-                grid_regular(data + pt->data, res, r, i0, i1, j0, j1, ci * r, cj * r, (double)side, want, out,
+                ccsk_patchv pv;
+                double pts[48];
+                ccsk_patch_decode(pt->word, pt->data, pt->ring, pt->coef, data, CCS_CAT(s, s->off_grid, int), &pv);
+                ccsk_regular_points(&pv, pts);
+                grid_regular(pts, res, r, i0, i1, j0, j1, ci * r, cj * r, (double)side, want, out,
                              r <= BASIS_MAX ? basis : NULL);
                 continue;
             }

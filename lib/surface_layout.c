@@ -27,6 +27,15 @@ int ccs__vertex_kind(const ccs_hemesh *m, int v)
 
 static int interior_regular(const ccs_hemesh *m, int v) { return !m->vflags[v] && m->valence[v] == 4; }
 
+/* A regular quad with no corner on the boundary: its 3x3 corner blocks
+ * are complete, so its grid is 16 of the level's points (no phantoms). */
+int ccs__interior_quad(const ccs_hemesh *m, int g)
+{
+    for (int k = 0; k < 4; ++k)
+        if (m->vflags[m->vert[4 * g + k]]) return 0;
+    return 1;
+}
+
 
 /* Kind of the patch of quad g, with the corner q of its special vertex.
  * An EV needs a 1-ring of interior regular vertices (its 2n+8 net then
@@ -122,8 +131,8 @@ ccs_status ccs__check_valences(const ccs_hemesh *m0, ccs_error *err)
 }
 
 ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, const ccs_hemesh *m, int L,
-                               const int *base_ptex, int dry_tables, ccs_arena *a, ccs_surface *s, ccs_layout *lo,
-                               ccs_error *err)
+                               const int *base_ptex, int dry_tables, int use_grids, ccs_arena *a, ccs_surface *s,
+                               ccs_layout *lo, ccs_error *err)
 {
     ccs_status st;
     lo->table_bytes = 0;
@@ -146,14 +155,19 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     for (int p = 0; p < P; ++p) ptex_patch[p + 1] = ptex_patch[p] + (1 << (2 * ptex_depth[p]));
     if (ptex_patch[P] != m->F) return ccs_status_invalid_argument; /* cannot happen */
 
-    /* Sizes of the data array; valences and their tables. */
-    size_t ndata = 0;
+    /* Sizes of the data array (the level's positions first); valences
+     * and their tables. */
+    size_t npos = use_grids ? 3 * (size_t)m->V : 0, ndata = npos, grids = 0;
     int maxn = 4, maxk = 0;
     const size_t unseen = (size_t)-1, counted = (size_t)-2;
     for (int v = 0; v < m->V; ++v) ring_of[v] = unseen;
     for (int g = 0; g < m->F; ++g) {
         int q, kind = ccs__patch_kind(m, g, &q);
-        if (kind == PK_REGULAR) { ndata += 48; continue; }
+        if (kind == PK_REGULAR) {
+            if (use_grids && ccs__interior_quad(m, g)) ++grids;
+            else ndata += 48;
+            continue;
+        }
         int ev = q >= 0 ? m->vert[4 * g + q] : -1;
         for (int k = 0; k < 4 && ev < 0; ++k)
             if (ccs__vertex_kind(m, m->vert[4 * g + k]) != VK_REGULAR) ev = m->vert[4 * g + k];
@@ -212,13 +226,17 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     s->off_ptex_patch = (size_t)((char *)ptex_patch - (char *)s);
     s->off_ptex_depth = (size_t)((char *)ptex_depth - (char *)s);
     s->off_patches = (size_t)((char *)patches - (char *)s);
+    int *grid = ccs__front(a, sizeof(int) * 16 * grids);
     unsigned char *info = ccs__back(a, (size_t)m->F);
     if (a->failed) return ccs_status_workspace_too_small;
+    s->off_grid = (size_t)((char *)grid - (char *)s);
+    s->grid_count = grids;
+    s->level_vertices = use_grids ? (size_t)m->V : 0;
 
     /* Records in face order; a vertex's ring or fan record sits before the
      * data of the first of its patches. */
-    size_t at = 0;
-    if (ndata > (size_t)CCS_REC_MAX_DATA) {
+    size_t at = npos, gi = 0;
+    if (ndata > (size_t)CCS_REC_MAX_DATA || 16 * grids > (size_t)CCS_REC_MAX_DATA) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
                        "the surface needs %zu reals of data; records address at most %d", ndata, CCS_REC_MAX_DATA);
         return ccs_status_mesh_too_large;
@@ -228,10 +246,20 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
         ccs_ptexinfo pi = m->pinfo[g];
         int q, kind = ccs__patch_kind(m, g, &q), first = 0;
         if (kind == PK_REGULAR) {
-            pt->word = CCS_REC_WORD(4, 0, 0, 0, 0);
-            pt->data = (int)at; pt->ring = 0; pt->coef = 0;
-            at += 48;
-            info[g] = PK_REGULAR;
+            /* The grid from the cell's (0,0) corner, ptex-oriented. */
+            int blk[4][3][3], is_grid = use_grids && ccs__interior_quad(m, g);
+            ccs__regular_blocks(m, 4 * g + ((4 - pi.r) & 3), blk);
+            if (is_grid) {
+                if (!ccs__regular_grid_ids(blk, grid + gi)) return ccs_status_invalid_argument; /* cannot happen */
+                pt->word = CCS_REC_WORD(4, 0, CCS_REC_GRID, 0, 0);
+                pt->data = 0; pt->ring = (int)gi; pt->coef = 0;
+                gi += 16;
+            } else {
+                pt->word = CCS_REC_WORD(4, 0, 0, 0, 0);
+                pt->data = (int)at; pt->ring = 0; pt->coef = 0;
+                at += 48;
+            }
+            info[g] = (unsigned char)(PK_REGULAR | is_grid << 2);
             continue;
         }
         int h0 = 4 * g + q, ev = m->vert[h0], n = m->valence[ev];
@@ -256,7 +284,7 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
         }
         info[g] = (unsigned char)(kind | first << 2 | q << 3);
     }
-    if (at != ndata) return ccs_status_invalid_argument; /* cannot happen */
+    if (at != ndata || gi != 16 * grids) return ccs_status_invalid_argument; /* cannot happen */
     s->magic = CCS_SURFACE_MAGIC;
     s->version = CCS_SURFACE_VERSION;
     s->base_faces = mesh->face_count;

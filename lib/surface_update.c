@@ -1,9 +1,11 @@
 /* Per-frame update: a surface from new positions through a topology
  * (topology.h). begin checks every position before it writes anything,
- * copies the template and the positions and runs the isolation steps;
- * parts then fill the data array through the stored ids with the build's
- * own functions (patch_fill.c), so the values equal a build's bit for bit.
- * Parts write disjoint ranges and read only what begin wrote. */
+ * copies the template and the positions and runs the isolation steps,
+ * whose last level is the start of the data array (all that interior
+ * regular patches need); parts then fill the rest of the data array
+ * through the stored ids with the build's own functions (patch_fill.c), so
+ * the values equal a build's bit for bit. Parts write disjoint ranges and
+ * read only what begin wrote. */
 #include "topology.h"
 #include "eval_kernels.h"
 
@@ -113,7 +115,7 @@ static void ev_job(const ccs_topology *t, const ccs_surface *s, const ccs_job *j
     double G[3 * K], C[3 * K];
     const double *tr = CCS_CAT(t, t->off_tr[n], double);
     for (int k = 0; k < K; ++k) memcpy(G + 3 * k, pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-    ccs__fill_ev_t(ccs__surface_table(s, n), n, tr, tr + (size_t)CCS_NET45 * K, G, C, data + j->data);
+    ccs__fill_ev_t(ccs__surface_table(s, n), n, tr, G, C, data + j->data);
     if (j->flags & CCS_JOB_RING) ccs__fill_ring(pos, ids + K, n, C, data + j->ring);
 }
 
@@ -130,13 +132,6 @@ void ccs_surface_update_part(const ccs_topology *t, ccs_surface *s, int part, in
     if (!usable(t) || !s || parts < 1 || part < 0 || part >= parts) return;
     const double *pos = (const double *)((const char *)s + t->off_pos[t->levels]);
     double *data = CCS_AT(s, s->off_data, double);
-    const size_t *reg = CCS_CAT(t, t->off_reg, size_t);
-    const int *rid = CCS_CAT(t, t->off_reg_ids, int);
-    for (size_t r = share(t->reg_count, part, parts), r1 = share(t->reg_count, part + 1, parts); r < r1; ++r) {
-        double *d = data + reg[r];
-        const int *ids = rid + 16 * r;
-        for (int k = 0; k < 16; ++k) memcpy(d + 3 * k, pos + 3 * (size_t)ids[k], sizeof(double) * 3);
-    }
     const ccs_job *jobs = CCS_CAT(t, t->off_jobs, ccs_job);
     const int *ids = CCS_CAT(t, t->off_ids, int);
     for (size_t i = share(t->job_count, part, parts), i1 = share(t->job_count, part + 1, parts); i < i1; ++i) {

@@ -6,15 +6,17 @@
  *     records), copied into a surface block once;
  *   - the connectivity of the levels before the last, for the isolation
  *     steps of the positions (ccs__refine_positions);
- *   - which level-L positions each stored number is made of: interior
- *     regular patches as 16 grid ids, every other piece as a job. */
+ *   - which level-L positions each stored number is made of, as jobs:
+ *     boundary regular, EV and fan pieces (interior regular patches read
+ *     the level's positions, the start of the data array, through the
+ *     template's grid ids, and need none). */
 #ifndef CCS_TOPOLOGY_H
 #define CCS_TOPOLOGY_H
 
 #include "surface.h"
 
 #define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
-#define CCS_TOPOLOGY_VERSION 1
+#define CCS_TOPOLOGY_VERSION 2
 
 /* Connectivity of one level (arrays as in ccs_hemesh, offsets in bytes). */
 typedef struct ccs_tlevel {
@@ -44,11 +46,11 @@ struct ccs_topology {
     size_t off_template, static_bytes;
     size_t surface_bytes;         /* the surface proper: ccs_surface_bytes() */
     size_t update_bytes;          /* plus the level positions after it */
-    size_t off_pos[3];            /* level l positions, from the surface start */
-    size_t reg_count, off_reg, off_reg_ids;  /* size_t data[], int ids[16][] */
+    size_t off_pos[3];            /* level l positions, from the surface start
+                                     (the last level's: its data array) */
     size_t job_count, off_jobs, off_ids;     /* ccs_job[], int[] */
-    /* Per EV valence used: its table's W1 and Phi45 transposed (K x 45
-     * each), so that an update fills EV nets row-vectorised; 0: unused. */
+    /* Per EV valence used: its table transposed (ccs__ev_transpose), so
+     * that an update fills EV patches row-vectorised; 0: unused. */
     size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
 };
 

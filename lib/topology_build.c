@@ -37,7 +37,7 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     int L = ccs__isolation_level(&lv[0]);
     for (int l = 0; l < L; ++l)
         if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
-    if ((st = ccs__surface_layout(mesh, scheme, &lv[L], L, base_ptex, dry, a, s, &p->lo, err)) != ccs_status_ok)
+    if ((st = ccs__surface_layout(mesh, scheme, &lv[L], L, base_ptex, dry, 1, a, s, &p->lo, err)) != ccs_status_ok)
         return st;
     /* The template is the front so far; the data array follows it. */
     s->off_data = a->front + (dry ? p->lo.table_bytes : 0);
@@ -47,29 +47,26 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     return ccs_status_ok;
 }
 
-typedef struct emitted { size_t R, J, N; unsigned char used[CCS_VALENCE_HARD_CAP + 1]; } emitted;
+typedef struct emitted { size_t J, N; unsigned char used[CCS_VALENCE_HARD_CAP + 1]; } emitted;
 
 /* Walks the patches in the build's order and emits (or, with NULL arrays,
- * counts) the interior regular patches' grid ids and the jobs with theirs. */
-static void emit(const prepared *p, size_t *reg, int *reg_ids, ccs_job *jobs, int *ids, emitted *c)
+ * counts) the jobs with their ids. Interior regular patches have none:
+ * they read the level's positions through the template's grid ids. */
+static void emit(const prepared *p, ccs_job *jobs, int *ids, emitted *c)
 {
     const ccs_hemesh *m = &p->lv[p->L];
     const ccs_surface *s = p->s;
     const ccs_patch *patches = CCS_CAT(s, s->off_patches, ccs_patch);
     int tmp[CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];  /* >= 36 and >= a fan net */
-    size_t R = 0, J = 0, N = 0;
+    size_t J = 0, N = 0;
     memset(c->used, 0, sizeof c->used);
     for (int g = 0; g < m->F; ++g) {
         const ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         int kind = p->lo.info[g] & 3, first = p->lo.info[g] >> 2 & 1, q = p->lo.info[g] >> 3;
         if (kind == PK_REGULAR) {
+            if (first) continue;  /* the grid bit */
             int blk[4][3][3];
             ccs__regular_blocks(m, 4 * g + ((4 - m->pinfo[g].r) & 3), blk);
-            if (ccs__regular_grid_ids(blk, tmp)) {
-                if (reg) { reg[R] = pt->data; memcpy(reg_ids + 16 * R, tmp, sizeof(int) * 16); }
-                ++R;
-                continue;
-            }
             if (jobs) {
                 ccs_job j = {CCS_JOB_REGB, 4, 0, 0, N, pt->data, 0};
                 jobs[J] = j;
@@ -105,7 +102,7 @@ static void emit(const prepared *p, size_t *reg, int *reg_ids, ccs_job *jobs, in
             N += (size_t)(2 * n + 1);
         }
     }
-    c->R = R; c->J = J; c->N = N;
+    c->J = J; c->N = N;
 }
 
 static unsigned long long level_bytes(const ccs_hemesh *m)
@@ -121,17 +118,18 @@ typedef struct sizes {
 
 static void measure_sizes(const prepared *p, int vertex_count, sizes *z)
 {
-    emit(p, NULL, NULL, NULL, NULL, &z->e);
+    emit(p, NULL, NULL, &z->e);
     unsigned long long t = A8(sizeof(ccs_topology)) + p->s->off_data;
     for (int l = 0; l < p->L; ++l) t += level_bytes(&p->lv[l]);
-    t += A8(sizeof(size_t) * z->e.R) + A8(sizeof(int) * 16 * z->e.R);
     t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
-        if (z->e.used[n]) t += 2 * A8(sizeof(double) * CCS_NET45 * (size_t)CCS_NET_SIZE(n));
+        if (z->e.used[n]) t += A8(sizeof(double) * ccs__ev_transpose_doubles(n));
     z->topology = t;
     z->surface = p->s->bytes;
-    unsigned long long u = z->surface + A8(24ull * (unsigned)vertex_count);
-    for (int l = 1; l <= p->L; ++l) u += A8(24ull * (unsigned)p->lv[l].V);
+    /* Levels before the last after the surface; the last one is the
+     * start of its data array. */
+    unsigned long long u = z->surface;
+    for (int l = 0; l < p->L; ++l) u += A8(24ull * (unsigned)(l ? p->lv[l].V : vertex_count));
     z->update = u;
 }
 
@@ -275,32 +273,20 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
         tl->vflags = put(&a, t, m->vflags, (size_t)m->V);
         tl->edge_of = put(&a, t, edge_of, sizeof(int) * (size_t)m->H);
     }
-    t->reg_count = z.e.R;
-    t->off_reg = put(&a, t, NULL, sizeof(size_t) * z.e.R);
-    t->off_reg_ids = put(&a, t, NULL, sizeof(int) * 16 * z.e.R);
     t->job_count = z.e.J;
     t->off_jobs = put(&a, t, NULL, sizeof(ccs_job) * z.e.J);
     t->off_ids = put(&a, t, NULL, sizeof(int) * z.e.N);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
         if (!z.e.used[n]) continue;
-        int K = CCS_NET_SIZE(n);
-        const ccs_table *tab = ccs__surface_table(p.s, n);
-        const double *td = ccs__table_data(tab), *phi45 = td + K + (size_t)K * K, *w1 = phi45 + 45u * K;
-        t->off_tr[n] = put(&a, t, NULL, 2 * sizeof(double) * CCS_NET45 * (size_t)K);
-        double *tr = a.failed ? NULL : CCS_AT(t, t->off_tr[n], double);
-        for (int j = 0; tr && j < K; ++j)
-            for (int r = 0; r < CCS_NET45; ++r) {
-                tr[CCS_NET45 * j + r] = w1[(size_t)r * K + j];
-                tr[(size_t)CCS_NET45 * K + CCS_NET45 * j + r] = phi45[(size_t)r * K + j];
-            }
+        t->off_tr[n] = put(&a, t, NULL, sizeof(double) * ccs__ev_transpose_doubles(n));
+        if (!a.failed) ccs__ev_transpose(ccs__surface_table(p.s, n), CCS_AT(t, t->off_tr[n], double));
     }
     if (a.failed || head + a.front != tbytes) {
         ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "internal error: topology size mismatch");
         return ccs_status_invalid_argument;
     }
     emitted e;
-    emit(&p, CCS_AT(t, t->off_reg, size_t), CCS_AT(t, t->off_reg_ids, int), CCS_AT(t, t->off_jobs, ccs_job),
-         CCS_AT(t, t->off_ids, int), &e);
+    emit(&p, CCS_AT(t, t->off_jobs, ccs_job), CCS_AT(t, t->off_ids, int), &e);
 
     t->vertex_count = mesh->vertex_count;
     t->levels = p.L;
@@ -308,10 +294,11 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     t->surface_bytes = (size_t)z.surface;
     t->update_bytes = (size_t)z.update;
     size_t at = (size_t)z.surface;
-    for (int l = 0; l <= p.L; ++l) {
+    for (int l = 0; l < p.L; ++l) {
         t->off_pos[l] = at;
         at += (size_t)A8(24ull * (unsigned)(l ? p.lv[l].V : mesh->vertex_count));
     }
+    t->off_pos[p.L] = p.s->off_data;
     t->bytes = tbytes;
     t->magic = CCS_TOPOLOGY_MAGIC;
     t->version = CCS_TOPOLOGY_VERSION;

@@ -8,8 +8,9 @@
  *   patches[i]  = the surface's patch records as they are (int4: word,
  *                 data, ring, coef; lib/patch_layout.h), offsets in reals
  *                 into `data`
- *   data        = the surface's data array in float (an EV patch's c
- *                 included)
+ *   data        = the surface's data array in float (the patch level's
+ *                 positions first; an EV patch's c included)
+ *   grid        = the surface's grid ids (16 per interior regular patch)
  *   tables      = per used valence n at taboff[n]: lambda_max, lambda[K],
  *                 Phi[45 x K]; taboff[n] < 0 where unused
  *   samples     = (face as int bits, u, v) per sample
@@ -43,19 +44,29 @@ static inline size_t ccsk_record_of(__global const int2 *ptex, __global const fl
 /* Sample i into o[18] and nrm[3]; returns its flags. */
 __attribute__((always_inline)) static inline unsigned ccsk_sample(
     __global const int2 *ptex, __global const int4 *patches, __global const float *data,
-    __global const float *tables, __global const int *taboff, __global const float *samples, unsigned count,
-    int want, size_t i, float *o, float *nrm)
+    __global const float *tables, __global const int *taboff, __global const int *grid,
+    __global const float *samples, unsigned count, int want, size_t i, float *o, float *nrm)
 {
 #ifdef CCSK_CPU_DEVICE
-    /* Two stages ahead, as the C core's batch loop: the record of sample
-     * i + 16, and the first 256 bytes of sample i + 8's points (a regular
-     * patch's 192, or the start of an EV patch's level-1 net, where 3/4 of
-     * its samples fall; all of its 540 bytes measured slower). */
-    if (i + 16 < count) CCSK_PREFETCH(patches + ccsk_record_of(ptex, samples, i + 16));
+    /* Stages ahead, as the C core's batch loop: the record of sample
+     * i + 24; at i + 16 a grid patch's ids, or the first 256 bytes of the
+     * data (a boundary regular patch's 192, or the start of an EV patch's
+     * level-1 net, where 3/4 of its samples fall; all of its 540 bytes
+     * measured slower); at i + 8 a grid patch's 16 points. */
+    if (i + 24 < count) CCSK_PREFETCH(patches + ccsk_record_of(ptex, samples, i + 24));
+    if (i + 16 < count) {
+        int4 r = patches[ccsk_record_of(ptex, samples, i + 16)];
+        if (CCS_REC_IS_GRID(r.x)) {
+            CCSK_PREFETCH(grid + r.z);
+        } else {
+            __global const float *p = data + r.y;
+            for (int l = 0; l < 4; ++l) CCSK_PREFETCH(p + 16 * l);
+        }
+    }
     if (i + 8 < count) {
-        int4 r8 = patches[ccsk_record_of(ptex, samples, i + 8)];
-        __global const float *p8 = data + r8.y;
-        for (int l = 0; l < 4; ++l) CCSK_PREFETCH(p8 + 16 * l);
+        int4 r = patches[ccsk_record_of(ptex, samples, i + 8)];
+        if (CCS_REC_IS_GRID(r.x))
+            for (int k = 0; k < 16; ++k) CCSK_PREFETCH(data + 3 * grid[r.z + k]);
     }
 #endif
     int face = as_int(samples[3 * i]);
@@ -67,7 +78,7 @@ __attribute__((always_inline)) static inline unsigned ccsk_sample(
     int4 rec = patches[pi.x + (cj << d) + ci];
     ccsk_patchv pv;
     ccsk_tablev tv;
-    ccsk_patch_decode(rec.x, rec.y, rec.z, rec.w, data, &pv);
+    ccsk_patch_decode(rec.x, rec.y, rec.z, rec.w, data, grid, &pv);
     tv.K = CCS_NET_SIZE(CCS_REC_N(rec.x));
     tv.L = 1.0f;
     tv.lambda = tables;
@@ -87,12 +98,13 @@ __attribute__((always_inline)) static inline unsigned ccsk_sample(
     __kernel void name(__global const int2 *ptex, __global const int4 *patches, __global const float *data,         \
                        __global const float *tables, __global const int *taboff, __global const float *samples,     \
                        unsigned count, int want, __global T *P, __global T *Su, __global T *Sv, __global T *Suu,    \
-                       __global T *Suv, __global T *Svv, __global T *N, __global uchar *flags)                      \
+                       __global T *Suv, __global T *Svv, __global T *N, __global uchar *flags,                      \
+                       __global const int *grid)                                                                    \
     {                                                                                                               \
         size_t i = get_global_id(0);                                                                                \
         if (i >= count) return;                                                                                     \
         float o[18], nrm[3];                                                                                        \
-        unsigned fl = ccsk_sample(ptex, patches, data, tables, taboff, samples, count, want, i, o, nrm);           \
+        unsigned fl = ccsk_sample(ptex, patches, data, tables, taboff, grid, samples, count, want, i, o, nrm);     \
         size_t k = 3 * i;                                                                                           \
         for (int x = 0; x < 3; ++x) {                                                                               \
             if (P) P[k + x] = o[x];                                                                                 \

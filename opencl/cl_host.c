@@ -49,7 +49,7 @@ struct ccs_cl_context {
 struct ccs_cl_surface {
     ccs_cl_context *c;
     int ptex_count;
-    cl_mem ptex, patches, data, tables, taboff;
+    cl_mem ptex, patches, data, tables, taboff, grid;
     size_t bytes;
     /* per-batch buffers, grown on demand */
     cl_mem in, outb[7], flags;
@@ -457,7 +457,7 @@ static cl_mem make_buffer(ccs_cl_surface *s, const void *host, size_t bytes, ccs
 void ccs_cl_surface_release(ccs_cl_surface *s)
 {
     if (!s) return;
-    cl_mem all[] = {s->ptex, s->patches, s->data, s->tables, s->taboff, s->in, s->outb[0], s->outb[1], s->outb[2],
+    cl_mem all[] = {s->ptex, s->patches, s->data, s->tables, s->taboff, s->grid, s->in, s->outb[0], s->outb[1], s->outb[2],
                     s->outb[3], s->outb[4], s->outb[5], s->outb[6], s->flags};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
     free(s);
@@ -476,23 +476,12 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     const int *ptex_patch = CCS_CAT(surf, surf->off_ptex_patch, int);
     const unsigned char *depth = CCS_CAT(surf, surf->off_ptex_depth, unsigned char);
     int np = surf->patch_count, nptex = surf->ptex_count;
-    /* Extent of the data array. */
-    size_t ndata = 0;
+    /* The data array runs to the end of the surface; the valences used. */
+    size_t ndata = (surf->bytes - surf->off_data) / sizeof(double);
     int used[CCS_VALENCE_HARD_CAP + 1] = {0};
     for (int i = 0; i < np; ++i) {
         int w = pts[i].word, n = CCS_REC_N(w);
-        if (CCS_REC_FAN(w)) {  /* fan patch: its vertex's fan record */
-            size_t end = (size_t)pts[i].ring + CCSK_FAN_DOUBLES(n);
-            if (end > ndata) ndata = end;
-            continue;
-        }
-        size_t end = (size_t)pts[i].data + (n == 4 ? 48u : (size_t)CCS_EV_DOUBLES(n));
-        if (end > ndata) ndata = end;
-        if (n != 4) {
-            end = (size_t)pts[i].ring + CCS_RING_DOUBLES(n);
-            if (end > ndata) ndata = end;
-            used[n] = 1;
-        }
+        if (!CCS_REC_FAN(w) && n != 4) used[n] = 1;
     }
     size_t nf = ndata;
     if (nf > (size_t)INT32_MAX || (size_t)np > (size_t)INT32_MAX)
@@ -531,6 +520,8 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     /* The records as the surface holds them (patch_layout.h: four int32). */
     s->patches = make_buffer(s, pts, sizeof(ccs_patch) * (size_t)np, err, &st, "patch records");
     s->data = make_buffer(s, fdata, sizeof(float) * nf, err, &st, "patch data");
+    s->grid = make_buffer(s, CCS_CAT(surf, surf->off_grid, int), sizeof(cl_int) * 16 * surf->grid_count, err, &st,
+                          "grid ids");
     s->tables = make_buffer(s, ftab, sizeof(float) * ntab, err, &st, "tables");
     s->taboff = make_buffer(s, taboff, sizeof taboff, err, &st, "table offsets");
     if (st == ccs_cl_status_ok && s->bytes > c->global_mem && c->global_mem)
@@ -643,6 +634,7 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     for (int k = 0; k < 7; ++k)
         e |= clSetKernelArg(kr, 8 + (cl_uint)k, sizeof(cl_mem), outs[k] && !direct ? &s->outb[k] : &none);
     e |= clSetKernelArg(kr, 15, sizeof(cl_mem), out->flags ? &s->flags : &none);
+    e |= clSetKernelArg(kr, 16, sizeof(cl_mem), &s->grid);
     if (e != CL_SUCCESS) return cl_fail(err, e, "clSetKernelArg");
     double kernel_s = 0;
     size_t nb = 0;

@@ -454,6 +454,38 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
     // the blocks were remade many times: check once more
     check(7);
 
+    // Evaluation of what an update makes (interior regular patches read
+    // through grid ids) against a build's (their 48 reals): 1 M random
+    // (face, u, v), P + Su + Sv, best of 3, alternating.
+    double eval_upd = 1e300, eval_built = 1e300;
+    {
+        const size_t n = 1000000;
+        std::vector<ccs_sample> rs(n);
+        unsigned long long y = 0x2545F4914F6CDD1Dull;
+        for (size_t i = 0; i < n; ++i) {
+            y ^= y >> 12; y ^= y << 25; y ^= y >> 27; unsigned long long r1 = y * 2685821657736338717ull;
+            y ^= y >> 12; y ^= y << 25; y ^= y >> 27; unsigned long long r2 = y * 2685821657736338717ull;
+            y ^= y >> 12; y ^= y << 25; y ^= y >> 27; unsigned long long r3 = y * 2685821657736338717ull;
+            ccs_sample q = {(int)((r1 >> 11) % (unsigned long long)np), (double)(r2 >> 11) * (1.0 / 9007199254740992.0),
+                            (double)(r3 >> 11) * (1.0 / 9007199254740992.0)};
+            rs[i] = q;
+        }
+        std::vector<double> P(3 * n), Su(3 * n), Sv(3 * n);
+        ccs_outputs out;
+        std::memset(&out, 0, sizeof out);
+        out.P = &P[0]; out.Su = &Su[0]; out.Sv = &Sv[0];
+        for (int rep = 0; rep < 3; ++rep)
+            for (int which = 0; which < 2; ++which) {
+                double t = now();
+                st = ccs_surface_evaluate(which ? bs : us, &rs[0], n, &out, &err);
+                t = now() - t;
+                if (!CCS_SUCCEEDED(st)) die("evaluate", st, err);
+                double &best = which ? eval_built : eval_upd;
+                best = std::min(best, t);
+            }
+        eval_upd = n / eval_upd * 1e-6; eval_built = n / eval_built * 1e-6;
+    }
+
     Row r;
     r.update = Stat(tu); r.updatef = Stat(tf); r.update2t = Stat(t2); r.build = Stat(tb); r.osd = Stat(to);
     std::printf("  setup: ccsmooth topology %.2f ms (one build %.2f ms)", t_topo * 1e3, t_build1 * 1e3);
@@ -474,6 +506,8 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
 #endif
     std::printf("  bytes: ccsmooth topology %zu + surface %zu = %zu; built surface %zu (bound %zu)\n", tbytes, sbytes,
                 tbytes + sbytes, built_bytes, bound);
+    std::printf("  evaluate 1M random samples (P+Su+Sv, best of 3): updated surface %.2f M/s, built surface %.2f M/s\n",
+                eval_upd, eval_built);
 #ifdef CCS_HAVE_OSD
     std::printf("  bytes: OpenSubdiv stencil table %zu + vertex buffer %zu = %zu per-frame data; heap of refiner + "
                 "patch table + stencils + buffer %ld\n",
