@@ -136,6 +136,38 @@ CCS_API size_t ccs_cl_surface_bytes(const ccs_cl_surface *surface);
 
 CCS_API void ccs_cl_surface_release(ccs_cl_surface *surface);
 
+/* ---- Deforming meshes on the device ----
+ * A frame sends only the control positions (float, 12 bytes a vertex) and
+ * the device computes the surface itself from the topology's linear map
+ * (the isolation steps, every patch's data, and the normals), as
+ * OpenSubdiv's GPU evaluators run stencils. The map is written once, by
+ * ccs_cl_topology_upload, on the host (the ccs_topology may be freed
+ * afterwards). Float32 throughout, within the tolerances above of the CPU
+ * update's surface. */
+typedef struct ccs_cl_topology ccs_cl_topology;
+
+CCS_API ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *context,
+                                             const ccs_topology *topology,
+                                             ccs_cl_topology **out_topology,
+                                             ccs_cl_error *err);
+
+/* Device bytes of a device topology (its surfaces not included). */
+CCS_API size_t ccs_cl_topology_bytes(const ccs_cl_topology *topology);
+
+/* Release its surfaces first. NULL is allowed. */
+CCS_API void ccs_cl_topology_release(ccs_cl_topology *topology);
+
+/* The device surface for these positions (vertex i at positions + i*stride
+ * bytes; stride 0 = 3 floats): made when *inout_surface is NULL, remade in
+ * place when it is one this device topology made, ready for
+ * ccs_cl_evaluate when the call returns. A non-finite coordinate is
+ * ccs_cl_status_invalid_argument naming the vertex, checked before
+ * anything is sent (the surface keeps its previous frame). */
+CCS_API ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *topology,
+                                            const float *positions, size_t stride,
+                                            ccs_cl_surface **inout_surface,
+                                            ccs_cl_error *err);
+
 /* Element type of the host output buffers. */
 typedef enum ccs_cl_precision {
     ccs_cl_f32 = 0,

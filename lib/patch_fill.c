@@ -4,39 +4,11 @@
  * the bit. All of it is linear in the positions except the stored normals. */
 #include "surface.h"
 #include "eval_kernels.h"
+#include "fill_kernels.h"
 
 #include <string.h>
 
-/* The 4x4 B-spline grid (row-major in v, ptex-oriented) of a quad with four
- * regular corners from their 3x3 blocks (ccs__regular_blocks), missing
- * points extrapolated across the boundary (2 P - Q, first across y = 0
- * then across x = 0, which also gives a corner's diagonal phantom). */
-void ccs__fill_regular(const double *pos, int blk4[4][3][3], double *grid)
-{
-    static const int cx[4] = {1, 2, 2, 1}, cy[4] = {1, 1, 2, 2};
-    static const int xd[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-    for (int r = 0; r < 4; ++r) {
-        int (*blk)[3] = blk4[r];
-        double p[3][3][3];
-        for (int y = 0; y < 3; ++y)
-            for (int x = 0; x < 3; ++x)
-                if (blk[y][x] >= 0) memcpy(p[y][x], pos + 3 * (size_t)blk[y][x], sizeof(double) * 3);
-        if (blk[0][1] < 0)
-            for (int x = 0; x < 3; ++x)
-                if (x > 0 || blk[1][0] >= 0)
-                    for (int c = 0; c < 3; ++c) p[0][x][c] = 2.0 * p[1][x][c] - p[2][x][c];
-        if (blk[1][0] < 0)
-            for (int y = 0; y < 3; ++y)
-                for (int c = 0; c < 3; ++c) p[y][0][c] = 2.0 * p[y][1][c] - p[y][2][c];
-        /* Block (x, y) -> grid C_r + (x-1) xdir_r + (y-1) ydir_r, ydir_r = xdir_{r+1}. */
-        for (int y = 0; y < 3; ++y)
-            for (int x = 0; x < 3; ++x) {
-                int gx = cx[r] + (x - 1) * xd[r][0] + (y - 1) * xd[(r + 1) & 3][0];
-                int gy = cy[r] + (x - 1) * xd[r][1] + (y - 1) * xd[(r + 1) & 3][1];
-                memcpy(grid + 3 * (4 * gy + gx), p[y][x], sizeof(double) * 3);
-            }
-    }
-}
+void ccs__fill_regular(const double *pos, int blk4[4][3][3], double *grid) { ccsk_fill_regular(pos, blk4, grid); }
 
 /* Grid ids of a quad whose blocks have no missing point: the same
  * placement as ccs__fill_regular, so copying pos[ids[i]] gives its grid.
@@ -56,68 +28,31 @@ int ccs__regular_grid_ids(int blk4[4][3][3], int ids[16])
     return 1;
 }
 
-/* Unit normals of a fan net's sectors at their (1,1) points one level
- * down (into sec[3k]) and their normalised average. */
-static void fan_normal(const double *net, int k, int flags, double *sec, double *nsum)
+/* Fan record of a vertex of k faces (fan_kernels.h) from its net ids
+ * (ccs__fan_ids): the net, the limit point, the nets of the stored levels
+ * relative to it (fill_kernels.h), and the normals: each sector's at
+ * (2^-40, 2^-40), where the relative net still has full precision, and
+ * their average. At some boundary vertices the normals of the surface
+ * approach their limit only like d^0.1 at distance d, so a closed-form
+ * limit would not be what any tessellation shows. work: ccs__fan_work(k)
+ * doubles. */
+void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
 {
-    nsum[0] = nsum[1] = nsum[2] = 0.0;
+    ccsk_fill_fan_linear(pos, ids, k, flags, rec, work);
+    const double *net = ccsk_fan_net39(rec, k, flags, work);
+    double nsum[3] = {0.0, 0.0, 0.0};
     for (int i = 0; i < k; ++i) {
-        double pts[48], o[18], *nrm = sec + 3 * i;
-        ccsk_fan_cell(net, k, flags, i, 1, 1, pts);
-        ccsk_bspline16(pts, 0.0, 0.0, CCS_WANT_P | CCS_WANT_D1, o);
-        ccs__cross3(o + 3, o + 6, nrm);
+        double su[3], sv[3], *nrm = rec + CCSK_FAN_NORMALS_AT(k) + 3 * i;
+        ccsk_fan_tangents(net, k, flags, i, su, sv);
+        ccs__cross3(su, sv, nrm);
         ccs__normalize3(nrm);
         for (int x = 0; x < 3; ++x) nsum[x] += nrm[x];
     }
     ccs__normalize3(nsum);
-}
-
-/* Fan record of a vertex of k faces (fan_kernels.h) from its net ids
- * (ccs__fan_ids): the net, the limit point, the nets of the stored levels
- * relative to it, and the normal. work: ccs__fan_work(k) doubles. */
-void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
-{
-    int N = 3 * CCSK_FAN_NET(k);
-    double *net = rec + CCSK_FAN_NET_AT;
-    for (int q = 0; q < CCSK_FAN_NET(k); ++q) {
-        if (ids[q] >= 0) memcpy(net + 3 * q, pos + 3 * (size_t)ids[q], sizeof(double) * 3);
-        else net[3 * q] = net[3 * q + 1] = net[3 * q + 2] = 0.0;
-    }
-    if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
-        memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
-    double *L = rec;
-    for (int x = 0; x < 3; ++x)
-        L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
-             : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
-    for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
-    /* Levels 0..3 in the scratch (the record keeps level 3), and the
-     * cells of levels 1..3 from the level before each. */
-    double *lv = work + 2 * N;
-    memcpy(lv, net, sizeof(double) * N);
-    for (int l = 1; l <= CCSK_FAN_CELL_LEVELS; ++l) {
-        ccsk_fan_step(lv + (size_t)(l - 1) * N, k, flags, lv + (size_t)l * N);
-        for (int i = 0; i < k; ++i)
-            for (int c = 1; c < 4; ++c)
-                ccsk_fan_cell(lv + (size_t)(l - 1) * N, k, flags, i, c & 1, c >> 1,
-                              rec + ccsk_fan_cell_at(k, l, i, c & 1, c >> 1));
-    }
-    memcpy(net, lv + (size_t)CCSK_FAN_CELL_LEVELS * N, sizeof(double) * N);
-    /* Normals: each sector's at (2^-40, 2^-40), where the relative net still has
-     * full precision, and their average. At some boundary vertices the normals of
-     * the surface approach their limit only like d^0.1 at distance d, so a
-     * closed-form limit would not be what any tessellation shows. */
-    double *a = work, *b = work + N, nsum[3];
-    memcpy(a, net, sizeof(double) * N);
-    for (int l = CCSK_FAN_CELL_LEVELS; l < 39; ++l) {  /* net of level 39: cells of level 40 */
-        ccsk_fan_step(a, k, flags, b);
-        double *t = a; a = b; b = t;
-    }
-    fan_normal(a, k, flags, rec + CCSK_FAN_NORMALS_AT(k), nsum);
     memcpy(rec + 3, nsum, sizeof nsum);
 }
 
-
-size_t ccs__fan_work(int k) { return (2 + CCSK_FAN_CELL_LEVELS + 1) * 3 * (size_t)CCSK_FAN_NET(k); }
+size_t ccs__fan_work(int k) { return CCSK_FAN_WORK(k); }
 
 /* An EV patch's data (surface.h: level-1..3 nets, I points, c) from its
  * gathered net G (K points); C receives c = Proj G. */

@@ -5,13 +5,11 @@
  * batched evaluation split to respect the device's allocation limit. The
  * kernel is opencl/ccs_eval.cl on top of lib/eval_kernels.h. */
 #define _POSIX_C_SOURCE 200809L
-#define CL_TARGET_OPENCL_VERSION 120
-#include <CL/cl.h>
-
 #include "ccsmooth_cl.h"
 #include "ccs_internal.h"
 #include "surface.h"
 #include "eval_kernels.h"
+#include "cl_internal.h"
 
 #include <ctype.h>
 #include <stdarg.h>
@@ -26,35 +24,6 @@ extern const char ccs__cl_source[];
 /* Samples per batch when nothing smaller is forced: bounds the staging
  * memory (12 bytes in, up to 7 x 12 bytes out per sample). */
 #define CCS_CL_BATCH_DEFAULT ((size_t)1 << 21)
-
-struct ccs_cl_context {
-    cl_platform_id platform;
-    cl_device_id device;
-    cl_context ctx;
-    cl_command_queue queue;
-    cl_program program;
-    cl_kernel kernel;
-    cl_kernel kernel_f64; /* CPU devices with fp64: writes double outputs itself, else NULL */
-    size_t max_alloc;     /* effective cap on one buffer */
-    size_t local_size;    /* work-group size of the launches */
-    cl_ulong global_mem;
-    int from_cache;
-    int is_cpu;           /* a CPU device (prefetching kernel) */
-    int direct;           /* CPU device: outputs go straight to the caller's arrays, unless
-                             $CCSMOOTH_CL_COPY_OUTPUTS=1 (the GPU path: device buffers, host copy) */
-    char name[512];
-    char options[512];
-};
-
-struct ccs_cl_surface {
-    ccs_cl_context *c;
-    int ptex_count;
-    cl_mem ptex, patches, data, tables, taboff, grid;
-    size_t bytes;
-    /* per-batch buffers, grown on demand */
-    cl_mem in, outb[7], flags;
-    size_t cap;           /* samples the batch buffers hold */
-};
 
 static const char *const status_names[] = {
     "ok", "invalid_argument", "no_platform", "no_device", "build_failed", "out_of_device_memory",
@@ -77,6 +46,18 @@ static ccs_cl_status fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, cons
     return st;
 }
 
+ccs_cl_status ccs__cl_fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...)
+{
+    if (!err) return st;
+    va_list ap;
+    err->status = st;
+    err->cl_error = code;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
 /* Status of a failed OpenCL call: allocation failures are device memory. */
 static ccs_cl_status cl_fail(ccs_cl_error *err, cl_int code, const char *what)
 {
@@ -87,6 +68,8 @@ static ccs_cl_status cl_fail(ccs_cl_error *err, cl_int code, const char *what)
                                                            : ccs_cl_status_runtime_error;
     return fail(err, st, code, "%s failed with OpenCL error %d", what, (int)code);
 }
+
+ccs_cl_status ccs__cl_call_fail(ccs_cl_error *err, cl_int code, const char *what) { return cl_fail(err, code, what); }
 
 static double now_s(void)
 {
@@ -358,6 +341,8 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
     if (!c) return;
     if (c->kernel) clReleaseKernel(c->kernel);
     if (c->kernel_f64) clReleaseKernel(c->kernel_f64);
+    cl_kernel uk[4] = {c->k_csr, c->k_gemv, c->k_ring, c->k_fan};
+    for (int u = 0; u < 4; ++u) if (uk[u]) clReleaseKernel(uk[u]);
     if (c->program) clReleaseProgram(c->program);
     if (c->queue) clReleaseCommandQueue(c->queue);
     if (c->ctx) clReleaseContext(c->ctx);
@@ -413,14 +398,23 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     const char *copy = getenv("CCSMOOTH_CL_COPY_OUTPUTS");
     c->direct = c->is_cpu && !(copy && strcmp(copy, "1") == 0);
     /* ... and, with fp64, a second kernel that stores double outputs. */
-    cl_device_fp_config fp64 = 0;
-    if (c->is_cpu) clGetDeviceInfo(c->device, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof fp64, &fp64, NULL);
-    snprintf(c->options, sizeof c->options, "%s%s%s%s%s", base_options, c->is_cpu ? " -DCCSK_CPU_DEVICE" : "",
-             fp64 ? " -DCCSK_F64_OUTPUTS" : "", o.build_options ? " " : "", o.build_options ? o.build_options : "");
+    cl_device_fp_config dfp = 0;
+    clGetDeviceInfo(c->device, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof dfp, &dfp, NULL);
+    c->fp64 = dfp != 0;
+    cl_device_fp_config fp64 = c->is_cpu ? dfp : 0;
+    snprintf(c->options, sizeof c->options, "%s%s%s%s%s%s", base_options, c->is_cpu ? " -DCCSK_CPU_DEVICE" : "",
+             fp64 ? " -DCCSK_F64_OUTPUTS" : "", c->fp64 ? " -DCCSK_HAS_FP64" : "", o.build_options ? " " : "",
+             o.build_options ? o.build_options : "");
     ccs_cl_status bs = build_program(c, cache, err);
     if (bs != ccs_cl_status_ok) { ccs_cl_context_destroy(c); return bs; }
     c->kernel = clCreateKernel(c->program, "ccs_eval", &st);
     if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel"); }
+    static const char *const upd[4] = {"ccs_csr", "ccs_gemv", "ccs_ring_normals", "ccs_fan_normals"};
+    cl_kernel *uk[4] = {&c->k_csr, &c->k_gemv, &c->k_ring, &c->k_fan};
+    for (int u = 0; u < 4; ++u) {
+        *uk[u] = clCreateKernel(c->program, upd[u], &st);
+        if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel (update)"); }
+    }
     if (fp64) {
         c->kernel_f64 = clCreateKernel(c->program, "ccs_eval_f64", &st);
         if (st != CL_SUCCESS) c->kernel_f64 = NULL;  /* f64 outputs then convert on the host */
@@ -471,8 +465,23 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     if (!c || !surf || !out || surf->magic != CCS_SURFACE_MAGIC)
         return fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, surface or out_surface, or not a surface");
     *out = NULL;
-    const ccs_patch *pts = CCS_CAT(surf, surf->off_patches, ccs_patch);
+    size_t ndata = (surf->bytes - surf->off_data) / sizeof(double);
+    if (ndata > (size_t)INT32_MAX)
+        return fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
     const double *data = CCS_CAT(surf, surf->off_data, double);
+    float *fdata = malloc(sizeof(float) * (ndata ? ndata : 1));
+    if (!fdata) return fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
+    for (size_t i = 0; i < ndata; ++i) fdata[i] = (float)data[i];
+    ccs_cl_status st = ccs__cl_surface_make(c, surf, fdata, out, err);
+    free(fdata);
+    return st;
+}
+
+ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, const float *fdata, ccs_cl_surface **out,
+                                   ccs_cl_error *err)
+{
+    *out = NULL;
+    const ccs_patch *pts = CCS_CAT(surf, surf->off_patches, ccs_patch);
     const int *ptex_patch = CCS_CAT(surf, surf->off_ptex_patch, int);
     const unsigned char *depth = CCS_CAT(surf, surf->off_ptex_depth, unsigned char);
     int np = surf->patch_count, nptex = surf->ptex_count;
@@ -489,18 +498,16 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     size_t ntab = 0;
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (used[n]) ntab += 1u + 46u * (size_t)CCS_NET_SIZE(n);
-    float *fdata = malloc(sizeof(float) * (nf ? nf : 1));
     cl_int *pinfo = malloc(sizeof(cl_int) * 2 * (size_t)(nptex ? nptex : 1));
     float *ftab = malloc(sizeof(float) * (ntab ? ntab : 1));
     ccs_cl_surface *s = calloc(1, sizeof *s);
     ccs_cl_status st = ccs_cl_status_ok;
-    if (!fdata || !pinfo || !ftab || !s) {
+    if (!pinfo || !ftab || !s) {
         st = fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
         goto done;
     }
     s->c = c;
     s->ptex_count = nptex;
-    for (size_t i = 0; i < ndata; ++i) fdata[i] = (float)data[i];
     for (int p = 0; p < nptex; ++p) { pinfo[2 * p] = ptex_patch[p]; pinfo[2 * p + 1] = depth[p]; }
     cl_int taboff[CCS_VALENCE_HARD_CAP + 1];
     size_t at = 0;
@@ -519,7 +526,20 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
     s->ptex = make_buffer(s, pinfo, sizeof(cl_int) * 2 * (size_t)nptex, err, &st, "ptex records");
     /* The records as the surface holds them (patch_layout.h: four int32). */
     s->patches = make_buffer(s, pts, sizeof(ccs_patch) * (size_t)np, err, &st, "patch records");
-    s->data = make_buffer(s, fdata, sizeof(float) * nf, err, &st, "patch data");
+    if (fdata) {
+        s->data = make_buffer(s, fdata, sizeof(float) * nf, err, &st, "patch data");
+    } else if (st == ccs_cl_status_ok) {
+        /* Written by the device update (cl_update.c). */
+        cl_int e;
+        size_t b = sizeof(float) * (nf ? nf : 1);
+        if (b > c->max_alloc)
+            st = fail(err, ccs_cl_status_out_of_device_memory, 0,
+                      "patch data needs a buffer of %zu bytes, above the device's allocation limit %zu", b, c->max_alloc);
+        else if (!(s->data = clCreateBuffer(c->ctx, CL_MEM_READ_WRITE, b, NULL, &e)))
+            st = cl_fail(err, e, "clCreateBuffer (patch data)");
+        else
+            s->bytes += b;
+    }
     s->grid = make_buffer(s, CCS_CAT(surf, surf->off_grid, int), sizeof(cl_int) * 16 * surf->grid_count, err, &st,
                           "grid ids");
     s->tables = make_buffer(s, ftab, sizeof(float) * ntab, err, &st, "tables");
@@ -533,7 +553,7 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
         if (e != CL_SUCCESS) st = cl_fail(err, e, "clFinish (upload)");
     }
 done:
-    free(fdata); free(pinfo); free(ftab);
+    free(pinfo); free(ftab);
     if (st != ccs_cl_status_ok) { ccs_cl_surface_release(s); return st; }
     *out = s;
     return ccs_cl_status_ok;

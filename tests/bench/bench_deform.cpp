@@ -53,6 +53,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 #include <time.h>
@@ -61,6 +62,9 @@
 #endif
 
 #include "ccsmooth.h"
+#ifdef CCS_HAVE_CL
+#include "ccsmooth_cl.h"
+#endif
 
 #ifdef CCS_HAVE_OSD
 #include <opensubdiv/far/patchMap.h>
@@ -454,6 +458,61 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
     // the blocks were remade many times: check once more
     check(7);
 
+#ifdef CCS_HAVE_CL
+    // The device update (OpenCL, default device: PoCL's CPU device here):
+    // float positions in, the surface made on the device; each call ends
+    // with the device done (clFinish). Same frames, median of passes.
+    double cl_med = NAN, cl_best = NAN, cl_gap = NAN;
+    size_t cl_bytes = 0;
+    std::string cl_name;
+    {
+        ccs_cl_context *ctx = 0;
+        ccs_cl_error ce;
+        if (ccs_cl_context_create(0, &ctx, &ce) == ccs_cl_status_ok) {
+            cl_name = ccs_cl_device_name(ctx);
+            ccs_cl_topology *dt = 0;
+            ccs_cl_surface *ds = 0;
+            if (ccs_cl_topology_upload(ctx, topo, &dt, &ce) != ccs_cl_status_ok ||
+                ccs_cl_surface_update(dt, &fpos[0][0], 0, &ds, &ce) != ccs_cl_status_ok) {
+                std::printf("FAILED: [%s] device update: %s\n", label, ce.message);
+                std::exit(1);
+            }
+            cl_bytes = ccs_cl_topology_bytes(dt) + ccs_cl_surface_bytes(ds);
+            std::vector<double> w;
+            for (int rep = 0; rep < passes; ++rep) {
+                Clock t;
+                for (int k = 0; k < PASS_FRAMES; ++k, frame = (frame + 1) % NF)
+                    if (ccs_cl_surface_update(dt, &fpos[frame][0], 0, &ds, &ce) != ccs_cl_status_ok) {
+                        std::printf("FAILED: [%s] device update: %s\n", label, ce.message);
+                        std::exit(1);
+                    }
+                w.push_back(t.per_frame(PASS_FRAMES).wall);
+            }
+            cl_med = median(w);
+            cl_best = *std::min_element(w.begin(), w.end());
+            // the device's surface of frame 5 against the CPU update's
+            ccs_cl_surface_update(dt, &fpos[5][0], 0, &ds, &ce);
+            st = ccs_surface_update(topo, &fpos_d[5][0], 0, umem, sbytes, &us, &err);
+            if (st != ccs_status_ok) die("update", st, err);
+            size_t n = smp.size();
+            std::vector<double> a(3 * n), b(3 * n);
+            ccs_outputs o1;
+            std::memset(&o1, 0, sizeof o1);
+            o1.P = &a[0];
+            ccs_surface_evaluate(us, &smp[0], n, &o1, &err);
+            ccs_cl_outputs o2;
+            std::memset(&o2, 0, sizeof o2);
+            o2.precision = ccs_cl_f64; o2.P = &b[0];
+            ccs_cl_evaluate(ds, &smp[0], n, &o2, 0, &ce);
+            cl_gap = 0;
+            for (size_t k = 0; k < 3 * n; ++k) cl_gap = std::max(cl_gap, std::fabs(a[k] - b[k]));
+            ccs_cl_surface_release(ds);
+            ccs_cl_topology_release(dt);
+            ccs_cl_context_destroy(ctx);
+        }
+    }
+#endif
+
     // Evaluation of what an update makes (interior regular patches read
     // through grid ids) against a build's (their 48 reals): 1 M random
     // (face, u, v), P + Su + Sv, best of 3, alternating.
@@ -500,6 +559,12 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
     std::printf("    ccsmooth update, 2 threads  %8.3f %8.3f        -  (begin + 2 parts; %.2fx the 1-thread update)\n",
                 r.update2t.med, r.update2t.best, r.update.med / r.update2t.med);
     std::printf("    ccsmooth build              %8.3f %8.3f %8.3f\n", r.build.med, r.build.best, r.build.cpu);
+#ifdef CCS_HAVE_CL
+    if (!cl_name.empty())
+        std::printf("    ccsmooth device update      %8.3f %8.3f        -  (OpenCL %s, float in, to the device done; "
+                    "P gap to the CPU update %.2g; %zu device bytes)\n", cl_med, cl_best, cl_name.c_str(), cl_gap,
+                    cl_bytes);
+#endif
 #ifdef CCS_HAVE_OSD
     std::printf("    OpenSubdiv stencils         %8.3f %8.3f %8.3f  (UpdateData + EvalStencils, %d refined + %d local "
                 "points, float32)\n", r.osd.med, r.osd.best, r.osd.cpu, nrefined, nlocal);

@@ -14,9 +14,9 @@ endif
 # OpenSubdiv's stencil evaluation (only with OpenSubdiv).
 if have_cpp and have_osd
   bench_deform = executable('bench_deform', 'bench_deform.cpp',
-    cpp_args: ['-DCCS_HAVE_OSD=1'],
+    cpp_args: ['-DCCS_HAVE_OSD=1'] + (build_opencl ? ['-DCCS_HAVE_CL=1'] : []),
     include_directories: test_inc,
-    dependencies: test_dep + [osd_dep, dependency('threads')],
+    dependencies: test_dep + [osd_dep, dependency('threads')] + (build_opencl ? [ccsmooth_cl_dep] : []),
     build_by_default: true)
 endif
 subdir('cl')

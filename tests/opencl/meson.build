@@ -7,6 +7,10 @@ if build_opencl
     link_with: obj_reader_lib,
     dependencies: [ccsmooth_cl_dep, libm])
   test('cl_eval', test_cl_eval, suite: 'opencl', timeout: 900)
+  test('cl_update', executable('test_cl_update', 'test_cl_update.c',
+         c_args: test_c_args, include_directories: test_inc, link_with: obj_reader_lib,
+         dependencies: [ccsmooth_cl_dep, libm]),
+       suite: 'opencl', timeout: 900)
 endif
 
 if build_opencl and build_cli

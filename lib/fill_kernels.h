@@ -1,0 +1,106 @@
+/* The fills that a surface's numbers come from, as header functions (C,
+ * double only), so that the core (patch_fill.c) and the OpenCL device
+ * update's host side (opencl/cl_update.c, which probes them with unit
+ * positions for their linear maps) run the same code.
+ *   ccsk_fill_regular      a regular patch's 48 reals, phantoms on a boundary
+ *   ccsk_fill_fan_linear   a fan record but its normals
+ *   ccsk_fan_net39 / ccsk_fan_tangents   what the normals are made of */
+#ifndef CCS_FILL_KERNELS_H
+#define CCS_FILL_KERNELS_H
+
+#include "eval_kernels.h"
+
+#ifndef __OPENCL_VERSION__
+
+/* Scratch doubles of the fan fills. */
+#define CCSK_FAN_WORK(k) ((2 + CCSK_FAN_CELL_LEVELS + 1) * 3 * (size_t)CCSK_FAN_NET(k))
+
+/* The 4x4 B-spline grid (row-major in v, ptex-oriented) of a quad with four
+ * regular corners from their 3x3 blocks (ccs__regular_blocks), missing
+ * points extrapolated across the boundary (2 P - Q, first across y = 0
+ * then across x = 0, which also gives a corner's diagonal phantom). */
+CCSK_FN void ccsk_fill_regular(const double *pos, int blk4[4][3][3], double *grid)
+{
+    static const int cx[4] = {1, 2, 2, 1}, cy[4] = {1, 1, 2, 2};
+    static const int xd[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    for (int r = 0; r < 4; ++r) {
+        int (*blk)[3] = blk4[r];
+        double p[3][3][3];
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 3; ++x)
+                if (blk[y][x] >= 0) memcpy(p[y][x], pos + 3 * (size_t)blk[y][x], sizeof(double) * 3);
+        if (blk[0][1] < 0)
+            for (int x = 0; x < 3; ++x)
+                if (x > 0 || blk[1][0] >= 0)
+                    for (int c = 0; c < 3; ++c) p[0][x][c] = 2.0 * p[1][x][c] - p[2][x][c];
+        if (blk[1][0] < 0)
+            for (int y = 0; y < 3; ++y)
+                for (int c = 0; c < 3; ++c) p[y][0][c] = 2.0 * p[y][1][c] - p[y][2][c];
+        /* Block (x, y) -> grid C_r + (x-1) xdir_r + (y-1) ydir_r, ydir_r = xdir_{r+1}. */
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 3; ++x) {
+                int gx = cx[r] + (x - 1) * xd[r][0] + (y - 1) * xd[(r + 1) & 3][0];
+                int gy = cy[r] + (x - 1) * xd[r][1] + (y - 1) * xd[(r + 1) & 3][1];
+                memcpy(grid + 3 * (4 * gy + gx), p[y][x], sizeof(double) * 3);
+            }
+    }
+}
+
+/* A fan record of k faces from its net ids (-1 where no point is): the
+ * net, the limit point, the cells of levels 1..3 and the level-3 net, all
+ * relative to the limit point; not the normals (rec + 3, and
+ * CCSK_FAN_NORMALS_AT). Linear in the positions. */
+CCSK_FN void ccsk_fill_fan_linear(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
+{
+    int N = 3 * CCSK_FAN_NET(k);
+    double *net = rec + CCSK_FAN_NET_AT;
+    for (int q = 0; q < CCSK_FAN_NET(k); ++q) {
+        if (ids[q] >= 0) memcpy(net + 3 * q, pos + 3 * (size_t)ids[q], sizeof(double) * 3);
+        else net[3 * q] = net[3 * q + 1] = net[3 * q + 2] = 0.0;
+    }
+    if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
+        memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
+    double *L = rec;
+    for (int x = 0; x < 3; ++x)
+        L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
+             : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
+    for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
+    /* Levels 0..3 in the scratch (the record keeps level 3), and the
+     * cells of levels 1..3 from the level before each. */
+    double *lv = work + 2 * N;
+    memcpy(lv, net, sizeof(double) * N);
+    for (int l = 1; l <= CCSK_FAN_CELL_LEVELS; ++l) {
+        ccsk_fan_step(lv + (size_t)(l - 1) * N, k, flags, lv + (size_t)l * N);
+        for (int i = 0; i < k; ++i)
+            for (int c = 1; c < 4; ++c)
+                ccsk_fan_cell(lv + (size_t)(l - 1) * N, k, flags, i, c & 1, c >> 1,
+                              rec + ccsk_fan_cell_at(k, l, i, c & 1, c >> 1));
+    }
+    memcpy(net, lv + (size_t)CCSK_FAN_CELL_LEVELS * N, sizeof(double) * N);
+}
+
+/* The relative net of level 39 (whose cells are level 40's) from a
+ * record's level-3 net, in work (CCSK_FAN_WORK). */
+CCSK_FN const double *ccsk_fan_net39(const double *rec, int k, int flags, double *work)
+{
+    int N = 3 * CCSK_FAN_NET(k);
+    double *a = work, *b = work + N;
+    memcpy(a, rec + CCSK_FAN_NET_AT, sizeof(double) * N);
+    for (int l = CCSK_FAN_CELL_LEVELS; l < 39; ++l) {
+        ccsk_fan_step(a, k, flags, b);
+        double *t = a; a = b; b = t;
+    }
+    return a;
+}
+
+/* Sector i's tangents at its (1,1) point one level down (unscaled). */
+CCSK_FN void ccsk_fan_tangents(const double *net, int k, int flags, int i, double *su, double *sv)
+{
+    double pts[48], o[18];
+    ccsk_fan_cell(net, k, flags, i, 1, 1, pts);
+    ccsk_bspline16(pts, 0.0, 0.0, CCS_WANT_P | CCS_WANT_D1, o);
+    for (int x = 0; x < 3; ++x) { su[x] = o[3 + x]; sv[x] = o[6 + x]; }
+}
+
+#endif
+#endif

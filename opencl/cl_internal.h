@@ -1,0 +1,54 @@
+/* Private to the OpenCL host files (cl_host.c, cl_update.c): the context
+ * and device surface, and the helpers both use. */
+#ifndef CCS_CL_INTERNAL_H
+#define CCS_CL_INTERNAL_H
+
+#define CL_TARGET_OPENCL_VERSION 120
+#include <CL/cl.h>
+
+#include "ccsmooth_cl.h"
+#include "surface.h"
+
+struct ccs_cl_context {
+    cl_platform_id platform;
+    cl_device_id device;
+    cl_context ctx;
+    cl_command_queue queue;
+    cl_program program;
+    cl_kernel kernel;
+    cl_kernel kernel_f64; /* CPU devices with fp64: writes double outputs itself, else NULL */
+    cl_kernel k_csr, k_gemv, k_ring, k_fan;  /* the device update (ccs_update.cl) */
+    size_t max_alloc;     /* effective cap on one buffer */
+    size_t local_size;    /* work-group size of the launches */
+    cl_ulong global_mem;
+    int from_cache;
+    int is_cpu;           /* a CPU device (prefetching kernel) */
+    int fp64;             /* the device has doubles (the update's fan normals use them) */
+    int direct;           /* CPU device: outputs go straight to the caller's arrays, unless
+                             $CCSMOOTH_CL_COPY_OUTPUTS=1 (the GPU path: device buffers, host copy) */
+    char name[512];
+    char options[512];
+};
+
+struct ccs_cl_surface {
+    ccs_cl_context *c;
+    int ptex_count;
+    cl_mem ptex, patches, data, tables, taboff, grid;
+    const void *topology; /* the ccs_cl_topology a device update made it from, else NULL */
+    size_t bytes;
+    /* per-batch buffers, grown on demand */
+    cl_mem in, outb[7], flags;
+    size_t cap;           /* samples the batch buffers hold */
+};
+
+/* err filled with st and a formatted message; returns st. */
+ccs_cl_status ccs__cl_fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...);
+/* Status of a failed OpenCL call (allocation failures are device memory). */
+ccs_cl_status ccs__cl_call_fail(ccs_cl_error *err, cl_int code, const char *what);
+/* A device surface of surf's static part; its data array from fdata
+ * (float, read-only) or, with fdata NULL, left to the device to write
+ * (read-write, uninitialised). */
+ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, const float *fdata, ccs_cl_surface **out,
+                                   ccs_cl_error *err);
+
+#endif

@@ -1,0 +1,569 @@
+/* The per-frame update on the device (include/ccsmooth_cl.h): a frame
+ * sends the control positions as float (12 bytes a vertex) and the device
+ * applies the topology's linear map itself, as OpenSubdiv's GPU evaluators
+ * run stencils. At upload the host writes that map from the topology
+ * (topology.h) in three forms, run by opencl/ccs_update.cl:
+ *   - sparse rows (ccs_csr): each isolation step's points, by the rules of
+ *     ccs__refine_positions; boundary regular grids and ring copies;
+ *   - one dense matrix per kind of piece times the piece's gathered points
+ *     (ccs_gemv): an extraordinary patch's nets, I points and c from its
+ *     valence's table, a fan record's linear part probed from the core's
+ *     own fill (fill_kernels.h) with unit positions;
+ *   - the normals, which are not linear (ccs_ring_normals from c, and
+ *     ccs_fan_normals from tangent rows probed the same way).
+ * Everything the device computes is float32, as the evaluation is. */
+#include "cl_internal.h"
+#include "topology.h"
+#include "fill_kernels.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- host arrays of the map ---------------------------------------------- */
+
+typedef struct ivec { int *v; size_t n, cap; int bad; } ivec;
+typedef struct fvec { float *v; size_t n, cap; int bad; } fvec;
+
+static void ipush(ivec *a, long long x)
+{
+    if (a->bad) return;
+    if (a->n == a->cap) {
+        size_t cap = a->cap ? 2 * a->cap : 256;
+        int *v = realloc(a->v, sizeof(int) * cap);
+        if (!v) { a->bad = 1; return; }
+        a->v = v; a->cap = cap;
+    }
+    if (x < INT32_MIN || x > INT32_MAX) a->bad = 1;
+    a->v[a->n++] = (int)x;
+}
+
+static void fpush(fvec *a, double x)
+{
+    if (a->bad) return;
+    if (a->n == a->cap) {
+        size_t cap = a->cap ? 2 * a->cap : 256;
+        float *v = realloc(a->v, sizeof(float) * cap);
+        if (!v) { a->bad = 1; return; }
+        a->v = v; a->cap = cap;
+    }
+    a->v[a->n++] = (float)x;
+}
+
+typedef struct dvec { double *v; size_t n, cap; int bad; } dvec;
+
+static void dpush(dvec *a, double x)
+{
+    if (a->bad) return;
+    if (a->n == a->cap) {
+        size_t cap = a->cap ? 2 * a->cap : 256;
+        double *v = realloc(a->v, sizeof(double) * cap);
+        if (!v) { a->bad = 1; return; }
+        a->v = v; a->cap = cap;
+    }
+    a->v[a->n++] = x;
+}
+
+/* Sparse rows: row r writes 3 floats at out[r], its entries are
+ * start[r] .. start[r+1]-1. */
+typedef struct csr { ivec out, start, col; fvec w; } csr;
+
+static void row_begin(csr *c, long long out)
+{
+    if (!c->start.n) ipush(&c->start, 0);
+    ipush(&c->out, out);
+}
+static void row_add(csr *c, int col, double w) { ipush(&c->col, col); fpush(&c->w, w); }
+static void row_end(csr *c) { ipush(&c->start, (long long)c->col.n); }
+static int csr_bad(const csr *c) { return c->out.bad || c->start.bad || c->col.bad || c->w.bad; }
+static void csr_free(csr *c) { free(c->out.v); free(c->start.v); free(c->col.v); free(c->w.v); }
+
+/* Level l of a topology as a read-only half-edge view. */
+static void level_view(const ccs_topology *t, int l, ccs_hemesh *m, const int **edge_of)
+{
+    const ccs_tlevel *tl = &t->lv[l];
+    memset(m, 0, sizeof *m);
+    m->V = tl->V; m->F = tl->F; m->H = tl->H;
+    m->vert = CCS_CAT(t, tl->vert, int);
+    m->face_start = (int *)CCS_CAT(t, tl->face_start, int);
+    m->face_of = (int *)CCS_CAT(t, tl->face_of, int);
+    m->twin = (int *)CCS_CAT(t, tl->twin, int);
+    m->valence = (int *)CCS_CAT(t, tl->valence, int);
+    m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
+    m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
+    *edge_of = CCS_CAT(t, tl->edge_of, int);
+}
+
+static void face_point(csr *c, const ccs_hemesh *m, int f, double w)
+{
+    int s = m->face_start[f], n = m->face_start[f + 1] - s;
+    for (int k = 0; k < n; ++k) row_add(c, m->vert[s + k], w / n);
+}
+
+/* One isolation step (the rules of ccs__refine_positions): vertex v of
+ * the next level at 3 v, edge e at 3 (V + e), face f at 3 (V + E + f). */
+static void refine_rows(csr *c, const ccs_hemesh *m, const int *edge_of, int E)
+{
+    int V = m->V, F = m->F, H = m->H;
+    for (int f = 0; f < F; ++f) {
+        row_begin(c, 3ll * (V + E + f));
+        face_point(c, m, f, 1.0);
+        row_end(c);
+    }
+    for (int h = 0; h < H; ++h) {
+        int t = m->twin[h];
+        if (t >= 0 && t < h) continue;
+        row_begin(c, 3ll * (V + edge_of[h]));
+        row_add(c, m->vert[h], t < 0 ? 0.5 : 0.25);
+        row_add(c, ccs__dest(m, h), t < 0 ? 0.5 : 0.25);
+        if (t >= 0) { face_point(c, m, m->face_of[h], 0.25); face_point(c, m, m->face_of[t], 0.25); }
+        row_end(c);
+    }
+    for (int v = 0; v < V; ++v) {
+        row_begin(c, 3ll * v);
+        int n = m->valence[v];
+        if (m->vflags[v] & CCS_VF_CORNER) {
+            row_add(c, v, 1.0);
+        } else if (m->vflags[v] & CCS_VF_BOUNDARY) {
+            int h0 = m->out_he[v], h = h0;
+            while (m->twin[ccs__prev(m, h)] >= 0) h = m->twin[ccs__prev(m, h)];
+            row_add(c, ccs__dest(m, h0), 0.125);
+            row_add(c, v, 0.75);
+            row_add(c, m->vert[ccs__prev(m, h)], 0.125);
+        } else if (n > 0) {
+            double w = 1.0 / ((double)n * n);
+            for (int j = 0, h = m->out_he[v]; j < n; ++j, h = m->twin[ccs__prev(m, h)]) {
+                row_add(c, ccs__dest(m, h), w);
+                face_point(c, m, m->face_of[h], w);
+            }
+            row_add(c, v, (n - 2.0) / n);
+        } else {
+            row_add(c, v, 1.0);
+        }
+        row_end(c);
+    }
+}
+
+/* A boundary regular patch's 16 grid points from its 36 block ids, probed
+ * from ccsk_fill_regular with one unit position at a time. */
+static void regular_rows(csr *c, const int *blk36, size_t out)
+{
+    int local[4][3][3];
+    double pos[3 * 36], grid[48], w[16][36];
+    for (int q = 0; q < 36; ++q) ((int *)local)[q] = blk36[q] >= 0 ? q : -1;
+    memset(pos, 0, sizeof pos);
+    for (int q = 0; q < 36; ++q) {
+        if (blk36[q] < 0) { for (int r = 0; r < 16; ++r) w[r][q] = 0.0; continue; }
+        pos[3 * q] = 1.0;
+        ccsk_fill_regular(pos, local, grid);
+        pos[3 * q] = 0.0;
+        for (int r = 0; r < 16; ++r) w[r][q] = grid[3 * r];
+    }
+    for (int r = 0; r < 16; ++r) {
+        row_begin(c, (long long)(out + 3u * (unsigned)r));
+        for (int q = 0; q < 36; ++q)
+            if (w[r][q] != 0.0) row_add(c, blk36[q], w[r][q]);
+        row_end(c);
+    }
+}
+
+/* ---- dense kinds ------------------------------------------------------------ */
+
+/* A kind of piece: its matrix (rows x cols at mat), for a fan also its
+ * tangent rows (2k x cols at tan) and the pattern of missing net points. */
+typedef struct kind {
+    int is_fan, n, flags, rows, cols;
+    size_t mat, tan;
+    unsigned char missing[CCSK_FAN_NET(CCS_FAN_CAP)];
+    ivec jobs;  /* (out, ids) pairs, while collecting */
+    unsigned j0, count;  /* its jobs in the uploaded job list */
+} kind;
+
+/* EV patch data of valence n (CCS_EV_DOUBLES(n) / 3 rows, K columns) from
+ * its table: net(1) = W1, net(m) = Phi45 Lambda^(m-2) Proj, I points and
+ * c = Proj G, as ccs__fill_ev computes them. */
+static void ev_matrix(const ccs_table *t, int n, fvec *m)
+{
+    int K = CCS_NET_SIZE(n), rows = CCS_EV_DOUBLES(n) / 3;
+    const double *lambda = ccs__table_data(t), *proj = lambda + K, *phi45 = proj + (size_t)K * K,
+                 *w1 = phi45 + 45u * K;
+    for (int r = 0; r < rows; ++r) {
+        int at = 3 * r;
+        for (int q = 0; q < K; ++q) {
+            double v = 0.0;
+            if (at < CCS_EV_NET1 + 3 * CCS_NET45) {
+                v = w1[(size_t)r * K + q];
+            } else if (at >= CCS_EV_NET2 && at < CCS_EV_NET2 + 3 * CCS_NET45) {
+                int i = (at - CCS_EV_NET2) / 3;
+                for (int j = 0; j < K; ++j) v += phi45[(size_t)i * K + j] * proj[(size_t)j * K + q];
+            } else if (at >= CCS_EV_NET3 && at < CCS_EV_NET3 + 3 * CCS_NET45) {
+                int i = (at - CCS_EV_NET3) / 3;
+                for (int j = 0; j < K; ++j) v += phi45[(size_t)i * K + j] * lambda[j] * proj[(size_t)j * K + q];
+            } else if (at >= CCS_EV_I && at < CCS_EV_I + 21) {
+                v = q == 2 * n + 1 + (at - CCS_EV_I) / 3;
+            } else if (at >= CCS_EV_COEF) {
+                v = proj[(size_t)((at - CCS_EV_COEF) / 3) * K + q];
+            }
+            fpush(m, v);
+        }
+    }
+}
+
+/* A fan record's linear part (CCSK_FAN_NORMALS_AT(k) / 3 rows) and its
+ * sectors' tangents (2k rows), cols = the net, probed column by column
+ * from the core's fill with one unit position at the net point. */
+static int fan_matrices(kind *kd, fvec *m, dvec *tv)
+{
+    int k = kd->n, cols = CCSK_FAN_NET(k), rows = CCSK_FAN_NORMALS_AT(k) / 3;
+    double *pos = calloc(3 * (size_t)cols, sizeof(double)), *rec = malloc(sizeof(double) * CCSK_FAN_DOUBLES(k));
+    double *work = malloc(sizeof(double) * CCSK_FAN_WORK(k)), *cm = malloc(sizeof(double) * (size_t)(rows + 2 * k) * cols);
+    int *ids = malloc(sizeof(int) * (size_t)cols);
+    if (!pos || !rec || !work || !cm || !ids) { free(pos); free(rec); free(work); free(cm); free(ids); return -1; }
+    for (int q = 0; q < cols; ++q) ids[q] = kd->missing[q] ? -1 : q;
+    for (int q = 0; q < cols; ++q) {
+        for (int r = 0; r < rows + 2 * k; ++r) cm[(size_t)r * cols + q] = 0.0;
+        if (kd->missing[q]) continue;
+        pos[3 * q] = 1.0;
+        ccsk_fill_fan_linear(pos, ids, k, kd->flags, rec, work);
+        pos[3 * q] = 0.0;
+        for (int r = 0; r < rows; ++r) cm[(size_t)r * cols + q] = rec[3 * r];
+        const double *net = ccsk_fan_net39(rec, k, kd->flags, work);
+        for (int i = 0; i < k; ++i) {
+            double su[3], sv[3];
+            ccsk_fan_tangents(net, k, kd->flags, i, su, sv);
+            /* 2^39 (exact) brings level-40 tangents back near unit size. */
+            cm[(size_t)(rows + 2 * i) * cols + q] = ldexp(su[0], 39);
+            cm[(size_t)(rows + 2 * i + 1) * cols + q] = ldexp(sv[0], 39);
+        }
+    }
+    kd->rows = rows;
+    kd->cols = cols;
+    kd->mat = m->n;
+    for (size_t i = 0; i < (size_t)rows * cols; ++i) fpush(m, cm[i]);
+    kd->tan = tv->n;
+    for (size_t i = (size_t)rows * cols; i < (size_t)(rows + 2 * k) * cols; ++i) dpush(tv, cm[i]);
+    free(pos); free(rec); free(work); free(cm); free(ids);
+    return 0;
+}
+
+/* Entries of a topology's id array: the end of its last job's. */
+static size_t id_count(const ccs_topology *t)
+{
+    const ccs_job *jobs = CCS_CAT(t, t->off_jobs, ccs_job);
+    size_t end = 0;
+    for (size_t i = 0; i < t->job_count; ++i) {
+        const ccs_job *j = jobs + i;
+        size_t n = j->kind == CCS_JOB_REGB ? 36u : j->kind == CCS_JOB_FAN ? (size_t)CCSK_FAN_NET(j->n)
+                 : (size_t)CCS_NET_SIZE(j->n) + (j->flags & CCS_JOB_RING ? 2u * (unsigned)j->n + 1u : 0u);
+        if (j->ids + n > end) end = j->ids + n;
+    }
+    return end;
+}
+
+/* ---- the device topology -------------------------------------------------- */
+
+typedef struct dcsr { cl_mem out, start, col, w; unsigned rows; } dcsr;
+
+struct ccs_cl_topology {
+    ccs_cl_context *c;
+    int vertex_count, levels, level_v[3];
+    unsigned char *tmpl;          /* the surface's static part (host copy) */
+    cl_mem pos[2];                /* positions of levels 0 .. levels-1 */
+    dcsr lev[2], extra;
+    cl_mem ids, mat, gjobs, rings, fans, tan;
+    int nkinds;
+    kind *kinds;
+    unsigned njobs, nrings, nfans;
+    float *stage;
+    size_t bytes;
+};
+
+static cl_mem put(ccs_cl_topology *t, const void *host, size_t bytes, cl_mem_flags flags, ccs_cl_error *err,
+                  ccs_cl_status *st)
+{
+    cl_int e;
+    if (*st != ccs_cl_status_ok) return NULL;
+    if (bytes > t->c->max_alloc) {
+        *st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0,
+                           "the device update needs a buffer of %zu bytes, above the allocation limit %zu", bytes,
+                           t->c->max_alloc);
+        return NULL;
+    }
+    int copy = host && bytes;
+    cl_mem m = clCreateBuffer(t->c->ctx, flags | (copy ? CL_MEM_COPY_HOST_PTR : 0), bytes ? bytes : 4,
+                              copy ? (void *)host : NULL, &e);
+    if (e != CL_SUCCESS) { *st = ccs__cl_call_fail(err, e, "clCreateBuffer (device update)"); return NULL; }
+    t->bytes += bytes;
+    return m;
+}
+
+static void put_csr(ccs_cl_topology *t, const csr *c, dcsr *d, ccs_cl_error *err, ccs_cl_status *st)
+{
+    d->rows = (unsigned)c->out.n;
+    d->out = put(t, c->out.v, sizeof(int) * c->out.n, CL_MEM_READ_ONLY, err, st);
+    d->start = put(t, c->start.v, sizeof(int) * c->start.n, CL_MEM_READ_ONLY, err, st);
+    d->col = put(t, c->col.v, sizeof(int) * c->col.n, CL_MEM_READ_ONLY, err, st);
+    d->w = put(t, c->w.v, sizeof(float) * c->w.n, CL_MEM_READ_ONLY, err, st);
+}
+
+void ccs_cl_topology_release(ccs_cl_topology *t)
+{
+    if (!t) return;
+    cl_mem all[] = {t->pos[0], t->pos[1], t->lev[0].out, t->lev[0].start, t->lev[0].col, t->lev[0].w,
+                    t->lev[1].out, t->lev[1].start, t->lev[1].col, t->lev[1].w, t->extra.out, t->extra.start,
+                    t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings, t->fans, t->tan};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
+    for (int i = 0; i < t->nkinds; ++i) free(t->kinds[i].jobs.v);
+    free(t->kinds); free(t->tmpl); free(t->stage);
+    free(t);
+}
+
+size_t ccs_cl_topology_bytes(const ccs_cl_topology *t) { return t ? t->bytes : 0; }
+
+static kind *find_kind(ccs_cl_topology *t, int is_fan, int n, int flags, const unsigned char *missing)
+{
+    for (int i = 0; i < t->nkinds; ++i) {
+        kind *k = t->kinds + i;
+        if (k->is_fan == is_fan && k->n == n && k->flags == flags &&
+            (!is_fan || memcmp(k->missing, missing, (size_t)CCSK_FAN_NET(n)) == 0))
+            return k;
+    }
+    kind *nk = realloc(t->kinds, sizeof(kind) * (size_t)(t->nkinds + 1));
+    if (!nk) return NULL;
+    t->kinds = nk;
+    kind *k = t->kinds + t->nkinds++;
+    memset(k, 0, sizeof *k);
+    k->is_fan = is_fan; k->n = n; k->flags = flags;
+    if (is_fan) memcpy(k->missing, missing, (size_t)CCSK_FAN_NET(n));
+    return k;
+}
+
+ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo, ccs_cl_topology **out,
+                                     ccs_cl_error *err)
+{
+    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    if (!c || !topo || !out || topo->magic != CCS_TOPOLOGY_MAGIC || topo->version != CCS_TOPOLOGY_VERSION)
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, topology or out_topology, or not a topology");
+    *out = NULL;
+    const ccs_surface *tmpl = CCS_CAT(topo, topo->off_template, ccs_surface);
+    size_t ndata = (tmpl->bytes - tmpl->off_data) / sizeof(double);
+    if (ndata > (size_t)INT32_MAX / 2)
+        return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
+    ccs_cl_topology *t = calloc(1, sizeof *t);
+    csr lev[2], extra;
+    fvec mat;
+    dvec tanv;
+    ivec gjobs, rings, fans;
+    memset(lev, 0, sizeof lev); memset(&extra, 0, sizeof extra); memset(&mat, 0, sizeof mat);
+    memset(&tanv, 0, sizeof tanv);
+    memset(&gjobs, 0, sizeof gjobs); memset(&rings, 0, sizeof rings); memset(&fans, 0, sizeof fans);
+    ccs_cl_status st = ccs_cl_status_ok;
+    if (!t) return ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
+    t->c = c;
+    t->vertex_count = topo->vertex_count;
+    t->levels = topo->levels;
+    t->tmpl = malloc(topo->static_bytes);
+    t->stage = malloc(sizeof(float) * 3 * (size_t)(topo->vertex_count ? topo->vertex_count : 1));
+    if (!t->tmpl || !t->stage) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
+    memcpy(t->tmpl, tmpl, topo->static_bytes);
+
+    /* Isolation steps. */
+    for (int l = 0; l < topo->levels; ++l) {
+        ccs_hemesh m;
+        const int *edge_of;
+        level_view(topo, l, &m, &edge_of);
+        t->level_v[l] = m.V;
+        refine_rows(&lev[l], &m, edge_of, topo->lv[l].E);
+    }
+    /* Pieces. */
+    const ccs_job *jobs = CCS_CAT(topo, topo->off_jobs, ccs_job);
+    const int *ids = CCS_CAT(topo, topo->off_ids, int);
+    for (size_t i = 0; i < topo->job_count; ++i) {
+        const ccs_job *j = jobs + i;
+        const int *jid = ids + j->ids;
+        if (j->kind == CCS_JOB_REGB) { regular_rows(&extra, jid, j->data); continue; }
+        kind *kd;
+        if (j->kind == CCS_JOB_FAN) {
+            unsigned char missing[CCSK_FAN_NET(CCS_FAN_CAP)];
+            if (j->n > CCS_FAN_CAP) { st = ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "fan above CCS_FAN_CAP"); goto done; }
+            for (int q = 0; q < CCSK_FAN_NET(j->n); ++q) missing[q] = jid[q] < 0;
+            kd = find_kind(t, 1, j->n, j->flags, missing);
+            /* The third entry: the kind for now, its tangent rows below. */
+            if (kd) { ipush(&fans, (long long)j->data); ipush(&fans, (long long)j->ids); ipush(&fans, kd - t->kinds); ipush(&fans, j->n); }
+        } else {
+            kd = find_kind(t, 0, j->n, 0, NULL);
+            if (j->flags & CCS_JOB_RING) {
+                int K = CCS_NET_SIZE(j->n);
+                for (int q = 0; q < 2 * j->n + 1; ++q) {
+                    row_begin(&extra, (long long)(j->ring + 6 + 3u * (unsigned)q));
+                    row_add(&extra, jid[K + q], 1.0);
+                    row_end(&extra);
+                }
+                ipush(&rings, (long long)j->ring);
+                ipush(&rings, (long long)(j->data + CCS_EV_COEF));
+            }
+        }
+        if (!kd) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
+        ipush(&kd->jobs, (long long)j->data);
+        ipush(&kd->jobs, (long long)j->ids);
+    }
+    /* Matrices, and the jobs grouped by kind. */
+    for (int i = 0; i < t->nkinds; ++i) {
+        kind *kd = t->kinds + i;
+        if (kd->is_fan) {
+            if (fan_matrices(kd, &mat, &tanv)) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
+        } else {
+            const ccs_table *tab = ccs__surface_table(tmpl, kd->n);
+            if (!tab) { st = ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "topology has no table for valence %d", kd->n); goto done; }
+            kd->rows = CCS_EV_DOUBLES(kd->n) / 3;
+            kd->cols = CCS_NET_SIZE(kd->n);
+            kd->mat = mat.n;
+            ev_matrix(tab, kd->n, &mat);
+        }
+        kd->j0 = (unsigned)(gjobs.n / 2);
+        kd->count = (unsigned)(kd->jobs.n / 2);
+        for (size_t q = 0; q < kd->jobs.n; ++q) ipush(&gjobs, kd->jobs.v[q]);
+    }
+    for (size_t f = 0; f < fans.n / 4 && !fans.bad; ++f) {
+        size_t tan = t->kinds[fans.v[4 * f + 2]].tan;
+        if (tan > (size_t)INT32_MAX) fans.bad = 1;
+        else fans.v[4 * f + 2] = (int)tan;
+    }
+    if (csr_bad(&lev[0]) || csr_bad(&lev[1]) || csr_bad(&extra) || mat.bad || tanv.bad || gjobs.bad || rings.bad ||
+        fans.bad) {
+        st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory or 32-bit overflow (device update)");
+        goto done;
+    }
+    for (int l = 0; l < topo->levels; ++l) {
+        t->pos[l] = put(t, NULL, sizeof(float) * 3 * (size_t)(l ? t->level_v[l] : topo->vertex_count), CL_MEM_READ_WRITE, err, &st);
+        put_csr(t, &lev[l], &t->lev[l], err, &st);
+    }
+    put_csr(t, &extra, &t->extra, err, &st);
+    t->ids = put(t, ids, sizeof(int) * id_count(topo), CL_MEM_READ_ONLY, err, &st);
+    t->mat = put(t, mat.v, sizeof(float) * mat.n, CL_MEM_READ_ONLY, err, &st);
+    t->gjobs = put(t, gjobs.v, sizeof(int) * gjobs.n, CL_MEM_READ_ONLY, err, &st);
+    t->rings = put(t, rings.v, sizeof(int) * rings.n, CL_MEM_READ_ONLY, err, &st);
+    t->fans = put(t, fans.v, sizeof(int) * fans.n, CL_MEM_READ_ONLY, err, &st);
+    /* Tangent rows in double where the device has it: at some fan
+     * vertices (one face, smooth boundary) the two tangents are nearly
+     * parallel, and their cross product needs more than float's digits. */
+    if (c->fp64) {
+        t->tan = put(t, tanv.v, sizeof(double) * tanv.n, CL_MEM_READ_ONLY, err, &st);
+    } else {
+        float *tf = malloc(sizeof(float) * (tanv.n ? tanv.n : 1));
+        if (!tf && st == ccs_cl_status_ok) st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
+        for (size_t i = 0; tf && i < tanv.n; ++i) tf[i] = (float)tanv.v[i];
+        t->tan = put(t, tf, sizeof(float) * tanv.n, CL_MEM_READ_ONLY, err, &st);
+        free(tf);
+    }
+    t->nrings = (unsigned)(rings.n / 2);
+    t->nfans = (unsigned)(fans.n / 4);
+done:
+    csr_free(&lev[0]); csr_free(&lev[1]); csr_free(&extra);
+    free(mat.v); free(tanv.v); free(gjobs.v); free(rings.v); free(fans.v);
+    if (st != ccs_cl_status_ok) { ccs_cl_topology_release(t); return st; }
+    *out = t;
+    return ccs_cl_status_ok;
+}
+
+/* ---- a frame -------------------------------------------------------------- */
+
+static cl_int run_csr(ccs_cl_topology *t, const dcsr *d, cl_mem in, cl_mem out)
+{
+    if (!d->rows) return CL_SUCCESS;
+    cl_kernel k = t->c->k_csr;
+    cl_int e = clSetKernelArg(k, 0, sizeof(cl_mem), &d->out);
+    e |= clSetKernelArg(k, 1, sizeof(cl_mem), &d->start);
+    e |= clSetKernelArg(k, 2, sizeof(cl_mem), &d->col);
+    e |= clSetKernelArg(k, 3, sizeof(cl_mem), &d->w);
+    e |= clSetKernelArg(k, 4, sizeof(cl_mem), &in);
+    e |= clSetKernelArg(k, 5, sizeof(cl_mem), &out);
+    e |= clSetKernelArg(k, 6, sizeof(cl_uint), &d->rows);
+    if (e != CL_SUCCESS) return e;
+    size_t g = d->rows;
+    return clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
+}
+
+static cl_int run_pieces(ccs_cl_topology *t, cl_mem data)
+{
+    cl_int e = CL_SUCCESS;
+    cl_kernel k = t->c->k_gemv;
+    for (int i = 0; i < t->nkinds && e == CL_SUCCESS; ++i) {
+        const kind *kd = t->kinds + i;
+        if (!kd->count) continue;
+        cl_int m = (cl_int)kd->mat, rows = kd->rows, cols = kd->cols;
+        cl_uint j0 = kd->j0, nj = kd->count;
+        e = clSetKernelArg(k, 0, sizeof(cl_mem), &t->gjobs);
+        e |= clSetKernelArg(k, 1, sizeof(cl_mem), &t->ids);
+        e |= clSetKernelArg(k, 2, sizeof(cl_mem), &t->mat);
+        e |= clSetKernelArg(k, 3, sizeof m, &m);
+        e |= clSetKernelArg(k, 4, sizeof rows, &rows);
+        e |= clSetKernelArg(k, 5, sizeof cols, &cols);
+        e |= clSetKernelArg(k, 6, sizeof(cl_mem), &data);
+        e |= clSetKernelArg(k, 7, sizeof j0, &j0);
+        e |= clSetKernelArg(k, 8, sizeof nj, &nj);
+        size_t g[2] = {(size_t)rows, (size_t)nj};
+        if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 2, NULL, g, NULL, 0, NULL, NULL);
+    }
+    if (e == CL_SUCCESS && t->nrings) {
+        k = t->c->k_ring;
+        e = clSetKernelArg(k, 0, sizeof(cl_mem), &t->rings);
+        e |= clSetKernelArg(k, 1, sizeof(cl_mem), &data);
+        e |= clSetKernelArg(k, 2, sizeof(cl_uint), &t->nrings);
+        size_t g = t->nrings;
+        if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
+    }
+    if (e == CL_SUCCESS && t->nfans) {
+        k = t->c->k_fan;
+        e = clSetKernelArg(k, 0, sizeof(cl_mem), &t->fans);
+        e |= clSetKernelArg(k, 1, sizeof(cl_mem), &t->ids);
+        e |= clSetKernelArg(k, 2, sizeof(cl_mem), &t->tan);
+        e |= clSetKernelArg(k, 3, sizeof(cl_mem), &data);
+        e |= clSetKernelArg(k, 4, sizeof(cl_uint), &t->nfans);
+        size_t g = t->nfans;
+        if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
+    }
+    return e;
+}
+
+ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *t, const float *positions, size_t stride,
+                                    ccs_cl_surface **inout, ccs_cl_error *err)
+{
+    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    if (stride == 0) stride = 3 * sizeof(float);
+    if (!t || !inout || (t->vertex_count && !positions) || stride < 3 * sizeof(float))
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL or invalid argument (topology, positions, stride, surface)");
+    if (*inout && (*inout)->topology != t)
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "the device surface was not made by this device topology");
+    /* Checked first: on a bad vertex nothing is sent. */
+    const char *p = (const char *)positions;
+    for (int v = 0; v < t->vertex_count; ++v, p += stride) {
+        const float *f = (const float *)p;
+        if (!(isfinite(f[0]) && isfinite(f[1]) && isfinite(f[2])))
+            return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "vertex %d has a non-finite coordinate", v);
+        memcpy(t->stage + 3 * (size_t)v, f, sizeof(float) * 3);
+    }
+    ccs_cl_surface *s = *inout;
+    if (!s) {
+        ccs_cl_status st = ccs__cl_surface_make(t->c, (const ccs_surface *)t->tmpl, NULL, &s, err);
+        if (st != ccs_cl_status_ok) return st;
+        s->topology = t;
+    }
+    cl_mem data = s->data;
+    size_t bytes = sizeof(float) * 3 * (size_t)t->vertex_count;
+    cl_int e = bytes ? clEnqueueWriteBuffer(t->c->queue, t->levels ? t->pos[0] : data, CL_TRUE, 0, bytes, t->stage, 0,
+                                            NULL, NULL)
+                     : CL_SUCCESS;
+    for (int l = 0; l < t->levels && e == CL_SUCCESS; ++l)
+        e = run_csr(t, &t->lev[l], t->pos[l], l + 1 < t->levels ? t->pos[l + 1] : data);
+    if (e == CL_SUCCESS) e = run_csr(t, &t->extra, data, data);
+    if (e == CL_SUCCESS) e = run_pieces(t, data);
+    if (e == CL_SUCCESS) e = clFinish(t->c->queue);
+    if (e != CL_SUCCESS) {
+        if (!*inout) ccs_cl_surface_release(s);
+        return ccs__cl_call_fail(err, e, "device update");
+    }
+    *inout = s;
+    return ccs_cl_status_ok;
+}

@@ -1,0 +1,216 @@
+/* The OpenCL device update (ccs_cl_topology_upload + ccs_cl_surface_update)
+ * against the CPU update of the same float positions (ccs_surface_updatef,
+ * evaluated in double by ccs_surface_evaluate).
+ *
+ * Meshes: every OBJ in tests/data/meshes that ccsmooth builds, in both
+ * boundary modes, with plain CC, the paper's rule (default delta) and the
+ * tuned rule; the positions are the mesh's own moved by a random offset of
+ * up to 5% of the bounding box per coordinate (three frames, so a surface
+ * is remade in place twice). Samples: 400 random (face, u, v) per mesh and
+ * all four corners of every ptex face (extraordinary and fan vertices
+ * included: their ring and fan normals are the device's own).
+ *
+ * Tolerances (float32 on the device), as tests/opencl/test_cl_eval.c:
+ *   P        <= 1e-5 x bounding-box diagonal;
+ *   Su, Sv   <= 1e-3 |ref| + 1e-5 diag 4^(d+1), d the isolation level;
+ *   N        <= 1e-3 (unit vectors; where |Su x Sv| is not tiny);
+ *   flags    equal.
+ * Also: a non-finite coordinate is invalid_argument naming the vertex and
+ * leaves the device surface's last frame; a surface of another device
+ * topology is refused. Exit 77 (skip) only when no OpenCL device exists. */
+#define _POSIX_C_SOURCE 200809L
+#include "ccsmooth.h"
+#include "ccsmooth_cl.h"
+#include "obj_reader.h"
+#include "testutil.h"
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static unsigned long long rng = 0x9E3779B97F4A7C15ull;
+static double urand(void)
+{
+    rng ^= rng >> 12; rng ^= rng << 25; rng ^= rng >> 27;
+    return (double)((rng * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static double n3(const double *a) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+static double d3(const double *a, const double *b)
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return n3(d);
+}
+
+typedef struct stats { int meshes, configs, samples; double eP, eD, eN; } stats;
+
+/* One mesh x scheme x boundary mode: three frames. Returns 0 when the CPU
+ * does not build it (skipped), 1 when compared. */
+static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_scheme *sch, int boundary,
+               stats *z)
+{
+    ccs_mesh cm = {o->vertex_count, NULL, 0, o->face_count, o->face_sizes, o->face_vertices, boundary, 0, NULL};
+    ccs_error err;
+    size_t sb = ccs_topology_scratch_bytes(&cm), tb, ub;
+    void *scr = malloc(sb ? sb : 8);
+    if (ccs_topology_measure(&cm, sch, scr, sb, &tb, &ub, &err) != ccs_status_ok) { free(scr); return 0; }
+    void *tmem = malloc(tb), *umem = malloc(ub);
+    ccs_topology *topo = NULL;
+    CHECK_MSG(ccs_topology_build(&cm, sch, tmem, tb, scr, sb, &topo, &err) == ccs_status_ok, "%s: topology: %s", name,
+              err.message);
+    free(scr);
+    ccs_cl_topology *dt = NULL;
+    ccs_cl_error ce;
+    ccs_cl_status cs = ccs_cl_topology_upload(ctx, topo, &dt, &ce);
+    CHECK_MSG(cs == ccs_cl_status_ok, "%s: ccs_cl_topology_upload: %s", name, ce.message);
+    if (cs != ccs_cl_status_ok) { free(tmem); free(umem); return 1; }
+
+    int nv = o->vertex_count;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < nv; ++i)
+        for (int c = 0; c < 3; ++c) { lo[c] = fmin(lo[c], o->positions[3 * i + c]); hi[c] = fmax(hi[c], o->positions[3 * i + c]); }
+    double box[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}, diag = n3(box);
+    float *fp = malloc(sizeof(float) * 3 * (size_t)(nv ? nv : 1));
+    ccs_cl_surface *ds = NULL;
+    for (int frame = 0; frame < 3; ++frame) {
+        for (int i = 0; i < 3 * nv; ++i) fp[i] = (float)(o->positions[i] + 0.05 * box[i % 3] * (2 * urand() - 1));
+        ccs_surface *s = NULL;
+        CHECK_MSG(ccs_surface_updatef(topo, fp, 0, umem, ub, &s, &err) == ccs_status_ok, "%s: CPU update: %s", name, err.message);
+        cs = ccs_cl_surface_update(dt, fp, 0, &ds, &ce);
+        CHECK_MSG(cs == ccs_cl_status_ok, "%s frame %d: ccs_cl_surface_update: %s", name, frame, ce.message);
+        if (cs != ccs_cl_status_ok || !s) break;
+        int np = ccs_surface_ptex_face_count(s), L = ccs_surface_isolation_level(s);
+        size_t n = 400 + 4 * (size_t)np;
+        ccs_sample *q = malloc(sizeof *q * n);
+        for (size_t i = 0; i < 400; ++i) { q[i].face = (int)(urand() * np) % np; q[i].u = urand(); q[i].v = urand(); }
+        for (int f = 0; f < np; ++f)
+            for (int c = 0; c < 4; ++c) { ccs_sample c4 = {f, (double)(c & 1), (double)(c >> 1)}; q[400 + 4 * (size_t)f + c] = c4; }
+        double *ref = malloc(sizeof(double) * 12 * n), *dev = malloc(sizeof(double) * 12 * n);
+        unsigned char *rf = malloc(n), *df = malloc(n);
+        ccs_outputs ro = {ref, ref + 3 * n, ref + 6 * n, NULL, NULL, NULL, ref + 9 * n, rf};
+        CHECK(ccs_surface_evaluate(s, q, n, &ro, &err) == ccs_status_ok);
+        ccs_cl_outputs dout = {ccs_cl_f64, dev, dev + 3 * n, dev + 6 * n, NULL, NULL, NULL, dev + 9 * n, df};
+        CHECK_MSG(ccs_cl_evaluate(ds, q, n, &dout, NULL, &ce) == ccs_cl_status_ok, "%s: evaluate: %s", name, ce.message);
+        double s1 = 1e-5 * diag * pow(4.0, L + 1);
+        int bad = 0;
+        for (size_t i = 0; i < n && bad < 3; ++i) {
+            double eP = d3(dev + 3 * i, ref + 3 * i) / diag;
+            double eU = d3(dev + 3 * (n + i), ref + 3 * (n + i)), eV = d3(dev + 3 * (2 * n + i), ref + 3 * (2 * n + i));
+            double tU = 1e-3 * n3(ref + 3 * (n + i)) + s1, tV = 1e-3 * n3(ref + 3 * (2 * n + i)) + s1;
+            double eN = d3(dev + 3 * (3 * n + i), ref + 3 * (3 * n + i));
+            if (eP > z->eP) z->eP = eP;
+            if (eU / tU > z->eD) z->eD = eU / tU;
+            if (eV / tV > z->eD) z->eD = eV / tV;
+            if (eN > z->eN) z->eN = eN;
+            if (!(eP <= 1e-5 && eU <= tU && eV <= tV && eN <= 1e-3 && rf[i] == df[i])) {
+                ++bad;
+                CHECK_MSG(0, "%s frame %d sample %zu (face %d, %.17g, %.17g): P err %.3g diag, Su %.3g (tol %.3g), "
+                          "Sv %.3g (tol %.3g), N %.3g, flags %d/%d", name, frame, i, q[i].face, q[i].u, q[i].v, eP, eU,
+                          tU, eV, tV, eN, rf[i], df[i]);
+            }
+        }
+        z->samples += (int)n;
+        if (frame == 2 && nv > 0) {
+            /* A non-finite coordinate: refused, naming the vertex; the
+             * device surface keeps this frame. */
+            float keep = fp[3 * (nv / 2) + 1];
+            fp[3 * (nv / 2) + 1] = NAN;
+            char want[64];
+            snprintf(want, sizeof want, "vertex %d ", nv / 2);
+            cs = ccs_cl_surface_update(dt, fp, 0, &ds, &ce);
+            CHECK_MSG(cs == ccs_cl_status_invalid_argument && strstr(ce.message, want), "%s: NaN: %d %s", name, (int)cs,
+                      ce.message);
+            fp[3 * (nv / 2) + 1] = keep;
+            CHECK(ccs_cl_evaluate(ds, q, n, &dout, NULL, &ce) == ccs_cl_status_ok);
+            double e = 0;
+            for (size_t i = 0; i < 3 * n; ++i) e = fmax(e, fabs(dev[i] - ref[i]) / diag);
+            CHECK_MSG(e <= 1e-5, "%s: after a refused frame P error %g", name, e);
+        }
+        free(q); free(ref); free(dev); free(rf); free(df);
+    }
+    ccs_cl_surface_release(ds);
+    ccs_cl_topology_release(dt);
+    free(fp); free(tmem); free(umem);
+    z->configs++;
+    return 1;
+}
+
+static int by_name(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+
+int main(void)
+{
+    ccs_cl_context *ctx = NULL;
+    ccs_cl_error ce;
+    ccs_cl_status cs = ccs_cl_context_create(NULL, &ctx, &ce);
+    if (cs == ccs_cl_status_no_platform || cs == ccs_cl_status_no_device) {
+        printf("SKIP: no OpenCL device (%s)\n", ce.message);
+        return 77;
+    }
+    CHECK_MSG(cs == ccs_cl_status_ok, "context: %s", ce.message);
+    if (cs != ccs_cl_status_ok) return TEST_RESULT();
+    printf("device: %s\n", ccs_cl_device_name(ctx));
+
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s/meshes", CCS_DATA_DIR);
+    DIR *d = opendir(dir);
+    CHECK_MSG(d != NULL, "cannot open %s", dir);
+    char *names[256];
+    int nn = 0;
+    for (struct dirent *e; d && (e = readdir(d)) && nn < 256;) {
+        size_t l = strlen(e->d_name);
+        if (l > 4 && strcmp(e->d_name + l - 4, ".obj") == 0) names[nn++] = strdup(e->d_name);
+    }
+    if (d) closedir(d);
+    qsort(names, (size_t)nn, sizeof names[0], by_name);
+
+    const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
+    stats z = {0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < nn; ++i) {
+        char path[2048], msg[256];
+        ccs_obj o;
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        if (ccs_obj_load(path, &o, msg, sizeof msg)) { free(names[i]); continue; }
+        int any = 0;
+        for (int b = 0; b < 2; ++b)
+            for (int r = 0; r < 3; ++r)
+                any |= run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, &z);
+        z.meshes += any;
+        ccs_obj_free(&o);
+        free(names[i]);
+    }
+    printf("%d meshes, %d configurations, %d samples: max P error %.3g diag, max Su/Sv error %.3g of tolerance, "
+           "max N error %.3g\n", z.meshes, z.configs, z.samples, z.eP, z.eD, z.eN);
+    CHECK(z.meshes >= 40);
+
+    /* A device surface of another device topology is refused. */
+    {
+        static const int sizes[6] = {4, 4, 4, 4, 4, 4};
+        static const int verts[24] = {0, 1, 3, 2, 2, 3, 5, 4, 4, 5, 7, 6, 6, 7, 1, 0, 1, 7, 5, 3, 6, 0, 2, 4};
+        static const float cube[24] = {0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0};
+        ccs_mesh cm = {8, NULL, 0, 6, sizes, verts, ccs_boundary_edge_and_corner, 0, NULL};
+        ccs_error err;
+        size_t sb = ccs_topology_scratch_bytes(&cm), tb, ub;
+        void *scr = malloc(sb);
+        CHECK(ccs_topology_measure(&cm, NULL, scr, sb, &tb, &ub, &err) == ccs_status_ok);
+        void *m1 = malloc(tb), *m2 = malloc(tb);
+        ccs_topology *t1, *t2;
+        CHECK(ccs_topology_build(&cm, NULL, m1, tb, scr, sb, &t1, &err) == ccs_status_ok);
+        CHECK(ccs_topology_build(&cm, NULL, m2, tb, scr, sb, &t2, &err) == ccs_status_ok);
+        ccs_cl_topology *d1 = NULL, *d2 = NULL;
+        ccs_cl_surface *s1 = NULL;
+        CHECK(ccs_cl_topology_upload(ctx, t1, &d1, &ce) == ccs_cl_status_ok);
+        CHECK(ccs_cl_topology_upload(ctx, t2, &d2, &ce) == ccs_cl_status_ok);
+        CHECK(ccs_cl_surface_update(d1, cube, 0, &s1, &ce) == ccs_cl_status_ok);
+        CHECK(ccs_cl_surface_update(d2, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
+        CHECK(ccs_cl_surface_update(NULL, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
+        CHECK(ccs_cl_topology_bytes(d1) > 0);
+        ccs_cl_surface_release(s1);
+        ccs_cl_topology_release(d1);
+        ccs_cl_topology_release(d2);
+        free(scr); free(m1); free(m2);
+    }
+    ccs_cl_context_destroy(ctx);
+    return TEST_RESULT();
+}
