@@ -9,8 +9,11 @@
 #include "args.h"
 #include "commands.h"
 #include "curvature.h"
+#include "gltf_materials.h"
 #include "gltf_writer.h"
 #include "huge_pages.h"
+#include "mesh_parts.h"
+#include "obj_materials.h"
 #include "progress.h"
 #include "surface_loader.h"
 #include "surface_sampler.h"
@@ -54,6 +57,11 @@ const char kHelp[] =
     "                      |H|; use one range for files that are compared\n"
     "  --ptex-uv           TEXCOORD_0 = the ptex face's own (u,v) (vertices split\n"
     "                      along ptex face borders)\n"
+    "  --groups none|meshes|nodes\n"
+    "                      what the OBJ's o/g groups become: nothing (one mesh,\n"
+    "                      the default), a mesh per group placed by a node of\n"
+    "                      its name at the scene root, or those nodes as children\n"
+    "                      of one node named after the input\n"
     "  --threads N         evaluation threads (default: the number of CPUs, at\n"
     "                      most 8; the output does not depend on it)\n"
     "  --timings           also print the wall and CPU time of each phase on\n"
@@ -67,6 +75,15 @@ const char kHelp[] =
     "sub-face k spans corner k, the two edge midpoints and the average), with v\n"
     "flipped to glTF's top-left origin; vertices are split only at texture seams.\n"
     "Indices are uint16 when they fit, else uint32.\n"
+    "Materials: each usemtl material (from the mtllib files) becomes a primitive\n"
+    "with a glTF material: Kd base colour, d or 1-Tr alpha (BLEND below 1), Ke\n"
+    "emission, metallic 0 and roughness (2/(Ns+2))^(1/4) (Pr/Pm when given),\n"
+    "map_Kd a base colour texture (PNG or JPEG; embedded in a .glb, referenced\n"
+    "from a .gltf). Faces before any usemtl get no material. All primitives share\n"
+    "the vertices: the surface stays watertight across material borders. A\n"
+    "missing .mtl or image, a bad .mtl line or an undefined material is a warning;\n"
+    "the rest is converted. Several primitives are written from memory (not\n"
+    "streamed). See docs/cli.md.\n"
     "The output is written to a temporary file beside it and renamed at the end:\n"
     "an error never leaves a partial file.\n";
 
@@ -78,12 +95,14 @@ std::string base_name(const std::string &path)
     return dot == std::string::npos || dot == 0 ? b : b.substr(0, dot);
 }
 
-// Streams a tessellation without texture coordinates or curvature into the
-// output as it is made (big meshes only: uint32 indices).
+// Streams a tessellation without texture coordinates or curvature, in one
+// primitive, into the output as it is made (big meshes only: uint32
+// indices).
 class StreamSink : public TessSink {
 public:
-    StreamSink(GltfOutput &out, const std::string &name, const std::string &generator, const std::string &extras)
-        : out_(out), name_(name), generator_(generator), extras_(extras) {}
+    StreamSink(GltfOutput &out, const std::string &name, const std::string &generator, const std::string &extras,
+               const GltfScene &scene)
+        : out_(out), name_(name), generator_(generator), extras_(extras), scene_(scene) {}
     bool accept(size_t points, size_t indices) override
     {
         // uint16 indices, or a buffer too big for a .glb: the in-memory
@@ -91,7 +110,7 @@ public:
         if (points <= 65535) return false;
         if (out_.binary() && (static_cast<double>(points) * 24 + static_cast<double>(indices) * 4) > 4.0e9)
             return false;
-        out_.stream_begin(name_, generator_, extras_, {{"POSITION", 3}, {"NORMAL", 3}}, points, indices);
+        out_.stream_begin(name_, generator_, extras_, {{"POSITION", 3}, {"NORMAL", 3}}, points, indices, scene_);
         out_.stream_counts(points, indices);
         return true;
     }
@@ -104,6 +123,7 @@ public:
 private:
     GltfOutput &out_;
     std::string name_, generator_, extras_;
+    const GltfScene &scene_;
 };
 
 std::string json_number(double d)
@@ -118,7 +138,7 @@ std::string json_number(double d)
 // curvature colours from the whole range.
 bool write_in_memory(TessMesh &tm, const TessOptions &opt, GltfOutput &out, const std::string &name,
                      const std::string &generator, std::string extras, bool range_given, double range_lo,
-                     double range_hi, std::string &err)
+                     double range_hi, GltfScene scene, std::string &err)
 {
     const bool identity = tm.vertex_point.size() == tm.point_count && !tm.has_texcoord();
     const uint32_t *remap = identity ? nullptr : tm.vertex_point.data();
@@ -156,6 +176,7 @@ bool write_in_memory(TessMesh &tm, const TessOptions &opt, GltfOutput &out, cons
     gm.asset_extras_json = extras;
     gm.indices = tm.indices.data();
     gm.index_count = tm.indices.size();
+    gm.scene = std::move(scene);
     return out.write(gm, err);
 }
 
@@ -170,6 +191,7 @@ int run_tessellate(int argc, char **argv)
     BoundaryChoice boundary;
     bool rule_given = false, delta_given = false, level_given = false, quiet = false;
     bool ptex_uv = false, range_given = false, timings = false;
+    GroupMode groups = GroupMode::none;
     double range_lo = 0, range_hi = 0;
     for (int i = 0; i < argc; ++i) {
         std::string a = argv[i], err;
@@ -213,6 +235,11 @@ int run_tessellate(int argc, char **argv)
                 !parse_double_arg(v.substr(colon + 1), &range_hi) || !(range_lo < range_hi))
                 return usage_error(cmd, "--curvature-range must be LO:HI with LO < HI, not '" + v + "'");
             range_given = true;
+        } else if (a == "--groups") {
+            if (i + 1 >= argc) return usage_error(cmd, a + " needs a value");
+            std::string v = argv[++i];
+            if (!parse_group_mode(v, &groups))
+                return usage_error(cmd, "--groups must be none, meshes or nodes, not '" + v + "'");
         } else if (a == "--ptex-uv") {
             ptex_uv = true;
         } else if (a == "--quiet") {
@@ -283,10 +310,19 @@ int run_tessellate(int argc, char **argv)
     if (!quiet) std::fputs(mesh.tag_warnings().c_str(), stderr);
 
     opt.tex = ptex_uv ? TexMode::ptex : (mesh.obj().face_texcoords ? TexMode::obj : TexMode::none);
+    const std::string name = base_name(input);
+    // Materials and groups: one primitive (streamable) or several, whose
+    // triangles are sorted into place after the tessellation.
+    GltfScene scene;
+    const ObjParts parts = read_obj_parts(mesh.obj(), input, name);
+    const bool single = single_primitive(parts, groups, name, scene);
+    std::string material_warnings = parts.warnings;
+    add_materials(parts.materials, opt.tex != TexMode::none, output, scene, material_warnings);
+    if (!quiet) std::fputs(material_warnings.c_str(), stderr);
+    opt.record_face_ranges = !single;
     opt.progress = [&](const char *phase, long long done, long long total) {
         progress.update(phase, done, total);
     };
-    const std::string name = base_name(input);
     const std::string generator = "ccsmooth " + std::to_string(CCSMOOTH_VERSION_MAJOR) + "." +
                                   std::to_string(CCSMOOTH_VERSION_MINOR) + "." +
                                   std::to_string(CCSMOOTH_VERSION_PATCH);
@@ -297,8 +333,8 @@ int run_tessellate(int argc, char **argv)
     else extras += ",\"level\":" + std::to_string(opt.level);
     if (opt.tex == TexMode::ptex) extras += ",\"texcoord\":\"ptex (u,v)\"";
     else if (opt.tex == TexMode::obj) extras += ",\"texcoord\":\"obj vt, v flipped\"";
-    StreamSink sink(out, name, generator, extras + "}}");
-    opt.sink = &sink;
+    StreamSink sink(out, name, generator, extras + "}}", scene);
+    opt.sink = single ? &sink : nullptr;
     TessMesh tm;
     if (!tessellate(mesh.obj(), surface, opt, tm, err)) {
         progress.finish();
@@ -322,9 +358,14 @@ int run_tessellate(int argc, char **argv)
             std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
             return kExitFailure;
         }
-    } else if (!write_in_memory(tm, opt, out, name, generator, extras, range_given, range_lo, range_hi, err)) {
-        std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
-        return kExitFailure;
+    } else {
+        if (!single) split_primitives(parts, groups, name, tm.ptex_base_face, tm.ptex_index_end, tm.indices, scene);
+        else if (!scene.meshes.empty()) scene.meshes[0].primitives[0].count = tm.indices.size();  // all of them
+        if (!write_in_memory(tm, opt, out, name, generator, extras, range_given, range_lo, range_hi,
+                             std::move(scene), err)) {
+            std::fprintf(stderr, "ccsmooth: %s\n", err.c_str());
+            return kExitFailure;
+        }
     }
     const size_t vertices = tm.streamed ? tm.point_count : tm.vertex_count();
     if (timings) {

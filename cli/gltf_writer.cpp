@@ -127,18 +127,64 @@ bool gltf_name_ok(const std::string &path, bool *binary)
     return false;
 }
 
+namespace {
+
+// Length of the well-formed UTF-8 sequence at s[i] (no overlongs, no
+// surrogates), or 0.
+size_t utf8_length(const std::string &s, size_t i)
+{
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return 0;
+    uint32_t cp = n == 1 ? c : c & (0x7f >> n);
+    for (size_t k = 1; k < n; ++k) {
+        const unsigned char x = static_cast<unsigned char>(s[i + k]);
+        if ((x >> 6) != 2) return 0;
+        cp = (cp << 6) | (x & 0x3f);
+    }
+    static const uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return 0;
+    return n;
+}
+
+}  // namespace
+
 std::string json_string(const std::string &s)
 {
+    // Names come from files in any encoding: a byte that is not valid
+    // UTF-8 becomes U+FFFD, so the JSON stays valid.
     std::string o = "\"";
-    for (unsigned char c : s) {
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        const size_t n = utf8_length(s, i);
+        if (n == 0) {
+            o += "\xef\xbf\xbd";
+            ++i;
+            continue;
+        }
         if (c == '"' || c == '\\') { o += '\\'; o += static_cast<char>(c); }
         else if (c < 0x20) {
             char b[8];
             std::snprintf(b, sizeof b, "\\u%04x", c);
             o += b;
-        } else o += static_cast<char>(c);
+        } else o.append(s, i, n);
+        i += n;
     }
     return o + "\"";
+}
+
+std::string uri_encode(const std::string &path)
+{
+    // RFC 3986 unreserved characters and '/' pass; every other byte is
+    // %XX (so spaces and UTF-8 names make valid URIs).
+    static const char hex[] = "0123456789ABCDEF";
+    std::string o;
+    for (unsigned char c : path) {
+        const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+        if (alnum || c == '-' || c == '.' || c == '_' || c == '~' || c == '/') o += static_cast<char>(c);
+        else o += {'%', hex[c >> 4], hex[c & 15]};
+    }
+    return o;
 }
 
 std::string json_float(float f)
@@ -174,15 +220,17 @@ bool GltfOutput::open(const std::string &path, std::string &err)
 namespace {
 
 // Buffer layout, shared by both ways of writing: the indices first, then
-// each attribute's values; every offset a multiple of 4.
+// each attribute's values, then the embedded images; every offset a
+// multiple of 4.
 struct Layout {
     uint64_t index_offset = 0, index_length = 0;
-    std::vector<uint64_t> offset, length;  // per attribute
+    std::vector<uint64_t> offset, length;              // per attribute
+    std::vector<uint64_t> image_offset, image_length;  // per embedded image
     uint64_t buffer_length = 0;
 };
 
 Layout make_layout(size_t vertex_count, size_t index_count, bool short_indices,
-                   const std::vector<int> &components)
+                   const std::vector<int> &components, const std::vector<uint64_t> &images = {})
 {
     Layout l;
     l.index_length = static_cast<uint64_t>(index_count) * (short_indices ? 2 : 4);
@@ -192,19 +240,105 @@ Layout make_layout(size_t vertex_count, size_t index_count, bool short_indices,
         l.length.push_back(static_cast<uint64_t>(vertex_count) * static_cast<uint64_t>(c) * 4);
         at += l.length.back();
     }
+    for (uint64_t bytes : images) {
+        at = (at + 3) & ~uint64_t(3);
+        l.image_offset.push_back(at);
+        l.image_length.push_back(bytes);
+        at += bytes;
+    }
     l.buffer_length = at;
     return l;
 }
 
-std::string make_json(const GltfJsonInput &in)
+// The scene with its default filled in (one mesh of all the indices) and
+// without the image bytes (the writer takes them from the caller's scene);
+// false with err set when it does not fit the mesh.
+bool resolve_scene(const GltfScene &in, const std::string &name, size_t index_count, GltfScene &out,
+                   std::string &err)
 {
-    const Layout l = make_layout(in.vertex_count, in.index_count, in.short_indices, in.components);
-    std::string accessors, views, attributes;
+    out.meshes = in.meshes;
+    out.nested = in.nested;
+    out.materials = in.materials;
+    out.textures = in.textures;
+    out.images.clear();
+    for (const GltfImage &im : in.images) out.images.push_back({im.name, im.mime_type, im.uri, {}});
+    if (out.meshes.empty()) {
+        GltfMeshEntry m;
+        m.name = name;
+        m.primitives.push_back({0, index_count, -1});
+        out.meshes.push_back(m);
+    }
+    for (const GltfMeshEntry &m : out.meshes) {
+        if (m.primitives.empty()) err = "mesh '" + m.name + "' has no primitives";
+        for (const GltfPrimitive &p : m.primitives)
+            if (p.first > index_count || p.count > index_count - p.first || p.first % 3 || p.count % 3 ||
+                p.material < -1 || p.material >= static_cast<int>(out.materials.size()))
+                err = "bad primitive in mesh '" + m.name + "'";
+    }
+    for (const GltfMaterial &m : out.materials)
+        if (m.texture < -1 || m.texture >= static_cast<int>(out.textures.size()))
+            err = "bad texture of material '" + m.name + "'";
+    for (const GltfTexture &t : out.textures)
+        if (t.image < 0 || t.image >= static_cast<int>(out.images.size())) err = "bad texture image";
+    if (!err.empty()) err = "internal error: " + err;
+    return err.empty();
+}
+
+std::string join_floats(const float *v, int n)
+{
+    std::string s;
+    for (int c = 0; c < n; ++c) {
+        if (c) s += ',';
+        s += json_float(v[c]);
+    }
+    return s;
+}
+
+std::string material_json(const GltfMaterial &m)
+{
+    std::string j = "{\"name\":" + json_string(m.name) + ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[" +
+                    join_floats(m.base_color, 4) + "]";
+    if (m.texture >= 0) j += ",\"baseColorTexture\":{\"index\":" + std::to_string(m.texture) + "}";
+    j += ",\"metallicFactor\":" + json_float(m.metallic) + ",\"roughnessFactor\":" + json_float(m.roughness) + "}";
+    if (m.emissive[0] > 0 || m.emissive[1] > 0 || m.emissive[2] > 0)
+        j += ",\"emissiveFactor\":[" + join_floats(m.emissive, 3) + "]";
+    if (m.blend) j += ",\"alphaMode\":\"BLEND\"";
+    return j + "}";
+}
+
+// in.scene is resolved; images are embedded when binary.
+std::string make_json(const GltfJsonInput &in, bool binary)
+{
+    const GltfScene &sc = in.scene;
+    const Layout l = make_layout(in.vertex_count, in.index_count, in.short_indices, in.components,
+                                 binary ? in.image_bytes : std::vector<uint64_t>());
+    const size_t index_size = in.short_indices ? 2 : 4;
+    size_t primitive_count = 0;
+    for (const GltfMeshEntry &m : sc.meshes) primitive_count += m.primitives.size();
+    std::string accessors, views, attributes, meshes;
     char head[320];
-    // Accessor and view 0: the indices.
-    std::snprintf(head, sizeof head, "{\"bufferView\":0,\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\",",
-                  in.short_indices ? kUShort : kUInt, in.index_count);
-    accessors += std::string(head) + "\"min\":[" + in.index_min + "],\"max\":[" + in.index_max + "]}";
+    // Every primitive shares the attributes (so the surface stays one).
+    for (size_t k = 0; k < in.semantic.size(); ++k)
+        attributes += std::string(k ? "," : "") + json_string(in.semantic[k]) + ":" +
+                      std::to_string(primitive_count + k);
+    // Accessors 0.. : the primitives' indices, all in view 0.
+    size_t j = 0;
+    for (const GltfMeshEntry &m : sc.meshes) {
+        std::string prims;
+        for (const GltfPrimitive &p : m.primitives) {
+            std::string offset = p.first ? ",\"byteOffset\":" + std::to_string(p.first * index_size) : "";
+            std::snprintf(head, sizeof head, "%s{\"bufferView\":0%s,\"componentType\":%d,\"count\":%zu,\"type\":\"SCALAR\",",
+                          j ? "," : "", offset.c_str(), in.short_indices ? kUShort : kUInt, p.count);
+            accessors += std::string(head) + "\"min\":[" + in.index_min[j] + "],\"max\":[" + in.index_max[j] + "]}";
+            prims += std::string(prims.empty() ? "" : ",") + "{\"attributes\":{" + attributes + "},\"indices\":" +
+                     std::to_string(j) +
+                     (p.material >= 0 ? ",\"material\":" + std::to_string(p.material) : std::string()) +
+                     ",\"mode\":4}";
+            ++j;
+        }
+        meshes += std::string(meshes.empty() ? "" : ",") + "{\"name\":" + json_string(m.name) +
+                  ",\"primitives\":[" + prims + "]}";
+    }
     std::snprintf(head, sizeof head, "{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu,\"target\":%d}",
                   static_cast<unsigned long long>(l.index_offset), static_cast<unsigned long long>(l.index_length),
                   kElementArrayBuffer);
@@ -218,27 +352,81 @@ std::string make_json(const GltfJsonInput &in)
                       static_cast<unsigned long long>(l.offset[k]), static_cast<unsigned long long>(l.length[k]),
                       kArrayBuffer);
         views += head;
-        attributes += std::string(k ? "," : "") + json_string(in.semantic[k]) + ":" + std::to_string(k + 1);
+    }
+    std::string images;
+    for (size_t i = 0; i < sc.images.size(); ++i) {
+        const GltfImage &im = sc.images[i];
+        images += std::string(i ? "," : "") + "{\"name\":" + json_string(im.name) +
+                  ",\"mimeType\":" + json_string(im.mime_type);
+        if (binary) {
+            std::snprintf(head, sizeof head, ",{\"buffer\":0,\"byteOffset\":%llu,\"byteLength\":%llu}",
+                          static_cast<unsigned long long>(l.image_offset[i]),
+                          static_cast<unsigned long long>(l.image_length[i]));
+            views += head;
+            images += ",\"bufferView\":" + std::to_string(1 + in.semantic.size() + i) + "}";
+        } else {
+            images += ",\"uri\":" + json_string(im.uri) + "}";
+        }
+    }
+    // Nodes: one per mesh, at the root or under one named node.
+    std::string nodes, roots;
+    const size_t first_mesh_node = sc.nested ? 1 : 0;
+    if (sc.nested) {
+        nodes = "{\"name\":" + json_string(in.name) + ",\"children\":[";
+        for (size_t m = 0; m < sc.meshes.size(); ++m) nodes += (m ? "," : "") + std::to_string(m + 1);
+        nodes += "]}";
+        roots = "0";
+    }
+    for (size_t m = 0; m < sc.meshes.size(); ++m) {
+        nodes += std::string(nodes.empty() ? "" : ",") + "{\"mesh\":" + std::to_string(m) +
+                 ",\"name\":" + json_string(sc.meshes[m].name) + "}";
+        if (!sc.nested) roots += (m ? "," : "") + std::to_string(m + first_mesh_node);
     }
     std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":" + json_string(in.generator);
     if (!in.extras.empty()) json += ",\"extras\":" + in.extras;
-    json += "},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"name\":" + json_string(in.name) +
-            "}],\"meshes\":[{\"name\":" + json_string(in.name) + ",\"primitives\":[{\"attributes\":{" + attributes +
-            "},\"indices\":0,\"mode\":4}]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
+    json += "},\"scene\":0,\"scenes\":[{\"nodes\":[" + roots + "]}],\"nodes\":[" + nodes + "],\"meshes\":[" +
+            meshes + "]";
+    if (!sc.materials.empty()) {
+        json += ",\"materials\":[";
+        for (size_t m = 0; m < sc.materials.size(); ++m) json += (m ? "," : "") + material_json(sc.materials[m]);
+        json += "]";
+    }
+    if (!sc.textures.empty()) {
+        bool clamp = false;
+        json += ",\"textures\":[";
+        for (size_t t = 0; t < sc.textures.size(); ++t) {
+            clamp |= sc.textures[t].clamp;
+            json += std::string(t ? "," : "") + "{" + (sc.textures[t].clamp ? "\"sampler\":0," : "") +
+                    "\"source\":" + std::to_string(sc.textures[t].image) + "}";
+        }
+        json += "]";
+        if (clamp) json += ",\"samplers\":[{\"wrapS\":33071,\"wrapT\":33071}]";
+    }
+    if (!images.empty()) json += ",\"images\":[" + images + "]";
+    json += ",\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
             "],\"buffers\":[{\"byteLength\":" + std::to_string(l.buffer_length);
     if (!in.bin_uri.empty()) json += ",\"uri\":" + json_string(in.bin_uri);
     json += "}]}";
     return json;
 }
 
-std::string join_floats(const float *v, int n)
+// Per-primitive index min/max over its range.
+void primitive_ranges(const GltfScene &sc, const uint32_t *indices, std::vector<std::string> &lo,
+                      std::vector<std::string> &hi, uint32_t *all_max)
 {
-    std::string s;
-    for (int c = 0; c < n; ++c) {
-        if (c) s += ',';
-        s += json_float(v[c]);
-    }
-    return s;
+    *all_max = 0;
+    for (const GltfMeshEntry &m : sc.meshes)
+        for (const GltfPrimitive &p : m.primitives) {
+            uint32_t imin = std::numeric_limits<uint32_t>::max(), imax = 0;
+            for (size_t i = p.first; i < p.first + p.count; ++i) {
+                imin = std::min(imin, indices[i]);
+                imax = std::max(imax, indices[i]);
+            }
+            if (p.count == 0) imin = imax = 0;
+            *all_max = std::max(*all_max, imax);
+            lo.push_back(std::to_string(imin));
+            hi.push_back(std::to_string(imax));
+        }
 }
 
 }  // namespace
@@ -255,15 +443,18 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
     in.name = m.name;
     in.generator = m.generator;
     in.extras = m.asset_extras_json;
-    in.bin_uri = binary_ ? "" : bin_name_;
+    in.bin_uri = binary_ ? "" : uri_encode(bin_name_);
     in.vertex_count = V;
     in.index_count = m.index_count;
     in.short_indices = V <= 65535;  // 65535 is the restart value
+    if (!resolve_scene(m.scene, m.name, m.index_count, in.scene, err)) return false;
+    for (const GltfImage &im : m.scene.images) in.image_bytes.push_back(im.bytes.size());
     for (const GltfAttribute &a : m.attributes) {
         in.semantic.push_back(a.semantic);
         in.components.push_back(a.components);
     }
-    const Layout l = make_layout(V, m.index_count, in.short_indices, in.components);
+    const Layout l = make_layout(V, m.index_count, in.short_indices, in.components,
+                                 binary_ ? in.image_bytes : std::vector<uint64_t>());
     if (l.buffer_length > 0xffffffffull - 64 && binary_) {
         err = path_ + ": the mesh needs " + std::to_string(l.buffer_length) +
               " bytes, more than a .glb can hold (write .gltf instead)";
@@ -291,19 +482,13 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         in.min.push_back(join_floats(lo, a.components));
         in.max.push_back(join_floats(hi, a.components));
     }
-    uint32_t imin = std::numeric_limits<uint32_t>::max(), imax = 0;
-    for (size_t i = 0; i < m.index_count; ++i) {
-        imin = std::min(imin, m.indices[i]);
-        imax = std::max(imax, m.indices[i]);
-    }
-    if (m.index_count == 0) imin = imax = 0;
+    uint32_t imax = 0;
+    primitive_ranges(in.scene, m.indices, in.index_min, in.index_max, &imax);
     if (m.index_count && imax >= V) {
         err = "internal error: index beyond the vertices";
         return false;
     }
-    in.index_min = std::to_string(imin);
-    in.index_max = std::to_string(imax);
-    std::string json = make_json(in);
+    std::string json = make_json(in, binary_);
 
     AtomicFile &data = binary_ ? main_ : bin_;
     bytes_ = 0;
@@ -328,7 +513,7 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
         json += "\n";
         put(main_, json.data(), json.size());
     }
-    // Binary data, in the layout above: indices, padding, attributes.
+    // Binary data, in the layout above: indices, padding, attributes, images.
     if (in.short_indices) {
         constexpr size_t kChunk = 1 << 15;
         std::vector<uint16_t> s16(kChunk);
@@ -340,9 +525,16 @@ bool GltfOutput::write(const GltfMesh &m, std::string &err)
     } else {
         put(data, m.indices, m.index_count * 4);
     }
-    put(data, zeros, static_cast<size_t>(l.offset.empty() ? 0 : l.offset[0] - l.index_length));
+    uint64_t at = l.index_length;
+    put(data, zeros, static_cast<size_t>(((at + 3) & ~uint64_t(3)) - at));
     for (const GltfAttribute &a : m.attributes)
         gather_attribute(a, V, [&](const float *p, size_t bytes) { return put(data, p, bytes); });
+    at = l.offset.empty() ? (at + 3) & ~uint64_t(3) : l.offset.back() + l.length.back();
+    for (size_t i = 0; i < l.image_offset.size(); ++i) {
+        put(data, zeros, static_cast<size_t>(l.image_offset[i] - at));
+        put(data, m.scene.images[i].bytes.data(), m.scene.images[i].bytes.size());
+        at = l.image_offset[i] + l.image_length[i];
+    }
     if (binary_) put(main_, zeros, static_cast<size_t>(bin_padded - l.buffer_length));
     // The .bin first: a .gltf never refers to a missing buffer.
     if (!binary_ && !bin_.commit(err)) {
@@ -359,16 +551,33 @@ namespace {
 const char kWidestFloat[] = "-1.1754943508222875e-38";  // as wide as json_float gets
 }
 
+// The one primitive of a streamed scene, spanning `count` indices.
+bool stream_scene(const GltfScene &scene, const std::string &name, size_t count, GltfScene &out,
+                  std::string &err)
+{
+    GltfScene s = scene;
+    if (s.meshes.size() > 1 || (s.meshes.size() == 1 && s.meshes[0].primitives.size() != 1) ||
+        !s.images.empty()) {
+        err = "internal error: a streamed mesh has one primitive and no images";
+        return false;
+    }
+    if (!s.meshes.empty()) s.meshes[0].primitives[0].first = 0, s.meshes[0].primitives[0].count = count;
+    return resolve_scene(s, name, count, out, err);
+}
+
 void GltfOutput::stream_begin(const std::string &name, const std::string &generator, const std::string &extras,
                               const std::vector<std::pair<std::string, int>> &attributes, size_t max_vertices,
-                              size_t max_indices)
+                              size_t max_indices, const GltfScene &scene)
 {
     GltfJsonInput &in = stream_in_;
     in = GltfJsonInput();
+    stream_error_.clear();
+    stream_scene_ = scene;
+    stream_scene(scene, name, max_indices, in.scene, stream_error_);
     in.name = name;
     in.generator = generator;
     in.extras = extras;
-    in.bin_uri = binary_ ? "" : bin_name_;
+    in.bin_uri = binary_ ? "" : uri_encode(bin_name_);
     for (const auto &a : attributes) {
         in.semantic.push_back(a.first);
         in.components.push_back(a.second);
@@ -385,8 +594,8 @@ void GltfOutput::stream_begin(const std::string &name, const std::string &genera
     // smaller counts, fits in it (then padded with spaces, as glTF allows).
     in.vertex_count = max_vertices;
     in.index_count = max_indices;
-    in.index_min = in.index_max = std::to_string(std::numeric_limits<uint32_t>::max());
-    stream_json_reserved_ = binary_ ? (make_json(in).size() + 3) & ~size_t(3) : 0;
+    in.index_min = in.index_max = {std::to_string(std::numeric_limits<uint32_t>::max())};
+    stream_json_reserved_ = binary_ ? (make_json(in, binary_).size() + 3) & ~size_t(3) : 0;
     stream_base_ = binary_ ? 12 + 8 + stream_json_reserved_ + 8 : 0;
     stream_finite_ = true;
     stream_imin_ = std::numeric_limits<uint32_t>::max();
@@ -456,6 +665,11 @@ bool GltfOutput::stream_attribute(size_t k, size_t first, const float *v, size_t
 bool GltfOutput::stream_finish(std::string &err)
 {
     GltfJsonInput &in = stream_in_;
+    if (!stream_error_.empty() ||
+        !stream_scene(stream_scene_, in.name, in.index_count, in.scene, stream_error_)) {
+        err = stream_error_;
+        return false;
+    }
     if (!stream_finite_) {
         err = "non-finite value in an attribute";
         return false;
@@ -471,9 +685,9 @@ bool GltfOutput::stream_finish(std::string &err)
         err = "internal error: index beyond the vertices";
         return false;
     }
-    in.index_min = std::to_string(stream_imin_);
-    in.index_max = std::to_string(stream_imax_);
-    std::string json = make_json(in);
+    in.index_min = {std::to_string(stream_imin_)};
+    in.index_max = {std::to_string(stream_imax_)};
+    std::string json = make_json(in, binary_);
     const Layout l = make_layout(in.vertex_count, in.index_count, false, in.components);
     const uint64_t bin_padded = (l.buffer_length + 3) & ~uint64_t(3);
     static const unsigned char zeros[4] = {0, 0, 0, 0};

@@ -3,8 +3,11 @@
 // (write(): attributes gathered through an optional remap, so the writer
 // holds no copy of the buffer) or streamed piece by piece by position as
 // the mesh is made (stream_*()). The buffer holds the indices, then each
-// attribute. Every write is checked and the files are renamed into place
-// only when complete.
+// attribute, then (.glb) the images. The index array may be cut into
+// primitives (one material each) of one or more meshes: they all share the
+// vertex attributes, so a surface split by material stays one watertight
+// mesh. Every write is checked and the files are renamed into place only
+// when complete.
 #ifndef CCS_CLI_GLTF_WRITER_H
 #define CCS_CLI_GLTF_WRITER_H
 
@@ -26,6 +29,51 @@ struct GltfAttribute {
     const uint32_t *remap = nullptr;  // vertex i reads element remap[i]; null: i
 };
 
+// A run of the index array drawn with one material.
+struct GltfPrimitive {
+    size_t first = 0, count = 0;  // indices [first, first + count), whole triangles
+    int material = -1;            // into GltfScene::materials; -1: none (glTF's default)
+};
+
+struct GltfMeshEntry {
+    std::string name;
+    std::vector<GltfPrimitive> primitives;  // at least one
+};
+
+// pbrMetallicRoughness and the rest, as written (all factors in [0, 1]).
+struct GltfMaterial {
+    std::string name;
+    float base_color[4] = {1, 1, 1, 1};
+    float metallic = 0, roughness = 1;
+    float emissive[3] = {0, 0, 0};
+    bool blend = false;  // alphaMode BLEND (else OPAQUE)
+    int texture = -1;    // baseColorTexture (TEXCOORD_0), into GltfScene::textures
+};
+
+struct GltfTexture {
+    int image = 0;
+    bool clamp = false;  // CLAMP_TO_EDGE sampler, else glTF's default (repeat)
+};
+
+struct GltfImage {
+    std::string name;
+    std::string mime_type;             // "image/png" or "image/jpeg"
+    std::string uri;                   // .gltf: relative to the output, percent-encoded
+    std::vector<unsigned char> bytes;  // .glb: embedded in the buffer
+};
+
+// Everything but the vertex data. No meshes: one mesh of all the indices,
+// named as the GltfMesh, without a material (the plain output).
+struct GltfScene {
+    std::vector<GltfMeshEntry> meshes;
+    // A node per mesh, at the scene's root; nested: children of one root
+    // node named as the GltfMesh.
+    bool nested = false;
+    std::vector<GltfMaterial> materials;
+    std::vector<GltfTexture> textures;
+    std::vector<GltfImage> images;
+};
+
 struct GltfMesh {
     std::string name;
     std::string generator;
@@ -34,6 +82,7 @@ struct GltfMesh {
     std::vector<GltfAttribute> attributes;
     const uint32_t *indices = nullptr;
     size_t index_count = 0;
+    GltfScene scene;
 };
 
 // What the JSON of a mesh says (numbers of min/max as JSON text).
@@ -44,7 +93,9 @@ struct GltfJsonInput {
     std::vector<std::string> semantic;
     std::vector<int> components;
     std::vector<std::string> min, max;  // "a,b,c" per attribute
-    std::string index_min, index_max;
+    GltfScene scene;                    // defaults filled in, no image bytes
+    std::vector<uint64_t> image_bytes;  // sizes of the images, embedded in a .glb
+    std::vector<std::string> index_min, index_max;  // per primitive, in mesh order
 };
 
 class GltfOutput {
@@ -62,10 +113,12 @@ public:
     // values by vertex position, from any number of threads at once;
     // stream_finish() writes the JSON (min/max gathered on the way) and
     // renames the files into place. The buffer layout is the one write()
-    // uses: indices first, then each attribute.
+    // uses: indices first, then each attribute. `scene` may name the mesh
+    // and give its one primitive a material (no images: streamed meshes
+    // have no texture coordinates); its range is set to all indices.
     void stream_begin(const std::string &name, const std::string &generator, const std::string &extras,
                       const std::vector<std::pair<std::string, int>> &attributes, size_t max_vertices,
-                      size_t max_indices);
+                      size_t max_indices, const GltfScene &scene = GltfScene());
     bool stream_indices(uint64_t first, const uint32_t *v, size_t n);
     void stream_counts(size_t vertex_count, size_t index_count);
     bool stream_attribute(size_t k, size_t first, const float *v, size_t n);
@@ -93,6 +146,8 @@ private:
     std::vector<std::array<float, 4>> stream_lo_, stream_hi_;
     bool stream_finite_ = true;
     uint32_t stream_imin_ = 0, stream_imax_ = 0;
+    GltfScene stream_scene_;
+    std::string stream_error_;
     std::mutex stream_mutex_;
 };
 
@@ -101,6 +156,9 @@ bool gltf_name_ok(const std::string &path, bool *binary);
 
 // JSON string literal (quoted, escaped).
 std::string json_string(const std::string &s);
+// A relative path as a URI reference (RFC 3986: bytes other than
+// unreserved characters and '/' percent-encoded).
+std::string uri_encode(const std::string &path);
 // A float as a JSON number that parses back to exactly that float.
 std::string json_float(float f);
 

@@ -63,6 +63,8 @@ typedef struct obj_parser {
     obj_vec corners;     /* int */
     obj_vec corner_sharp;/* double */
     obj_vec holes;       /* int */
+    obj_vec records;     /* ccs_obj_record, text as an offset into texts */
+    obj_vec texts;       /* char */
     int any_tex;
     int interpolate_boundary, interpolate_boundary_line;
     char ignored[256];
@@ -352,6 +354,29 @@ static void parser_free(obj_parser *p)
     free(p->corners.data);
     free(p->corner_sharp.data);
     free(p->holes.data);
+    free(p->records.data);
+    free(p->texts.data);
+}
+
+/* Keeps a `mtllib`, `usemtl`, `g` or `o` record and its text (the rest of
+ * the line, trimmed) for the caller. */
+static int add_record(obj_parser *p, int kind, char *rest)
+{
+    ccs_obj_record r;
+    size_t n;
+    char *s = skip_space(rest);
+    n = strlen(s);
+    while (n > 0 && is_space(s[n - 1])) --n;
+    r.kind = kind;
+    r.line = p->line;
+    r.face = (int)p->face_sizes.count;
+    r.text = (const char *)(uintptr_t)p->texts.count;  /* an offset until the end */
+    if (vec_reserve(&p->texts, n + 1) != 0) return out_of_memory(p);
+    memcpy((char *)p->texts.data + p->texts.count, s, n);
+    ((char *)p->texts.data)[p->texts.count + n] = '\0';
+    p->texts.count += n + 1;
+    if (vec_push(&p->records, &r) != 0) return out_of_memory(p);
+    return 0;
 }
 
 static int parse_line(obj_parser *p, char *line)
@@ -363,7 +388,11 @@ static int parse_line(obj_parser *p, char *line)
     if (strcmp(kw, "vt") == 0) return parse_texcoord(p, s);
     if (strcmp(kw, "f") == 0) return parse_face(p, s);
     if (strcmp(kw, "t") == 0) return parse_tag(p, s);
-    return 0;  /* vn, g, s, o, usemtl, mtllib, l, ...: ignored */
+    if (strcmp(kw, "mtllib") == 0) return add_record(p, CCS_OBJ_MTLLIB, s);
+    if (strcmp(kw, "usemtl") == 0) return add_record(p, CCS_OBJ_USEMTL, s);
+    if (strcmp(kw, "g") == 0) return add_record(p, CCS_OBJ_GROUP, s);
+    if (strcmp(kw, "o") == 0) return add_record(p, CCS_OBJ_OBJECT, s);
+    return 0;  /* vn, s, l, ...: ignored */
 }
 
 /* Checks the indices that could not be checked while reading (forward
@@ -421,6 +450,8 @@ int ccs_obj_parse(const char *text, size_t length, const char *name,
     p.face_lines.elem = p.corners.elem = p.holes.elem = sizeof(int);
     p.vertex_lines.elem = sizeof(int);
     p.corner_sharp.elem = sizeof(double);
+    p.records.elem = sizeof(ccs_obj_record);
+    p.texts.elem = 1;
 
     if (!text && length) return fail(&p, "no text");
     if (length >= SIZE_MAX) return out_of_memory(&p);
@@ -476,6 +507,11 @@ int ccs_obj_parse(const char *text, size_t length, const char *name,
     for (i = 0; i < sizeof obj->ignored_tags && p.ignored[i]; ++i)
         obj->ignored_tags[i] = p.ignored[i];
     obj->ignored_tags[sizeof obj->ignored_tags - 1] = '\0';
+    obj->record_count = (int)p.records.count;
+    obj->records = (ccs_obj_record *)p.records.data;
+    obj->record_text = (char *)p.texts.data;
+    for (i = 0; i < p.records.count; ++i)
+        obj->records[i].text = obj->record_text + (uintptr_t)obj->records[i].text;
     return 0;
 }
 
@@ -551,6 +587,8 @@ void ccs_obj_free(ccs_obj *obj)
     free(obj->corner_vertices);
     free(obj->corner_sharpness);
     free(obj->hole_faces);
+    free(obj->records);
+    free(obj->record_text);
     memset(obj, 0, sizeof *obj);
     obj->interpolate_boundary = -1;
 }

@@ -1,8 +1,10 @@
 /* OBJ control-mesh reader (C99; allocates with malloc — it is not part of
  * the core library). Reads `v`, `vt` and `f` records (v, v/vt, v//vn,
- * v/vt/vn forms; negative indices count back from the last record) and
- * OpenSubdiv's `t` tags; other records are ignored. Errors name the file,
- * the line and the reason: "mesh.obj:12: face index 9 beyond 8 vertices". */
+ * v/vt/vn forms; negative indices count back from the last record),
+ * OpenSubdiv's `t` tags, and lists `mtllib`, `usemtl`, `g` and `o` records
+ * with their text (interpreted by the caller); other records are ignored.
+ * Errors name the file, the line and the reason:
+ * "mesh.obj:12: face index 9 beyond 8 vertices". */
 #ifndef CCS_OBJ_READER_H
 #define CCS_OBJ_READER_H
 
@@ -11,6 +13,20 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* Kinds of ccs_obj_record. */
+enum { CCS_OBJ_MTLLIB = 1, CCS_OBJ_USEMTL = 2, CCS_OBJ_GROUP = 3, CCS_OBJ_OBJECT = 4 };
+
+/* A `mtllib`, `usemtl`, `g` or `o` record: it applies to the faces from
+ * `face` on (the number of faces before it). */
+typedef struct ccs_obj_record {
+    int kind;                 /* CCS_OBJ_* */
+    int line;
+    int face;
+    const char *text;         /* the rest of the line, surrounding blanks
+                                 removed (inner ones kept: a name or path
+                                 may hold spaces); into record_text */
+} ccs_obj_record;
 
 typedef struct ccs_obj {
     int vertex_count;
@@ -36,6 +52,9 @@ typedef struct ccs_obj {
                                  `smoothtriangles catmark` (the default rule)
                                  is not listed */
     int *vertex_lines;        /* source line of each `v` record */
+    int record_count;
+    ccs_obj_record *records;  /* in file order; NULL when none */
+    char *record_text;        /* the records' texts */
 } ccs_obj;
 
 /* Parses OBJ text. `name` is used in messages. Returns 0, or -1 with a

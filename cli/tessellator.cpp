@@ -385,6 +385,10 @@ void Builder::run(const std::vector<InnerRate> &inner)
             nv = std::max(nv, 2);
         }
         process_face(pf, r, nu, nv, fv);
+        if (opt_.record_face_ranges && !out_.streamed) {
+            out_.ptex_base_face.push_back(base_);
+            out_.ptex_index_end.push_back(out_.indices.size());
+        }
         if (evaluator && out_.point_count >= published_ + 4096) {
             if (evaluator->failed()) return;  // its error is the one to report
             published_ = out_.point_count;

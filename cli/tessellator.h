@@ -54,6 +54,10 @@ struct TessOptions {
     // Tests: also record each triangle's ptex face and its corners' (u,v)
     // in that face (TessMesh::triangle_face, triangle_uv).
     bool record_triangle_uv = false;
+    // Also record which input face each ptex face's triangles come from
+    // (TessMesh::ptex_base_face, ptex_index_end), e.g. to split them by
+    // material; not when streamed.
+    bool record_face_ranges = false;
     // Called now and then with (ptex faces done, total); may be empty.
     std::function<void(const char *, long long, long long)> progress;
 };
@@ -85,6 +89,11 @@ struct TessMesh {
     std::vector<uint32_t> indices;     // triangles, counter-clockwise
     std::vector<int> triangle_face;    // with record_triangle_uv
     std::vector<double> triangle_uv;   // 6 per triangle, with record_triangle_uv
+    // With record_face_ranges, per ptex face in order: its input face and
+    // the end of its triangles in indices (they start where the previous
+    // face's end).
+    std::vector<int> ptex_base_face;
+    std::vector<size_t> ptex_index_end;
     bool streamed = false;             // went to opt.sink: no position,
                                        // normal, indices, vertex_point
     size_t index_count = 0;            // also when streamed

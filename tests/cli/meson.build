@@ -81,6 +81,22 @@ if build_cli
     args: [ccsmooth_exe, files('validate_gltf.js')],
     suite: 'cli', timeout: 600, is_parallel: false)
 
+  # Materials and groups; the same program with validate_gltf.js also runs
+  # the validator on every output it made. nlohmann-json3-dev reads them.
+  if cxx.has_header('nlohmann/json.hpp')
+    test_cli_materials = executable('test_cli_materials', 'test_cli_materials.cpp',
+      cpp_args: test_c_args,
+      include_directories: cli_test_inc,
+      dependencies: test_dep,
+      override_options: ['cpp_std=c++17'])
+    test('cli_materials', test_cli_materials, args: [ccsmooth_exe], suite: 'cli', timeout: 300)
+    test('cli_materials_validator', test_cli_materials,
+      args: [ccsmooth_exe, files('validate_gltf.js')],
+      suite: 'cli', timeout: 600, is_parallel: false)
+  else
+    warning('nlohmann/json.hpp (nlohmann-json3-dev) not found: cli_materials tests not built')
+  endif
+
   # Benchmark (built, not a test): build/tests/cli/bench_tessellate
   bench_tessellate = executable('bench_tessellate', 'bench_tessellate.cpp',
     cpp_args: test_c_args,

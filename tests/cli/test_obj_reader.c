@@ -200,10 +200,44 @@ static void test_junk(void)
     CHECK(errors > 0);
 }
 
+/* mtllib, usemtl, g and o: listed in order with their line, the faces
+ * before them and the rest of the line (inner spaces kept). */
+static void test_records(void)
+{
+    static const char text[] =
+        "mtllib my mats.mtl  \r\n"
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+        "usemtl red\n"
+        "f 1 2 3\n"
+        "o thing\n"
+        "g\n"
+        "\tusemtl \t\n"
+        "f 1 2 3\nf 1 3 2\n";
+    ccs_obj o;
+    char err[256];
+    CHECK(parse(text, &o, err) == 0);
+    CHECK(o.record_count == 5 && o.records != NULL);
+    if (o.record_count == 5) {
+        CHECK(o.records[0].kind == CCS_OBJ_MTLLIB && o.records[0].line == 1 && o.records[0].face == 0);
+        CHECK_MSG(strcmp(o.records[0].text, "my mats.mtl") == 0, "'%s'", o.records[0].text);
+        CHECK(o.records[1].kind == CCS_OBJ_USEMTL && o.records[1].line == 5 && strcmp(o.records[1].text, "red") == 0);
+        CHECK(o.records[2].kind == CCS_OBJ_OBJECT && o.records[2].face == 1 && strcmp(o.records[2].text, "thing") == 0);
+        CHECK(o.records[3].kind == CCS_OBJ_GROUP && o.records[3].text[0] == '\0');
+        CHECK(o.records[4].kind == CCS_OBJ_USEMTL && o.records[4].line == 9 && o.records[4].face == 1 &&
+              o.records[4].text[0] == '\0');
+    }
+    ccs_obj_free(&o);
+    CHECK(o.record_count == 0 && o.records == NULL && o.record_text == NULL);
+    CHECK(parse("v 0 0 0\n", &o, err) == 0 && o.record_count == 0 && o.records == NULL);
+    ccs_obj_free(&o);
+    expect_error("usemtl a\nf 1 2\n", "m.obj:2:");  /* nothing leaks on an error */
+}
+
 int main(void)
 {
     test_valid();
     test_tags();
+    test_records();
     test_errors();
     test_load();
     test_junk();
