@@ -158,15 +158,21 @@ CCS_API size_t ccs_cl_topology_bytes(const ccs_cl_topology *topology);
 CCS_API void ccs_cl_topology_release(ccs_cl_topology *topology);
 
 /* The device surface for these positions (vertex i at positions + i*stride
- * bytes; stride 0 = 3 floats): made when *inout_surface is NULL, remade in
- * place when it is one this device topology made, ready for
- * ccs_cl_evaluate when the call returns. A non-finite coordinate is
+ * bytes; stride 0 = 3 doubles, or 3 floats for _updatef): made when
+ * *inout_surface is NULL, remade in place when it is one this device
+ * topology made, ready for ccs_cl_evaluate when the call returns. Either
+ * way 12 bytes a vertex are sent (double positions are rounded to float
+ * on the host). A non-finite coordinate (also after the rounding) is
  * ccs_cl_status_invalid_argument naming the vertex, checked before
  * anything is sent (the surface keeps its previous frame). */
 CCS_API ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *topology,
-                                            const float *positions, size_t stride,
+                                            const double *positions, size_t stride,
                                             ccs_cl_surface **inout_surface,
                                             ccs_cl_error *err);
+CCS_API ccs_cl_status ccs_cl_surface_updatef(ccs_cl_topology *topology,
+                                             const float *positions, size_t stride,
+                                             ccs_cl_surface **inout_surface,
+                                             ccs_cl_error *err);
 
 /* Element type of the host output buffers. */
 typedef enum ccs_cl_precision {

@@ -527,23 +527,36 @@ static cl_int run_pieces(ccs_cl_topology *t, cl_mem data)
     return e;
 }
 
-ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *t, const float *positions, size_t stride,
-                                    ccs_cl_surface **inout, ccs_cl_error *err)
+/* Positions into the staging array as float, every one checked first:
+ * on a bad vertex nothing is sent. */
+static ccs_cl_status stage(ccs_cl_topology *t, const void *positions, size_t stride, int is_float, ccs_cl_error *err)
 {
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
-    if (stride == 0) stride = 3 * sizeof(float);
-    if (!t || !inout || (t->vertex_count && !positions) || stride < 3 * sizeof(float))
+    size_t elem = is_float ? sizeof(float) : sizeof(double);
+    if (stride == 0) stride = 3 * elem;
+    if (!t || (t->vertex_count && !positions) || stride < 3 * elem)
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL or invalid argument (topology, positions, stride, surface)");
-    if (*inout && (*inout)->topology != t)
-        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "the device surface was not made by this device topology");
-    /* Checked first: on a bad vertex nothing is sent. */
     const char *p = (const char *)positions;
     for (int v = 0; v < t->vertex_count; ++v, p += stride) {
-        const float *f = (const float *)p;
-        if (!(isfinite(f[0]) && isfinite(f[1]) && isfinite(f[2])))
-            return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "vertex %d has a non-finite coordinate", v);
-        memcpy(t->stage + 3 * (size_t)v, f, sizeof(float) * 3);
+        double x[3];
+        for (int c = 0; c < 3; ++c) x[c] = is_float ? ((const float *)p)[c] : ((const double *)p)[c];
+        float *o = t->stage + 3 * (size_t)v;
+        for (int c = 0; c < 3; ++c) o[c] = (float)x[c];
+        if (!(isfinite(o[0]) && isfinite(o[1]) && isfinite(o[2])))
+            return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "vertex %d has a non-finite coordinate%s", v,
+                                isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) ? " in float" : "");
     }
+    return ccs_cl_status_ok;
+}
+
+static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t stride, int is_float,
+                            ccs_cl_surface **inout, ccs_cl_error *err)
+{
+    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    if (!inout) return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL inout_surface");
+    if (t && *inout && (*inout)->topology != t)
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "the device surface was not made by this device topology");
+    ccs_cl_status st0 = stage(t, positions, stride, is_float, err);
+    if (st0 != ccs_cl_status_ok) return st0;
     ccs_cl_surface *s = *inout;
     if (!s) {
         ccs_cl_status st = ccs__cl_surface_make(t->c, (const ccs_surface *)t->tmpl, NULL, &s, err);
@@ -566,4 +579,16 @@ ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *t, const float *positions, 
     }
     *inout = s;
     return ccs_cl_status_ok;
+}
+
+ccs_cl_status ccs_cl_surface_update(ccs_cl_topology *t, const double *positions, size_t stride,
+                                    ccs_cl_surface **inout, ccs_cl_error *err)
+{
+    return update(t, positions, stride, 0, inout, err);
+}
+
+ccs_cl_status ccs_cl_surface_updatef(ccs_cl_topology *t, const float *positions, size_t stride,
+                                     ccs_cl_surface **inout, ccs_cl_error *err)
+{
+    return update(t, positions, stride, 1, inout, err);
 }

@@ -473,7 +473,7 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
             ccs_cl_topology *dt = 0;
             ccs_cl_surface *ds = 0;
             if (ccs_cl_topology_upload(ctx, topo, &dt, &ce) != ccs_cl_status_ok ||
-                ccs_cl_surface_update(dt, &fpos[0][0], 0, &ds, &ce) != ccs_cl_status_ok) {
+                ccs_cl_surface_updatef(dt, &fpos[0][0], 0, &ds, &ce) != ccs_cl_status_ok) {
                 std::printf("FAILED: [%s] device update: %s\n", label, ce.message);
                 std::exit(1);
             }
@@ -482,7 +482,7 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
             for (int rep = 0; rep < passes; ++rep) {
                 Clock t;
                 for (int k = 0; k < PASS_FRAMES; ++k, frame = (frame + 1) % NF)
-                    if (ccs_cl_surface_update(dt, &fpos[frame][0], 0, &ds, &ce) != ccs_cl_status_ok) {
+                    if (ccs_cl_surface_updatef(dt, &fpos[frame][0], 0, &ds, &ce) != ccs_cl_status_ok) {
                         std::printf("FAILED: [%s] device update: %s\n", label, ce.message);
                         std::exit(1);
                     }
@@ -491,7 +491,7 @@ static Row bench(const char *label, const Mesh &m, int passes, int osd_level) {
             cl_med = median(w);
             cl_best = *std::min_element(w.begin(), w.end());
             // the device's surface of frame 5 against the CPU update's
-            ccs_cl_surface_update(dt, &fpos[5][0], 0, &ds, &ce);
+            ccs_cl_surface_updatef(dt, &fpos[5][0], 0, &ds, &ce);
             st = ccs_surface_update(topo, &fpos_d[5][0], 0, umem, sbytes, &us, &err);
             if (st != ccs_status_ok) die("update", st, err);
             size_t n = smp.size();

@@ -1,4 +1,4 @@
-/* The OpenCL device update (ccs_cl_topology_upload + ccs_cl_surface_update)
+/* The OpenCL device update (ccs_cl_topology_upload + ccs_cl_surface_update[f])
  * against the CPU update of the same float positions (ccs_surface_updatef,
  * evaluated in double by ccs_surface_evaluate).
  *
@@ -15,9 +15,10 @@
  *   Su, Sv   <= 1e-3 |ref| + 1e-5 diag 4^(d+1), d the isolation level;
  *   N        <= 1e-3 (unit vectors; where |Su x Sv| is not tiny);
  *   flags    equal.
- * Also: a non-finite coordinate is invalid_argument naming the vertex and
- * leaves the device surface's last frame; a surface of another device
- * topology is refused. Exit 77 (skip) only when no OpenCL device exists. */
+ * Also: double positions (strided) give the same device surface as the
+ * same floats; a non-finite coordinate (or a double beyond float's range)
+ * is invalid_argument naming the vertex and leaves the device surface's
+ * last frame; a surface of another device topology is refused. Exit 77 (skip) only when no OpenCL device exists. */
 #define _POSIX_C_SOURCE 200809L
 #include "ccsmooth.h"
 #include "ccsmooth_cl.h"
@@ -78,8 +79,8 @@ static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const cc
         for (int i = 0; i < 3 * nv; ++i) fp[i] = (float)(o->positions[i] + 0.05 * box[i % 3] * (2 * urand() - 1));
         ccs_surface *s = NULL;
         CHECK_MSG(ccs_surface_updatef(topo, fp, 0, umem, ub, &s, &err) == ccs_status_ok, "%s: CPU update: %s", name, err.message);
-        cs = ccs_cl_surface_update(dt, fp, 0, &ds, &ce);
-        CHECK_MSG(cs == ccs_cl_status_ok, "%s frame %d: ccs_cl_surface_update: %s", name, frame, ce.message);
+        cs = ccs_cl_surface_updatef(dt, fp, 0, &ds, &ce);
+        CHECK_MSG(cs == ccs_cl_status_ok, "%s frame %d: ccs_cl_surface_updatef: %s", name, frame, ce.message);
         if (cs != ccs_cl_status_ok || !s) break;
         int np = ccs_surface_ptex_face_count(s), L = ccs_surface_isolation_level(s);
         size_t n = 400 + 4 * (size_t)np;
@@ -112,6 +113,19 @@ static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const cc
             }
         }
         z->samples += (int)n;
+        if (frame == 1) {
+            /* Double positions, strided (4 doubles a vertex), holding the
+             * same floats: the same device surface, bit for bit. */
+            double *dp = malloc(sizeof(double) * 4 * (size_t)(nv ? nv : 1));
+            double *dev2 = malloc(sizeof(double) * 12 * n);
+            for (int i = 0; i < nv; ++i) { for (int c = 0; c < 3; ++c) dp[4 * i + c] = fp[3 * i + c]; dp[4 * i + 3] = NAN; }
+            CHECK_MSG(ccs_cl_surface_update(dt, dp, 4 * sizeof(double), &ds, &ce) == ccs_cl_status_ok, "%s: double update: %s",
+                      name, ce.message);
+            ccs_cl_outputs d2o = {ccs_cl_f64, dev2, dev2 + 3 * n, dev2 + 6 * n, NULL, NULL, NULL, dev2 + 9 * n, df};
+            CHECK(ccs_cl_evaluate(ds, q, n, &d2o, NULL, &ce) == ccs_cl_status_ok);
+            CHECK_MSG(memcmp(dev, dev2, sizeof(double) * 12 * n) == 0, "%s: double and float updates differ", name);
+            free(dp); free(dev2);
+        }
         if (frame == 2 && nv > 0) {
             /* A non-finite coordinate: refused, naming the vertex; the
              * device surface keeps this frame. */
@@ -119,7 +133,7 @@ static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const cc
             fp[3 * (nv / 2) + 1] = NAN;
             char want[64];
             snprintf(want, sizeof want, "vertex %d ", nv / 2);
-            cs = ccs_cl_surface_update(dt, fp, 0, &ds, &ce);
+            cs = ccs_cl_surface_updatef(dt, fp, 0, &ds, &ce);
             CHECK_MSG(cs == ccs_cl_status_invalid_argument && strstr(ce.message, want), "%s: NaN: %d %s", name, (int)cs,
                       ce.message);
             fp[3 * (nv / 2) + 1] = keep;
@@ -202,9 +216,14 @@ int main(void)
         ccs_cl_surface *s1 = NULL;
         CHECK(ccs_cl_topology_upload(ctx, t1, &d1, &ce) == ccs_cl_status_ok);
         CHECK(ccs_cl_topology_upload(ctx, t2, &d2, &ce) == ccs_cl_status_ok);
-        CHECK(ccs_cl_surface_update(d1, cube, 0, &s1, &ce) == ccs_cl_status_ok);
-        CHECK(ccs_cl_surface_update(d2, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
-        CHECK(ccs_cl_surface_update(NULL, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
+        CHECK(ccs_cl_surface_updatef(d1, cube, 0, &s1, &ce) == ccs_cl_status_ok);
+        CHECK(ccs_cl_surface_updatef(d2, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
+        CHECK(ccs_cl_surface_updatef(NULL, cube, 0, &s1, &ce) == ccs_cl_status_invalid_argument);
+        /* double positions beyond float's range: non-finite once rounded */
+        double big[24];
+        for (int i = 0; i < 24; ++i) big[i] = cube[i];
+        big[7] = 1e300;
+        CHECK(ccs_cl_surface_update(d1, big, 0, &s1, &ce) == ccs_cl_status_invalid_argument && strstr(ce.message, "vertex 2 "));
         CHECK(ccs_cl_topology_bytes(d1) > 0);
         ccs_cl_surface_release(s1);
         ccs_cl_topology_release(d1);
