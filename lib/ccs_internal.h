@@ -298,9 +298,9 @@ size_t ccs__fan_work(int k);
 /* EV patch data (CCS_EV_DOUBLES(n)) from its gathered net G; C = Proj G. */
 void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double *e);
 /* The same, bit for bit, from the table transposed by ccs__ev_transpose:
- * W1, Phi45 and Phi45 Lambda as K rows of CCS_EV_TR_ROWS each (45 padded
- * with zeros), Proj as K rows of CCS_EV_TR_KP(K), so that the per-frame
- * update's loops run along rows. */
+ * W1 and Phi45 as K rows of CCS_EV_TR_ROWS each (45 padded with zeros),
+ * Proj as K rows of CCS_EV_TR_KP(K), so that the per-frame update's loops
+ * run along rows. */
 #define CCS_EV_TR_ROWS 48
 #define CCS_EV_TR_KP(K) (((K) + 7) & ~7)
 size_t ccs__ev_transpose_doubles(int n);

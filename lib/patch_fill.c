@@ -94,8 +94,8 @@ void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G
 {
     enum { B = 16 };
     int K = CCS_NET_SIZE(n), KP = CCS_EV_TR_KP(K);
-    const double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *phlt = phit + (size_t)CCS_EV_TR_ROWS * K;
-    const double *projt = phlt + (size_t)CCS_EV_TR_ROWS * K;
+    const double *lambda = ccs__table_data(t);
+    const double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *projt = phit + (size_t)CCS_EV_TR_ROWS * K;
     /* C = Proj G: c_j = sum over q of Proj[j][q] G_q, q ascending. */
     for (int x = 0; x < 3; ++x)
         for (int j0 = 0; j0 < KP; j0 += 8) {
@@ -107,21 +107,22 @@ void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G
             }
             for (int i = 0; i < 8 && j0 + i < K; ++i) C[3 * (j0 + i) + x] = a[i];
         }
-    /* net(1) = W1 G, net(2) = Phi45 c, net(3) = Phi45 Lambda c, j ascending
-     * (the products phi lambda_j rounded once, in the table, as ccs__fill_ev
-     * rounds them). */
+    /* net(1) = W1 G, net(2) = Phi45 c, net(3) = Phi45 Lambda c, j ascending,
+     * each term the same expression as ccs__fill_ev's (phi lambda_j c_j
+     * left to right: with x87's excess precision a product rounded into a
+     * table would differ). */
     for (int x = 0; x < 3; ++x)
         for (int r0 = 0; r0 < CCS_EV_TR_ROWS; r0 += B) {
             double s1[B], s2[B], s3[B];
             for (int i = 0; i < B; ++i) s1[i] = s2[i] = s3[i] = 0.0;
             for (int j = 0; j < K; ++j) {
                 size_t at = (size_t)CCS_EV_TR_ROWS * j + (size_t)r0;
-                const double *w = w1t + at, *p = phit + at, *pl = phlt + at;
-                double g = G[3 * j + x], c = C[3 * j + x];
+                const double *w = w1t + at, *p = phit + at;
+                double g = G[3 * j + x], c = C[3 * j + x], l = lambda[j];
                 for (int i = 0; i < B; ++i) {
                     s1[i] += w[i] * g;
                     s2[i] += p[i] * c;
-                    s3[i] += pl[i] * c;
+                    s3[i] += p[i] * l * c;
                 }
             }
             for (int i = 0; i < B && r0 + i < CCS_NET45; ++i) {
@@ -138,7 +139,7 @@ void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G
 size_t ccs__ev_transpose_doubles(int n)
 {
     int K = CCS_NET_SIZE(n);
-    return 3 * (size_t)CCS_EV_TR_ROWS * K + (size_t)CCS_EV_TR_KP(K) * K;
+    return 2 * (size_t)CCS_EV_TR_ROWS * K + (size_t)CCS_EV_TR_KP(K) * K;
 }
 
 void ccs__ev_transpose(const ccs_table *t, double *tr)
@@ -146,14 +147,12 @@ void ccs__ev_transpose(const ccs_table *t, double *tr)
     int K = t->K, KP = CCS_EV_TR_KP(K);
     const double *td = ccs__table_data(t), *proj = td + K, *phi45 = proj + (size_t)K * K, *w1 = phi45 + 45u * K;
     memset(tr, 0, sizeof(double) * ccs__ev_transpose_doubles((K - 8) / 2));
-    double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *phlt = phit + (size_t)CCS_EV_TR_ROWS * K;
-    double *projt = phlt + (size_t)CCS_EV_TR_ROWS * K;
+    double *w1t = tr, *phit = w1t + (size_t)CCS_EV_TR_ROWS * K, *projt = phit + (size_t)CCS_EV_TR_ROWS * K;
     for (int j = 0; j < K; ++j) {
         for (int r = 0; r < CCS_NET45; ++r) {
             size_t at = (size_t)CCS_EV_TR_ROWS * j + (size_t)r;
             w1t[at] = w1[(size_t)r * K + j];
             phit[at] = phi45[(size_t)r * K + j];
-            phlt[at] = phi45[(size_t)r * K + j] * td[j];
         }
         for (int q = 0; q < K; ++q) projt[(size_t)KP * q + j] = proj[(size_t)j * K + q];
     }

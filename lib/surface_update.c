@@ -20,9 +20,23 @@ static ccs_status fail(ccs_error *err, ccs_status st, int vertex, const char *wh
     return st;
 }
 
-/* The first vertex with a non-finite coordinate, or -1. */
+/* The first vertex with a non-finite coordinate, or -1. Packed positions
+ * are first scanned as one array (x - x is 0 exactly when x is finite; the
+ * loop vectorises); only a bad one is looked for vertex by vertex. */
 static int non_finite(const void *positions, size_t stride, int is_float, int V)
 {
+    if (stride == (is_float ? 3 * sizeof(float) : 3 * sizeof(double))) {
+        size_t n = 3 * (size_t)V;
+        int ok = 1;
+        if (is_float) {
+            const float *f = positions;
+            for (size_t i = 0; i < n; ++i) ok &= f[i] - f[i] == 0.0f;
+        } else {
+            const double *d = positions;
+            for (size_t i = 0; i < n; ++i) ok &= d[i] - d[i] == 0.0;
+        }
+        if (ok) return -1;
+    }
     const char *p = positions;
     for (int v = 0; v < V; ++v, p += stride) {
         double x, y, z;
@@ -75,7 +89,11 @@ static ccs_status begin(const ccs_topology *t, const void *positions, size_t str
     memcpy(s, CCS_CAT(t, t->off_template, char), t->static_bytes);
     double *p0 = (double *)((char *)memory + t->off_pos[0]);
     const char *src = positions;
-    for (int v = 0; v < t->vertex_count; ++v, src += stride) {
+    if (!is_float && stride == 3 * sizeof(double)) {
+        memcpy(p0, src, sizeof(double) * 3 * (size_t)t->vertex_count);
+        src += stride * (size_t)t->vertex_count;
+    }
+    for (int v = src == positions ? 0 : t->vertex_count; v < t->vertex_count; ++v, src += stride) {
         if (is_float) {
             const float *f = (const float *)src;
             p0[3 * v] = f[0]; p0[3 * v + 1] = f[1]; p0[3 * v + 2] = f[2];
