@@ -441,8 +441,11 @@ static cl_mem make_buffer(ccs_cl_surface *s, const void *host, size_t bytes, ccs
                    "%s needs a buffer of %zu bytes, above the device's allocation limit %zu", what, bytes, s->c->max_alloc);
         return NULL;
     }
-    cl_mem m = clCreateBuffer(s->c->ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes ? bytes : 4,
-                              (void *)host, &e);
+    /* An empty array still gets a (4-byte) buffer, but nothing is read
+     * from host: there may be no byte there (a topology's template ends
+     * where its empty grid-id array starts). */
+    cl_mem m = clCreateBuffer(s->c->ctx, CL_MEM_READ_ONLY | (bytes ? CL_MEM_COPY_HOST_PTR : 0), bytes ? bytes : 4,
+                              bytes ? (void *)host : NULL, &e);
     if (e != CL_SUCCESS) { *st = cl_fail(err, e, what); return NULL; }
     s->bytes += bytes;
     return m;
