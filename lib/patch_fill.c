@@ -87,7 +87,10 @@ void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double 
  * in registers. On x86-64 with GCC it is also compiled for AVX2 and
  * AVX-512, chosen when the program loads: wider vectors of the same
  * multiplies and adds (no FMA contraction in ISO C mode), the same bits. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && !defined(CCS_NO_TARGET_CLONES)
+/* Not under ThreadSanitizer: its runtime is not up when the loader runs
+ * the clones' resolver (test_update crashed at the first call). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    !defined(CCS_NO_TARGET_CLONES) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void ccs__fill_ev_t(const ccs_table *t, int n, const double *tr, const double *G, double *C, double *e)
