@@ -47,22 +47,6 @@ static int non_finite(const void *positions, size_t stride, int is_float, int V)
     return -1;
 }
 
-/* Level l of the topology as a (read-only) half-edge mesh view. */
-static void level_view(const ccs_topology *t, int l, ccs_hemesh *m, const int **edge_of)
-{
-    const ccs_tlevel *tl = &t->lv[l];
-    memset(m, 0, sizeof *m);
-    m->V = tl->V; m->F = tl->F; m->H = tl->H;
-    m->vert = CCS_CAT(t, tl->vert, int);
-    m->face_start = (int *)CCS_CAT(t, tl->face_start, int);
-    m->face_of = (int *)CCS_CAT(t, tl->face_of, int);
-    m->twin = (int *)CCS_CAT(t, tl->twin, int);
-    m->valence = (int *)CCS_CAT(t, tl->valence, int);
-    m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
-    m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
-    *edge_of = CCS_CAT(t, tl->edge_of, int);
-}
-
 static ccs_status begin(const ccs_topology *t, const void *positions, size_t stride, int is_float, void *memory,
                         size_t bytes, ccs_surface **out, ccs_error *err)
 {
@@ -104,7 +88,7 @@ static ccs_status begin(const ccs_topology *t, const void *positions, size_t str
     for (int l = 0; l < t->levels; ++l) {
         ccs_hemesh m;
         const int *edge_of;
-        level_view(t, l, &m, &edge_of);
+        ccs__topology_level(t, l, &m, &edge_of);
         ccs__refine_positions(&m, edge_of, t->lv[l].E, (const double *)((char *)memory + t->off_pos[l]),
                               (double *)((char *)memory + t->off_pos[l + 1]));
     }

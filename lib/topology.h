@@ -15,6 +15,8 @@
 
 #include "surface.h"
 
+#include <string.h>
+
 #define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
 #define CCS_TOPOLOGY_VERSION 2
 
@@ -53,5 +55,22 @@ struct ccs_topology {
      * that an update fills EV patches row-vectorised; 0: unused. */
     size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
 };
+
+/* Level l of a topology as a read-only half-edge view (the update's
+ * isolation steps; the OpenCL device update's refinement rows). */
+static inline void ccs__topology_level(const ccs_topology *t, int l, ccs_hemesh *m, const int **edge_of)
+{
+    const ccs_tlevel *tl = &t->lv[l];
+    memset(m, 0, sizeof *m);
+    m->V = tl->V; m->F = tl->F; m->H = tl->H;
+    m->vert = CCS_CAT(t, tl->vert, int);
+    m->face_start = (int *)CCS_CAT(t, tl->face_start, int);
+    m->face_of = (int *)CCS_CAT(t, tl->face_of, int);
+    m->twin = (int *)CCS_CAT(t, tl->twin, int);
+    m->valence = (int *)CCS_CAT(t, tl->valence, int);
+    m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
+    m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
+    *edge_of = CCS_CAT(t, tl->edge_of, int);
+}
 
 #endif

@@ -34,18 +34,6 @@ const char *ccs_cl_status_string(ccs_cl_status s)
     return (unsigned)s < (unsigned)ccs_cl_status_count_ ? status_names[s] : "unknown";
 }
 
-static ccs_cl_status fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...)
-{
-    if (!err) return st;
-    va_list ap;
-    err->status = st;
-    err->cl_error = code;
-    va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-    return st;
-}
-
 ccs_cl_status ccs__cl_fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...)
 {
     if (!err) return st;
@@ -66,7 +54,7 @@ static ccs_cl_status cl_fail(ccs_cl_error *err, cl_int code, const char *what)
                            ? ccs_cl_status_out_of_device_memory
                            : code == CL_OUT_OF_HOST_MEMORY ? ccs_cl_status_out_of_host_memory
                                                            : ccs_cl_status_runtime_error;
-    return fail(err, st, code, "%s failed with OpenCL error %d", what, (int)code);
+    return ccs__cl_fail(err, st, code, "%s failed with OpenCL error %d", what, (int)code);
 }
 
 ccs_cl_status ccs__cl_call_fail(ccs_cl_error *err, cl_int code, const char *what) { return cl_fail(err, code, what); }
@@ -315,7 +303,7 @@ static ccs_cl_status build_program(ccs_cl_context *c, const char *cache_dir, ccs
                                   err->build_log, &n);
             err->build_log[sizeof err->build_log - 1] = 0;
         }
-        return fail(err, ccs_cl_status_build_failed, st, "clBuildProgram failed (error %d) on %s; see build_log",
+        return ccs__cl_fail(err, ccs_cl_status_build_failed, st, "clBuildProgram failed (error %d) on %s; see build_log",
                     (int)st, c->name);
     }
     if (cache_dir && *cache_dir) save_cached(c, path);
@@ -352,7 +340,7 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
 ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **out, ccs_cl_error *err)
 {
     if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
-    if (!out) return fail(err, ccs_cl_status_invalid_argument, 0, "NULL out_context");
+    if (!out) return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL out_context");
     *out = NULL;
     ccs_cl_options o;
     if (opt) o = *opt; else memset(&o, 0, sizeof o);
@@ -360,18 +348,18 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     const char *cache = o.cache_dir ? o.cache_dir : getenv("CCSMOOTH_CL_CACHE");
     int n;
     devinfo *l = enumerate(&n);
-    if (n < 0) return fail(err, ccs_cl_status_no_platform, 0, "no OpenCL platform found (is an ICD such as pocl-opencl-icd installed?)");
-    if (!l && n > 0) return fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory");
+    if (n < 0) return ccs__cl_fail(err, ccs_cl_status_no_platform, 0, "no OpenCL platform found (is an ICD such as pocl-opencl-icd installed?)");
+    if (!l && n > 0) return ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory");
     int k = pick(l, n, sel);
     if (k < 0) {
-        ccs_cl_status st = n ? fail(err, ccs_cl_status_no_device, 0,
+        ccs_cl_status st = n ? ccs__cl_fail(err, ccs_cl_status_no_device, 0,
                                     "no OpenCL device matches \"%s\" (%d devices; see ccs_cl_list_devices)", sel, n)
-                             : fail(err, ccs_cl_status_no_device, 0, "no OpenCL device on any platform");
+                             : ccs__cl_fail(err, ccs_cl_status_no_device, 0, "no OpenCL device on any platform");
         free(l);
         return st;
     }
     ccs_cl_context *c = calloc(1, sizeof *c);
-    if (!c) { free(l); return fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory"); }
+    if (!c) { free(l); return ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory"); }
     c->platform = l[k].p;
     c->device = l[k].d;
     snprintf(c->name, sizeof c->name, "%s", l[k].name);
@@ -437,7 +425,7 @@ static cl_mem make_buffer(ccs_cl_surface *s, const void *host, size_t bytes, ccs
     cl_int e;
     if (*st != ccs_cl_status_ok) return NULL;
     if (bytes > s->c->max_alloc) {
-        *st = fail(err, ccs_cl_status_out_of_device_memory, 0,
+        *st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0,
                    "%s needs a buffer of %zu bytes, above the device's allocation limit %zu", what, bytes, s->c->max_alloc);
         return NULL;
     }
@@ -466,14 +454,14 @@ ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, 
 {
     if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
     if (!c || !surf || !out || surf->magic != CCS_SURFACE_MAGIC)
-        return fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, surface or out_surface, or not a surface");
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, surface or out_surface, or not a surface");
     *out = NULL;
     size_t ndata = (surf->bytes - surf->off_data) / sizeof(double);
     if (ndata > (size_t)INT32_MAX)
-        return fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
+        return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
     const double *data = CCS_CAT(surf, surf->off_data, double);
     float *fdata = malloc(sizeof(float) * (ndata ? ndata : 1));
-    if (!fdata) return fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
+    if (!fdata) return ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
     for (size_t i = 0; i < ndata; ++i) fdata[i] = (float)data[i];
     ccs_cl_status st = ccs__cl_surface_make(c, surf, fdata, out, err);
     free(fdata);
@@ -497,7 +485,7 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
     }
     size_t nf = ndata;
     if (nf > (size_t)INT32_MAX || (size_t)np > (size_t)INT32_MAX)
-        return fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", nf);
+        return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", nf);
     size_t ntab = 0;
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (used[n]) ntab += 1u + 46u * (size_t)CCS_NET_SIZE(n);
@@ -506,7 +494,7 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
     ccs_cl_surface *s = calloc(1, sizeof *s);
     ccs_cl_status st = ccs_cl_status_ok;
     if (!pinfo || !ftab || !s) {
-        st = fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
+        st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory for the upload");
         goto done;
     }
     s->c = c;
@@ -518,7 +506,7 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
         taboff[n] = -1;
         if (n < 3 || !used[n]) continue;
         const ccs_table *t = ccs__surface_table(surf, n);
-        if (!t) { st = fail(err, ccs_cl_status_invalid_argument, 0, "surface has no table for valence %d", n); goto done; }
+        if (!t) { st = ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "surface has no table for valence %d", n); goto done; }
         int K = t->K;
         const double *td = ccs__table_data(t), *phi = td + K + (size_t)K * K;
         taboff[n] = (cl_int)at;
@@ -536,7 +524,7 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
         cl_int e;
         size_t b = sizeof(float) * (nf ? nf : 1);
         if (b > c->max_alloc)
-            st = fail(err, ccs_cl_status_out_of_device_memory, 0,
+            st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0,
                       "patch data needs a buffer of %zu bytes, above the device's allocation limit %zu", b, c->max_alloc);
         else if (!(s->data = clCreateBuffer(c->ctx, CL_MEM_READ_WRITE, b, NULL, &e)))
             st = cl_fail(err, e, "clCreateBuffer (patch data)");
@@ -548,7 +536,7 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
     s->tables = make_buffer(s, ftab, sizeof(float) * ntab, err, &st, "tables");
     s->taboff = make_buffer(s, taboff, sizeof taboff, err, &st, "table offsets");
     if (st == ccs_cl_status_ok && s->bytes > c->global_mem && c->global_mem)
-        st = fail(err, ccs_cl_status_out_of_device_memory, 0, "surface needs %zu bytes, device has %llu", s->bytes,
+        st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0, "surface needs %zu bytes, device has %llu", s->bytes,
                   (unsigned long long)c->global_mem);
     if (st == ccs_cl_status_ok) {
         /* Make the copies happen now, so allocation failures surface here. */
@@ -610,12 +598,12 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
     if (timing) memset(timing, 0, sizeof *timing);
     if (!s || !out || (count && !samples) || (out->precision != ccs_cl_f32 && out->precision != ccs_cl_f64))
-        return fail(err, ccs_cl_status_invalid_argument, 0, "NULL surface, outputs or samples, or bad precision");
+        return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL surface, outputs or samples, or bad precision");
     for (size_t i = 0; i < count; ++i) {
         const ccs_sample *q = samples + i;
         if (q->face < 0 || q->face >= s->ptex_count || !(q->u >= 0.0 && q->u <= 1.0 && q->v >= 0.0 && q->v <= 1.0)) {
             if (err) err->sample = (long long)i;
-            return fail(err, ccs_cl_status_invalid_sample, 0,
+            return ccs__cl_fail(err, ccs_cl_status_invalid_sample, 0,
                         q->face < 0 || q->face >= s->ptex_count ? "sample %zu: face %d outside [0,%d)"
                                                                 : "sample %zu: (u,v) outside [0,1]^2 (face %d)",
                         i, q->face, s->ptex_count);
@@ -637,7 +625,7 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
     if (batch == 0) batch = s->c->max_alloc / per;
     if (batch > CCS_CL_BATCH_DEFAULT) batch = CCS_CL_BATCH_DEFAULT;
     if (batch > (size_t)UINT32_MAX) batch = UINT32_MAX;
-    if (batch < 1) return fail(err, ccs_cl_status_out_of_device_memory, 0, "allocation limit below one sample");
+    if (batch < 1) return ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0, "allocation limit below one sample");
     if (batch > count) batch = count;
     const void *const no_outs[7] = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     ccs_cl_status st = ensure_batch(s, batch, direct ? no_outs : (const void *const *)outs, out->flags != NULL, err);

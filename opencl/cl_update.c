@@ -79,22 +79,6 @@ static void row_end(csr *c) { ipush(&c->start, (long long)c->col.n); }
 static int csr_bad(const csr *c) { return c->out.bad || c->start.bad || c->col.bad || c->w.bad; }
 static void csr_free(csr *c) { free(c->out.v); free(c->start.v); free(c->col.v); free(c->w.v); }
 
-/* Level l of a topology as a read-only half-edge view. */
-static void level_view(const ccs_topology *t, int l, ccs_hemesh *m, const int **edge_of)
-{
-    const ccs_tlevel *tl = &t->lv[l];
-    memset(m, 0, sizeof *m);
-    m->V = tl->V; m->F = tl->F; m->H = tl->H;
-    m->vert = CCS_CAT(t, tl->vert, int);
-    m->face_start = (int *)CCS_CAT(t, tl->face_start, int);
-    m->face_of = (int *)CCS_CAT(t, tl->face_of, int);
-    m->twin = (int *)CCS_CAT(t, tl->twin, int);
-    m->valence = (int *)CCS_CAT(t, tl->valence, int);
-    m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
-    m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
-    *edge_of = CCS_CAT(t, tl->edge_of, int);
-}
-
 static void face_point(csr *c, const ccs_hemesh *m, int f, double w)
 {
     int s = m->face_start[f], n = m->face_start[f + 1] - s;
@@ -372,7 +356,7 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     for (int l = 0; l < topo->levels; ++l) {
         ccs_hemesh m;
         const int *edge_of;
-        level_view(topo, l, &m, &edge_of);
+        ccs__topology_level(topo, l, &m, &edge_of);
         t->level_v[l] = m.V;
         refine_rows(&lev[l], &m, edge_of, topo->lv[l].E);
     }
