@@ -119,6 +119,11 @@ typedef enum ccs_status {
                                                 meshes are supported) */
     ccs_status_non_finite_coordinate = 19,  /* NaN or Inf in a position */
     ccs_status_mesh_too_large = 20,   /* counts overflow the index types */
+    ccs_status_invalid_crease = 21,   /* a crease that is not an edge of the
+                                         mesh, a repeated edge or vertex, a
+                                         negative or non-finite sharpness */
+    ccs_status_semi_sharp_not_supported = 22, /* 0 < sharpness < 10: not
+                                         evaluated yet (docs/creases.md) */
     ccs_status_count_                 /* number of codes, not a status */
 } ccs_status;
 
@@ -302,6 +307,17 @@ typedef enum ccs_boundary {
     ccs_boundary_edge_only = 1         /* it is smooth like the others */
 } ccs_boundary;
 
+/* Creasing method for semi-sharp values, as OpenSubdiv's
+ * Sdc::Options::CreasingMethod (CREASE_UNIFORM, CREASE_CHAIKIN). */
+typedef enum ccs_crease_method {
+    ccs_crease_uniform = 0,   /* default */
+    ccs_crease_chaikin = 1
+} ccs_crease_method;
+
+/* Sharpness from which an edge or vertex is infinitely sharp (Sdc's
+ * SHARPNESS_INFINITE). */
+#define CCS_SHARPNESS_INFINITE 10.0
+
 /* Largest number of faces around a boundary vertex or a corner vertex
  * (their patches are evaluated by exact local subdivision with a
  * fixed-size stack buffer). Above it the build answers
@@ -320,6 +336,19 @@ typedef struct ccs_mesh {
     int boundary;              /* ccs_boundary */
     int corner_count;          /* infinitely sharp vertices (OpenSubdiv's */
     const int *corner_vertices;/* vertex sharpness >= 10): V' = V */
+    /* Fields added for creases (OpenSubdiv's edge and vertex sharpness,
+     * docs/creases.md); zero-initialised means none. Sharpness 0 is
+     * smooth, CCS_SHARPNESS_INFINITE or more infinitely sharp; values in
+     * between (semi-sharp) give ccs_status_semi_sharp_not_supported for
+     * now. An infinitely sharp edge is a crease: the limit along it is the
+     * cubic B-spline of the crease polygon, as on a boundary. */
+    int crease_count;
+    const int *crease_vertices;      /* 2 per crease: ends of a mesh edge */
+    const double *crease_sharpness;  /* 1 per crease */
+    int sharp_vertex_count;          /* vertex sharpness (a corner_vertices */
+    const int *sharp_vertices;       /* entry is sharpness infinite) */
+    const double *vertex_sharpness;  /* 1 per sharp vertex */
+    int crease_method;               /* ccs_crease_method */
 } ccs_mesh;
 
 /* Where and why a mesh was rejected. -1 in a field means "not applicable". */

@@ -11,6 +11,7 @@ const char *ccs_status_string(ccs_status status)
         "face_too_large", "repeated_vertex", "non_manifold_edge",
         "inconsistent_orientation", "non_manifold_vertex",
         "boundary_not_supported", "non_finite_coordinate", "mesh_too_large",
+        "invalid_crease", "semi_sharp_not_supported",
     };
     if ((unsigned)status >= (unsigned)ccs_status_count_)
         return "unknown";
