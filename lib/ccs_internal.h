@@ -231,12 +231,19 @@ typedef struct ccs_hemesh {
                             start of its fan) */
     unsigned char *vflags; /* V: CCS_VF_* */
     ccs_ptexinfo *pinfo; /* F */
+    int dups;            /* level 0 cut at creases: vertices V - dups .. V-1 */
+    const int *dup_src;  /* repeat the positions of these input vertices */
 } ccs_hemesh;
 
 /* Vertex flags. twin[h] is -1 on a boundary half-edge. */
 #define CCS_VF_BOUNDARY 1u
 #define CCS_VF_CORNER 2u  /* V' = V: tagged, or a one-face boundary vertex
                              under ccs_boundary_edge_and_corner */
+#define CCS_VF_DART 4u    /* one infinitely sharp edge, the fan opened at it:
+                             the smooth vertex rule over all its edges */
+#define CCS_VF_CUT 8u     /* on a cut infinitely sharp crease (level 0) */
+/* A dart (not a corner): the smooth vertex rule. */
+static inline int ccs__smooth_dart(unsigned f) { return (f & (CCS_VF_DART | CCS_VF_CORNER)) == CCS_VF_DART; }
 
 static inline int ccs__next(const ccs_hemesh *m, int h)
 {
@@ -255,8 +262,28 @@ static inline int ccs__dest(const ccs_hemesh *m, int h) { return m->vert[ccs__ne
  * ptex info of quads set). Fills err on failure. */
 ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *out,
                             int *ptex_first, ccs_error *err);
-/* Bytes of scratch ccs__mesh_level0 takes for these counts. */
-unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H);
+/* Bytes of scratch ccs__mesh_level0 takes for these counts (C creases;
+ * sharp: any crease or sharp vertex). */
+unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H,
+                                     unsigned long long C, int sharp);
+
+/* Directed half-edges by their end vertices (mesh_topology.c). */
+typedef struct ccs_edge_finder { const int *table; size_t mask; } ccs_edge_finder;
+int ccs__find_half_edge(const ccs_hemesh *m, const ccs_edge_finder *ef, int a, int b);
+
+/* Infinitely sharp creases and vertices of a level-0 mesh whose twins are
+ * set (mesh_creases.c): validates the crease arrays, cuts the mesh along
+ * its sharp edges and splits vertices into one per fan (arrays of m sized
+ * for vertex_count + 2 crease_count vertices). Also with creases absent
+ * and sharp vertices only. */
+typedef struct ccs_crease_scratch {
+    unsigned char *he_marks; /* H */
+    unsigned char *v_sharp;  /* vertex_count */
+    int *vert;               /* H: the split mesh's origins */
+    int *dup_src;            /* 2 crease_count */
+} ccs_crease_scratch;
+ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_finder *ef, ccs_crease_scratch *cs,
+                            ccs_error *err);
 
 /* One plain Catmull–Clark step of a mesh (any polygons) into quads; the
  * positions too when in->pos is set (else out->pos is NULL).

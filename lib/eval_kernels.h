@@ -180,7 +180,7 @@ typedef struct ccsk_patchv {
     int valence;   /* 4: regular, data = its 4x4 grid (or, with grid, the
                       positions); -k: a fan patch of k faces, ring = its
                       fan record (fan_kernels.h) */
-    int flags;     /* fan: CCSK_FAN_OPEN | CCSK_FAN_CORNER */
+    int flags;     /* fan: CCSK_FAN_OPEN | CCSK_FAN_CORNER | CCSK_FAN_DART */
     int rot;       /* EV at cell corner rot */
     int sector;    /* EV: E_1 is the ring's E_sector */
     CCSK_G const ccsk_real *data;  /* 48 reals, or CCS_EV_DOUBLES(n) (nets, I, c) */

@@ -25,6 +25,10 @@
 #define CCSK_FAN_NET(k) (6 * (k) + 3)
 #define CCSK_FAN_OPEN 1
 #define CCSK_FAN_CORNER 2
+/* A dart: an open fan whose lines 0 and k are the two sides of one
+ * infinitely sharp edge (same positions). Lines 0 and k subdivide as the
+ * crease they are; B takes the smooth rule over lines 0..k-1. */
+#define CCSK_FAN_DART 4
 
 /* Index of sector i's (a, b), a, b in 0..2, in a fan net. */
 CCSK_FN int ccsk_fan_index(int k, int i, int a, int b)
@@ -109,6 +113,20 @@ CCSK_FN void ccsk_fan_line_vertex(const ccsk_real *net, int k, int flags, int j,
     for (int x = 0; x < 3; ++x) o[x] += w * f[x];
 }
 
+/* A dart's new B: ((k - 2) B + sum E_j / k + sum F'_i / k) / k over its k
+ * edges (lines 0..k-1) and the new face points of its k faces. */
+CCSK_FN void ccsk_fan_dart_vertex(const ccsk_real *net, int k, ccsk_real *o)
+{
+    ccsk_real w = CCSK_K(1.0) / ((ccsk_real)k * (ccsk_real)k), f[3];
+    o[0] = o[1] = o[2] = CCSK_K(0.0);
+    for (int i = 0; i < k; ++i) {
+        ccsk_fan_add(o, net, k, i, 1, 0, w);
+        ccsk_fan_face(net, k, i, 0, 0, f);
+        for (int x = 0; x < 3; ++x) o[x] += w * f[x];
+    }
+    ccsk_fan_add(o, net, k, 0, 0, 0, (ccsk_real)(k - 2) / (ccsk_real)k);
+}
+
 /* The next level's point at sector i's (A, B), A, B in 0..3, from the net
  * of this level. */
 CCSK_FN void ccsk_fan_point(const ccsk_real *net, int k, int flags, int i, int A, int B, ccsk_real *o)
@@ -147,6 +165,8 @@ CCSK_FN void ccsk_fan_point(const ccsk_real *net, int k, int flags, int i, int A
         o[0] = o[1] = o[2] = CCSK_K(0.0);
         if (flags & CCSK_FAN_CORNER) {
             ccsk_fan_add(o, net, k, 0, 0, 0, CCSK_K(1.0));
+        } else if (flags & CCSK_FAN_DART) {
+            ccsk_fan_dart_vertex(net, k, o);
         } else {
             /* Smooth boundary vertex: (E_0 + 6 B + E_k) / 8. */
             ccsk_fan_add(o, net, k, 0, 0, 0, CCSK_K(0.75));

@@ -46,6 +46,51 @@ CCSK_FN void ccsk_fill_regular(const double *pos, int blk4[4][3][3], double *gri
     }
 }
 
+/* Steps of the dart's 1-ring taken for its limit point: the ring's
+ * subdominant eigenvalue grows with the valence k, from 0.462 (k = 3) to
+ * 0.652 (k = 32) (numpy on the ring matrix, docs/creases.md), so 128 steps
+ * leave less than 1e-23 of the ring's size. */
+#define CCSK_DART_STEPS 128
+
+/* A dart's limit point. Sdc (and so OpenSubdiv's Limit) gives a dart the
+ * smooth vertex's limit mask, which is not a left eigenvector of the
+ * dart's rules (its sharp edge point differs); the limit is that of B
+ * under the dart's own rules, so the 1-ring (B, the lines' first points,
+ * the sectors' (1,1) points: 2k + 1 points mapped onto themselves) is
+ * subdivided until B has converged. Linear in the net; work: 6 (2k + 1). */
+CCSK_FN void ccsk_fan_dart_limit(const double *net, int k, double *L, double *work)
+{
+    int R = 2 * k + 1;
+    double *a = work, *b = work + 3 * R;
+    /* Ring order: B, E_0..E_{k-1}, F_0..F_{k-1}. */
+    for (int x = 0; x < 3; ++x) a[x] = net[x];
+    for (int j = 0; j < k; ++j)
+        for (int x = 0; x < 3; ++x) {
+            a[3 * (1 + j) + x] = net[3 * ccsk_fan_index(k, j, 1, 0) + x];
+            a[3 * (1 + k + j) + x] = net[3 * ccsk_fan_index(k, j, 1, 1) + x];
+        }
+    double w = 1.0 / ((double)k * k);
+    for (int step = 0; step < CCSK_DART_STEPS; ++step) {
+        for (int x = 0; x < 3; ++x) {
+            double B = a[x], se = 0.0, sf = 0.0;
+            for (int i = 0; i < k; ++i) {
+                double Ei = a[3 * (1 + i) + x], En = a[3 * (1 + (i + 1) % k) + x], Fi = a[3 * (1 + k + i) + x];
+                b[3 * (1 + k + i) + x] = 0.25 * (B + Ei + En + Fi);
+            }
+            for (int j = 0; j < k; ++j) {
+                double Ej = a[3 * (1 + j) + x];
+                b[3 * (1 + j) + x] = j == 0 ? 0.5 * (B + Ej)
+                                   : 0.25 * (B + Ej + b[3 * (1 + k + j - 1) + x] + b[3 * (1 + k + j) + x]);
+                se += Ej;
+                sf += b[3 * (1 + k + j) + x];
+            }
+            b[x] = (k - 2.0) / k * B + w * se + w * sf;
+        }
+        double *t = a; a = b; b = t;
+    }
+    for (int x = 0; x < 3; ++x) L[x] = a[x];
+}
+
 /* A fan record of k faces from its net ids (-1 where no point is): the
  * net, the limit point, the cells of levels 1..3 and the level-3 net, all
  * relative to the limit point; not the normals (rec + 3, and
@@ -61,9 +106,12 @@ CCSK_FN void ccsk_fill_fan_linear(const double *pos, const int *ids, int k, int 
     if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
         memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
     double *L = rec;
-    for (int x = 0; x < 3; ++x)
-        L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
-             : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
+    if ((flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART)
+        ccsk_fan_dart_limit(net, k, L, work);
+    else
+        for (int x = 0; x < 3; ++x)
+            L[x] = (flags & CCSK_FAN_CORNER) ? net[x]
+                 : (net[3 + x] + 4.0 * net[x] + net[3 * (1 + 2 * k) + x]) / 6.0;
     for (int q = 0; q < N; ++q) net[q] -= L[q % 3];
     /* Levels 0..3 in the scratch (the record keeps level 3), and the
      * cells of levels 1..3 from the level before each. */

@@ -59,11 +59,12 @@ void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, cons
         }
     }
     /* Interior vertex points: ((n-2) V + sum E / n + sum F' / n) / n, F'
-     * new; boundary ones (E_prev + 6 V + E_next) / 8; corners stay. */
+     * new (darts too: their n outgoing edges are all their edges);
+     * boundary ones (E_prev + 6 V + E_next) / 8; corners stay. */
     memset(Q, 0, sizeof(double) * 3 * (size_t)V);
     for (int h = 0; h < H; ++h) {
         int v = in->vert[h];
-        if (in->vflags[v]) continue;
+        if (in->vflags[v] && !ccs__smooth_dart(in->vflags[v])) continue;
         double w = 1.0 / ((double)in->valence[v] * in->valence[v]);
         const double *pe = P + 3 * (size_t)ccs__dest(in, h), *pf = FP + 3 * (size_t)in->face_of[h];
         for (int x = 0; x < 3; ++x) Q[3 * (size_t)v + x] += w * (pe[x] + pf[x]);
@@ -74,7 +75,7 @@ void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, cons
         const double *p = P + 3 * (size_t)v;
         if (in->vflags[v] & CCS_VF_CORNER) {
             for (int x = 0; x < 3; ++x) q[x] = p[x];
-        } else if (in->vflags[v] & CCS_VF_BOUNDARY) {
+        } else if ((in->vflags[v] & CCS_VF_BOUNDARY) && !ccs__smooth_dart(in->vflags[v])) {
             /* Fan from the outgoing boundary half-edge to the incoming one. */
             int h0 = in->out_he[v], h = h0;
             while (in->twin[ccs__prev(in, h)] >= 0) h = in->twin[ccs__prev(in, h)];
@@ -96,6 +97,7 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     int E = ccs__edge_ids(in, edge_of);
     int V1 = V + E + F, F1 = H, H1 = 4 * H;
     out->V = V1; out->F = F1; out->H = H1;
+    out->dups = 0; out->dup_src = NULL;
     out->pos = in->pos ? ccs__back(a, sizeof(double) * 3 * (size_t)V1) : NULL;
     int *vert = ccs__back(a, sizeof(int) * (size_t)H1);
     out->face_start = ccs__back(a, sizeof(int) * ((size_t)F1 + 1));

@@ -33,12 +33,18 @@ static unsigned long long hash_size(unsigned long long H)
 
 #define A8(x) (((unsigned long long)(x) + 7u) & ~7ull)
 
-/* The arena allocations of ccs__mesh_level0 below, each rounded to 8. */
-unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H)
+/* The arena allocations of ccs__mesh_level0 below, each rounded to 8; with
+ * creases the vertex arrays have room for 2 C copies (mesh_creases.c). */
+unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F, unsigned long long H,
+                                     unsigned long long C, int sharp)
 {
+    unsigned long long W = V + 2 * C;
     /* pos, face_start, face_of, twin, valence, out_he, vflags, pinfo, hash */
-    return A8(8 * 3 * V) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * V) + A8(V) + A8(sizeof(ccs_ptexinfo) * F)
-         + A8(4 * hash_size(H));
+    unsigned long long b = A8(8 * 3 * W) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * W) + A8(W)
+                         + A8(sizeof(ccs_ptexinfo) * F) + A8(4 * hash_size(H));
+    /* he_marks, v_sharp, vert, dup_src */
+    if (sharp) b += A8(H) + A8(V) + A8(4 * H) + A8(4 * 2 * C);
+    return b;
 }
 
 static size_t edge_hash(int a, int b, size_t mask)
@@ -46,6 +52,15 @@ static size_t edge_hash(int a, int b, size_t mask)
     unsigned long long k = ((unsigned long long)(unsigned)a << 32) | (unsigned)b;
     k ^= k >> 33; k *= 0xff51afd7ed558ccdULL; k ^= k >> 33; k *= 0xc4ceb9fe1a85ec53ULL; k ^= k >> 33;
     return (size_t)k & mask;
+}
+
+int ccs__find_half_edge(const ccs_hemesh *m, const ccs_edge_finder *ef, int a, int b)
+{
+    for (size_t s = edge_hash(a, b, ef->mask); ef->table[s] >= 0; s = (s + 1) & ef->mask) {
+        int x = ef->table[s];
+        if (m->vert[x] == a && ccs__dest(m, x) == b) return x;
+    }
+    return -1;
 }
 
 ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
@@ -94,17 +109,27 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
         }
     }
 
+    size_t C = (size_t)mesh->crease_count, W = (size_t)V + 2 * C;
     m->V = V; m->F = F; m->H = (int)H;
-    m->pos = mesh->positions ? ccs__back(a, sizeof(double) * 3 * (size_t)V) : NULL;
+    m->dups = 0; m->dup_src = NULL;
+    m->pos = mesh->positions ? ccs__back(a, sizeof(double) * 3 * W) : NULL;
     m->face_start = ccs__back(a, sizeof(int) * ((size_t)F + 1));
     m->face_of = ccs__back(a, sizeof(int) * (size_t)H);
     m->twin = ccs__back(a, sizeof(int) * (size_t)H);
-    m->valence = ccs__back(a, sizeof(int) * (size_t)V);
-    m->out_he = ccs__back(a, sizeof(int) * (size_t)V);
-    m->vflags = ccs__back(a, (size_t)V);
+    m->valence = ccs__back(a, sizeof(int) * W);
+    m->out_he = ccs__back(a, sizeof(int) * W);
+    m->vflags = ccs__back(a, W);
     m->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F);
     size_t T = (size_t)hash_size((unsigned long long)H), mask = T - 1;
     int *table = ccs__back(a, sizeof(int) * T);
+    ccs_crease_scratch cs = {NULL, NULL, NULL, NULL};
+    int sharp = C || mesh->sharp_vertex_count;
+    if (sharp) {
+        cs.he_marks = ccs__back(a, (size_t)H);
+        cs.v_sharp = ccs__back(a, (size_t)V);
+        cs.vert = ccs__back(a, sizeof(int) * (size_t)H);
+        cs.dup_src = ccs__back(a, sizeof(int) * 2 * C);
+    }
     if (a->failed) return ccs_status_workspace_too_small;
     m->vert = fv;
 
@@ -171,9 +196,29 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
             m->out_he[o] = e;
         }
     }
+    /* Tagged corners (infinitely sharp vertices). */
+    for (int i = 0; i < mesh->corner_count; ++i) {
+        int v = mesh->corner_vertices[i];
+        if (v < 0 || v >= V) {
+            ccs__set_error(err, ccs_status_index_out_of_range, -1, v, -1, -1,
+                           "corner %d names vertex %d, outside [0,%d)", i, v, V);
+            return ccs_status_index_out_of_range;
+        }
+        if (m->valence[v] > CCS_FAN_CAP) {
+            ccs__set_error(err, ccs_status_valence_too_high, -1, v, -1, -1,
+                           "corner vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
+            return ccs_status_valence_too_high;
+        }
+        m->vflags[v] |= CCS_VF_CORNER;
+    }
+    if (sharp) {
+        ccs_edge_finder ef = {table, mask};
+        ccs_status st = ccs__cut_creases(mesh, m, &ef, &cs, err);
+        if (st != ccs_status_ok) return st;
+    }
     /* Vertices: the faces around each must form one fan, a cycle inside
      * and an open fan from the boundary half-edge on the boundary. */
-    for (int v = 0; v < V; ++v) {
+    for (int v = 0; v < m->V; ++v) {
         if (m->out_he[v] < 0) continue;
         int h0 = m->out_he[v], x = h0, steps = 0;
         do {
@@ -190,23 +235,9 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
                            "boundary vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
             return ccs_status_valence_too_high;
         }
-        if ((m->vflags[v] & CCS_VF_BOUNDARY) && m->valence[v] == 1 && mesh->boundary == ccs_boundary_edge_and_corner)
+        if ((m->vflags[v] & (CCS_VF_BOUNDARY | CCS_VF_CUT)) == CCS_VF_BOUNDARY && m->valence[v] == 1 &&
+            mesh->boundary == ccs_boundary_edge_and_corner)
             m->vflags[v] |= CCS_VF_CORNER;
-    }
-    /* Tagged corners (infinitely sharp vertices). */
-    for (int i = 0; i < mesh->corner_count; ++i) {
-        int v = mesh->corner_vertices[i];
-        if (v < 0 || v >= V) {
-            ccs__set_error(err, ccs_status_index_out_of_range, -1, v, -1, -1,
-                           "corner %d names vertex %d, outside [0,%d)", i, v, V);
-            return ccs_status_index_out_of_range;
-        }
-        if (m->valence[v] > CCS_FAN_CAP) {
-            ccs__set_error(err, ccs_status_valence_too_high, -1, v, -1, -1,
-                           "corner vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
-            return ccs_status_valence_too_high;
-        }
-        m->vflags[v] |= CCS_VF_CORNER;
     }
     return ccs_status_ok;
 }

@@ -39,6 +39,7 @@ core_sources = files(
   'curvature.c',
   'arena.c',
   'mesh_topology.c',
+  'mesh_creases.c',
   'mesh_refine.c',
   'patch_gather.c',
   'patch_fill.c',

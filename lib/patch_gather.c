@@ -76,7 +76,8 @@ void ccs__regular_blocks(const ccs_hemesh *m, int h0, int blk[4][3][3])
 
 int ccs__fan_flags(const ccs_hemesh *m, int v)
 {
-    return (m->vflags[v] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) | (m->vflags[v] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0);
+    return (m->vflags[v] & CCS_VF_BOUNDARY ? CCSK_FAN_OPEN : 0) | (m->vflags[v] & CCS_VF_CORNER ? CCSK_FAN_CORNER : 0) |
+           (ccs__smooth_dart(m->vflags[v]) ? CCSK_FAN_DART : 0);
 }
 
 /* The fan net of vertex v from each sector's (1,1) block; where sectors

@@ -4,11 +4,12 @@
  * OpenCL program (embedded by opencl/cl_embed.c) include the same text.
  *
  * A patch record is four 32-bit ints:
- *   word  n | rot << 9 | flags << 11 | fan << 13 | sector << 14
+ *   word  n | rot << 9 | flags << 11 | fan << 14 | sector << 15
  *         n: 4 for a regular patch, the valence of an extraordinary
  *         vertex (EV), or the faces k of a fan (boundary or corner vertex);
  *         rot: the cell corner (0..3) where that vertex is; flags: a fan's
- *         CCSK_FAN_OPEN | CCSK_FAN_CORNER, a regular patch's CCS_REC_GRID;
+ *         CCSK_FAN_OPEN | CCSK_FAN_CORNER | CCSK_FAN_DART, a regular
+ *         patch's CCS_REC_GRID;
  *         sector: the patch's position in its vertex's ring or fan
  *   data  offset in reals of its data: a regular patch's 4x4 grid (48
  *         reals), or with CCS_REC_GRID the level's positions (offset 0);
@@ -26,12 +27,12 @@
 #ifndef CCS_PATCH_LAYOUT_H
 #define CCS_PATCH_LAYOUT_H
 
-#define CCS_REC_WORD(n, rot, flags, fan, sector) ((n) | (rot) << 9 | (flags) << 11 | (fan) << 13 | (sector) << 14)
+#define CCS_REC_WORD(n, rot, flags, fan, sector) ((n) | (rot) << 9 | (flags) << 11 | (fan) << 14 | (sector) << 15)
 #define CCS_REC_N(w) ((w) & 511)
 #define CCS_REC_ROT(w) (((w) >> 9) & 3)
-#define CCS_REC_FLAGS(w) (((w) >> 11) & 3)
-#define CCS_REC_FAN(w) (((w) >> 13) & 1)
-#define CCS_REC_SECTOR(w) ((w) >> 14)
+#define CCS_REC_FLAGS(w) (((w) >> 11) & 7)
+#define CCS_REC_FAN(w) (((w) >> 14) & 1)
+#define CCS_REC_SECTOR(w) ((w) >> 15)
 #define CCS_REC_REGULAR(w) (CCS_REC_N(w) == 4 && !CCS_REC_FAN(w))
 /* A regular patch read through grid ids (flags of a regular record). */
 #define CCS_REC_GRID 1

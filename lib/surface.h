@@ -16,7 +16,7 @@ typedef struct ccs_tref {
 /* Patch records and patch data: patch_layout.h. */
 
 /* Layout version (in-process only; bumped when the layout changes). */
-#define CCS_SURFACE_VERSION 4
+#define CCS_SURFACE_VERSION 5
 
 struct ccs_surface {
     unsigned magic, version;
@@ -50,7 +50,7 @@ static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
 
 /* Counts and flags read from the face sizes only (surface_build.c);
  * positions must be given when need_positions is set. */
-typedef struct ccs_counts { size_t V, F, H, P, maxface; int all_quads; } ccs_counts;
+typedef struct ccs_counts { size_t V, F, H, P, maxface, C; int all_quads, sharp; } ccs_counts;
 ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c);
 
 /* ---- the static part of a surface (surface_layout.c) -------------------- */

@@ -24,7 +24,13 @@ ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c
     if ((m->boundary != ccs_boundary_edge_and_corner && m->boundary != ccs_boundary_edge_only) ||
         m->corner_count < 0 || (m->corner_count && !m->corner_vertices))
         return ccs_status_invalid_argument;
+    if (m->crease_count < 0 || (m->crease_count && (!m->crease_vertices || !m->crease_sharpness)) ||
+        m->sharp_vertex_count < 0 || (m->sharp_vertex_count && (!m->sharp_vertices || !m->vertex_sharpness)) ||
+        (m->crease_method != ccs_crease_uniform && m->crease_method != ccs_crease_chaikin))
+        return ccs_status_invalid_argument;
     c->V = (size_t)m->vertex_count; c->F = (size_t)m->face_count;
+    c->C = (size_t)m->crease_count;
+    c->sharp = m->crease_count > 0 || m->sharp_vertex_count > 0;
     c->H = c->P = c->maxface = 0;
     c->all_quads = 1;
     for (int f = 0; f < m->face_count; ++f) {
@@ -36,7 +42,9 @@ ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c
         if (n != 4) c->all_quads = 0;
     }
     /* Two steps multiply half-edges by 16; indices are int. */
-    if (c->H > (size_t)INT_MAX / 17 || c->V > (size_t)INT_MAX / 4) return ccs_status_mesh_too_large;
+    if (c->H > (size_t)INT_MAX / 17 || c->V > (size_t)INT_MAX / 4 || c->C > (size_t)INT_MAX / 16 ||
+        c->V + 2 * c->C > (size_t)INT_MAX / 4)
+        return ccs_status_mesh_too_large;
     return ccs_status_ok;
 }
 
@@ -52,7 +60,8 @@ static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *sch
 {
     int L = c->all_quads ? 1 : 2;
     unsigned long long V = c->V, F = c->F, H = c->H, sum = 0;
-    sum += ccs__level0_bytes(V, F, H);
+    sum += ccs__level0_bytes(V, F, H, c->C, c->sharp);
+    V += 2 * c->C;  /* the copies made at creases */
     for (int l = 0; l < L; ++l) {
         /* At most H edges (all of them on the boundary). */
         sum += ccs__refine_bytes(V, H, F, H);
@@ -123,7 +132,8 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     unsigned long long B = boundary_half_edges(m0), P = 0, front = 0, back = 0;
     for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
     front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
-    back += ccs__level0_bytes(V, F, H);
+    back += ccs__level0_bytes((unsigned long long)mesh->vertex_count, F, H, (unsigned long long)mesh->crease_count,
+                              mesh->crease_count > 0 || mesh->sharp_vertex_count > 0);
     for (int l = 0; l < L; ++l) {
         unsigned long long E = (H + B) / 2;
         back += ccs__refine_bytes(V, E, F, H);
@@ -282,7 +292,7 @@ size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh)
     ccs_counts c;
     if (ccs__read_counts(mesh, 1, &c) != ccs_status_ok) return 0;
     unsigned long long b = ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
-                         + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H);
+                         + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H, c.C, c.sharp);
     return b > (unsigned long long)SIZE_MAX ? 0 : (size_t)b;
 }
 

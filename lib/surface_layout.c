@@ -15,12 +15,14 @@ size_t ccs__table_total(int n) { return ALIGN8(sizeof(ccs_table)) + 8 * CCS_TABL
 
 /* Regular: interior valence 4, boundary of two faces, corner of one face;
  * EV: other interior smooth vertices (eigen patches of the scheme's rule);
- * fan: other boundary vertices and corners (exact local subdivision). */
+ * fan: other boundary vertices, corners and darts (exact local
+ * subdivision). */
 int ccs__vertex_kind(const ccs_hemesh *m, int v)
 {
     unsigned f = m->vflags[v];
     int n = m->valence[v];
     if (f & CCS_VF_CORNER) return (f & CCS_VF_BOUNDARY) && n == 1 ? VK_REGULAR : VK_FAN;
+    if (f & CCS_VF_DART) return VK_FAN;
     if (f & CCS_VF_BOUNDARY) return n == 2 ? VK_REGULAR : VK_FAN;
     return n == 4 ? VK_REGULAR : VK_EV;
 }
@@ -149,7 +151,7 @@ static unsigned long long layout_id(const ccs_surface *s)
     const ccs_patch *pt = CCS_CAT(s, s->off_patches, ccs_patch);
     for (int p = 0; p < s->patch_count; ++p) {
         int w = pt[p].word;
-        if (CCS_REC_REGULAR(w)) w &= ~(3 << 11);
+        if (CCS_REC_REGULAR(w)) w &= ~(7 << 11);
         FP_MIX(w);
     }
 #undef FP_MIX

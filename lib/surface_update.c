@@ -85,6 +85,7 @@ static ccs_status begin(const ccs_topology *t, const void *positions, size_t str
             memcpy(p0 + 3 * (size_t)v, src, sizeof(double) * 3);
         }
     }
+    ccs__topology_dups(t, p0);
     for (int l = 0; l < t->levels; ++l) {
         ccs_hemesh m;
         const int *edge_of;

@@ -4,6 +4,7 @@
  *   - the template: the first static_bytes of every surface made from it
  *     (header, table references, run-time tables, ptex arrays, patch
  *     records), copied into a surface block once;
+ *   - the input vertices whose positions the copies at creases repeat;
  *   - the connectivity of the levels before the last, for the isolation
  *     steps of the positions (ccs__refine_positions);
  *   - which level-L positions each stored number is made of, as jobs:
@@ -18,7 +19,7 @@
 #include <string.h>
 
 #define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
-#define CCS_TOPOLOGY_VERSION 2
+#define CCS_TOPOLOGY_VERSION 3
 
 /* Connectivity of one level (arrays as in ccs_hemesh, offsets in bytes). */
 typedef struct ccs_tlevel {
@@ -51,6 +52,11 @@ struct ccs_topology {
     size_t off_pos[3];            /* level l positions, from the surface start
                                      (the last level's: its data array) */
     size_t job_count, off_jobs, off_ids;     /* ccs_job[], int[] */
+    /* Level-0 vertices vertex_count .. vertex_count + dup_count - 1 are
+     * copies made where creases cut the mesh: the positions of these
+     * input vertices (int[dup_count]). */
+    int dup_count, pad2;
+    size_t off_dups;
     /* Per EV valence used: its table transposed (ccs__ev_transpose), so
      * that an update fills EV patches row-vectorised; 0: unused. */
     size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
@@ -71,6 +77,15 @@ static inline void ccs__topology_level(const ccs_topology *t, int l, ccs_hemesh 
     m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
     m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
     *edge_of = CCS_CAT(t, tl->edge_of, int);
+}
+
+/* Level-0 positions p0 (3 doubles each) of the copies made at creases,
+ * once the input's vertex_count positions are in place. */
+static inline void ccs__topology_dups(const ccs_topology *t, double *p0)
+{
+    const int *src = CCS_CAT(t, t->off_dups, int);
+    for (int d = 0; d < t->dup_count; ++d)
+        memcpy(p0 + 3 * ((size_t)t->vertex_count + (size_t)d), p0 + 3 * (size_t)src[d], sizeof(double) * 3);
 }
 
 #endif

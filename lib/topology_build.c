@@ -116,12 +116,12 @@ typedef struct sizes {
     emitted e;
 } sizes;
 
-static void measure_sizes(const prepared *p, int vertex_count, sizes *z)
+static void measure_sizes(const prepared *p, sizes *z)
 {
     emit(p, NULL, NULL, &z->e);
     unsigned long long t = A8(sizeof(ccs_topology)) + p->s->off_data;
     for (int l = 0; l < p->L; ++l) t += level_bytes(&p->lv[l]);
-    t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N);
+    t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N) + A8(sizeof(int) * (unsigned)p->lv[0].dups);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (z->e.used[n]) t += A8(sizeof(double) * ccs__ev_transpose_doubles(n));
     z->topology = t;
@@ -129,7 +129,7 @@ static void measure_sizes(const prepared *p, int vertex_count, sizes *z)
     /* Levels before the last after the surface; the last one is the
      * start of its data array. */
     unsigned long long u = z->surface;
-    for (int l = 0; l < p->L; ++l) u += A8(24ull * (unsigned)(l ? p->lv[l].V : vertex_count));
+    for (int l = 0; l < p->L; ++l) u += A8(24ull * (unsigned)p->lv[l].V);
     z->update = u;
 }
 
@@ -166,7 +166,7 @@ size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh)
     /* Levels as the build counts them: at most H edges; one step for
      * all-quad meshes, two otherwise. */
     int L = c.all_quads ? 1 : 2;
-    unsigned long long V = c.V, F = c.F, H = c.H, P = c.P, back = ccs__level0_bytes(V, F, H);
+    unsigned long long V = c.V, F = c.F, H = c.H, P = c.P, back = ccs__level0_bytes(V, F, H, c.C, c.sharp);
     for (int l = 0; l < L; ++l) {
         back += ccs__refine_bytes(V, H, F, H);
         V = V + H + F; F = H; H = 4 * H;
@@ -198,7 +198,7 @@ ccs_status ccs_topology_measure(const ccs_mesh *mesh, const ccs_scheme *scheme, 
     if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(scratch_bytes, err);
     if (st != ccs_status_ok) return st;
     sizes z;
-    measure_sizes(&p, mesh->vertex_count, &z);
+    measure_sizes(&p, &z);
     if (z.topology > SIZE_MAX || z.update > SIZE_MAX) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1, "this mesh needs more bytes than size_t can hold");
         return ccs_status_mesh_too_large;
@@ -252,7 +252,7 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(scratch_bytes, err);
     if (st != ccs_status_ok) return st;
     sizes z;
-    measure_sizes(&p, mesh->vertex_count, &z);
+    measure_sizes(&p, &z);
 
     memset(t, 0, head);
     t->off_template = head;
@@ -276,6 +276,8 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     t->job_count = z.e.J;
     t->off_jobs = put(&a, t, NULL, sizeof(ccs_job) * z.e.J);
     t->off_ids = put(&a, t, NULL, sizeof(int) * z.e.N);
+    t->dup_count = p.lv[0].dups;
+    t->off_dups = put(&a, t, p.lv[0].dup_src, sizeof(int) * (size_t)p.lv[0].dups);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
         if (!z.e.used[n]) continue;
         t->off_tr[n] = put(&a, t, NULL, sizeof(double) * ccs__ev_transpose_doubles(n));
@@ -296,7 +298,7 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     size_t at = (size_t)z.surface;
     for (int l = 0; l < p.L; ++l) {
         t->off_pos[l] = at;
-        at += (size_t)A8(24ull * (unsigned)(l ? p.lv[l].V : mesh->vertex_count));
+        at += (size_t)A8(24ull * (unsigned)p.lv[l].V);
     }
     t->off_pos[p.L] = p.s->off_data;
     t->bytes = tbytes;

@@ -90,8 +90,8 @@ int main(int argc, char **argv)
     /* Faces per vertex, and boundary vertices (an edge of one face). */
     int *vf = calloc((G + 1) * (G + 1), sizeof(int));
     for (int k = 0; k < 4 * nf; ++k) vf[verts[k]]++;
-    ccs_mesh m = {(G + 1) * (G + 1), pos, 0, nf, sizes, verts,
-                  edge_only ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, 0, NULL};
+    ccs_mesh m = {.vertex_count = (G + 1) * (G + 1), .positions = pos, .face_count = nf, .face_sizes = sizes,
+                  .face_vertices = verts, .boundary = edge_only ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner};
     size_t bytes;
     ccs_scheme sch = {ccs_rule_paper, CCS_DELTA_DEFAULT};
     if (ccs_surface_memory_bound(&m, &sch, &bytes) != ccs_status_ok) return 1;

@@ -131,7 +131,8 @@ static int g_boundary = ccs_boundary_edge_and_corner;
 
 static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
 {
-    ccs_mesh cm = {m->nv, m->pos, 0, m->nf, m->sizes, m->verts, g_boundary, 0, NULL};
+    ccs_mesh cm = {.vertex_count = m->nv, .positions = m->pos, .face_count = m->nf, .face_sizes = m->sizes,
+                   .face_vertices = m->verts, .boundary = g_boundary};
     size_t bytes;
     ccs_error err;
     if (ccs_surface_memory_bound(&cm, sch, &bytes) != ccs_status_ok) return NULL;

@@ -52,7 +52,8 @@ typedef struct stats { int meshes, configs, samples; double eP, eD, eN; } stats;
 static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_scheme *sch, int boundary,
                stats *z)
 {
-    ccs_mesh cm = {o->vertex_count, NULL, 0, o->face_count, o->face_sizes, o->face_vertices, boundary, 0, NULL};
+    ccs_mesh cm = {.vertex_count = o->vertex_count, .face_count = o->face_count, .face_sizes = o->face_sizes,
+                   .face_vertices = o->face_vertices, .boundary = boundary};
     ccs_error err;
     size_t sb = ccs_topology_scratch_bytes(&cm), tb, ub;
     void *scr = malloc(sb ? sb : 8);
@@ -203,7 +204,7 @@ int main(void)
         static const int sizes[6] = {4, 4, 4, 4, 4, 4};
         static const int verts[24] = {0, 1, 3, 2, 2, 3, 5, 4, 4, 5, 7, 6, 6, 7, 1, 0, 1, 7, 5, 3, 6, 0, 2, 4};
         static const float cube[24] = {0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0};
-        ccs_mesh cm = {8, NULL, 0, 6, sizes, verts, ccs_boundary_edge_and_corner, 0, NULL};
+        ccs_mesh cm = {.vertex_count = 8, .face_count = 6, .face_sizes = sizes, .face_vertices = verts};
         ccs_error err;
         size_t sb = ccs_topology_scratch_bytes(&cm), tb, ub;
         void *scr = malloc(sb);

@@ -30,7 +30,8 @@ static void run(const char *path, const ccs_scheme *sc)
     ccs_obj obj;
     char msg[256];
     if (ccs_obj_load(path, &obj, msg, sizeof msg)) { fprintf(stderr, "%s\n", msg); ++tu_failures; return; }
-    ccs_mesh m = {obj.vertex_count, obj.positions, 0, obj.face_count, obj.face_sizes, obj.face_vertices, 0, 0, NULL};
+    ccs_mesh m = {.vertex_count = obj.vertex_count, .positions = obj.positions, .face_count = obj.face_count,
+                  .face_sizes = obj.face_sizes, .face_vertices = obj.face_vertices};
     size_t bytes;
     ccs_surface *s;
     ccs_error err;
@@ -109,7 +110,7 @@ static void sphere_curvature(const ccs_scheme *sc)
                     for (int k = 0; k < 4; ++k) fv[4 * nf + k] = q[side ? k : 3 - k];
                     fs[nf++] = 4;
                 }
-    ccs_mesh m = {nv, pos, 0, nf, fs, fv, 0, 0, NULL};
+    ccs_mesh m = {.vertex_count = nv, .positions = pos, .face_count = nf, .face_sizes = fs, .face_vertices = fv};
     size_t bytes;
     ccs_surface *s;
     ccs_error err;

@@ -158,7 +158,7 @@ static void mesh_cases(void) {
     {
         static const double bp[7 * 3] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 0, 0, -1, -1, 0, 0, -1, 0};
         static const int bs[2] = {4, 4}, bv[8] = {0, 1, 2, 3, 0, 4, 5, 6};
-        ccs_mesh bm = {7, bp, 0, 2, bs, bv, 0, 0, NULL};
+        ccs_mesh bm = {.vertex_count = 7, .positions = bp, .face_count = 2, .face_sizes = bs, .face_vertices = bv};
         size_t bound = 0;
         ccs_surface *bsurf;
         void *mem;
