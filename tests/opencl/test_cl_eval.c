@@ -2,7 +2,8 @@
  *
  * Meshes: catmark_cube, catmark_toroidal_tet, catmark_righthanded,
  * catmark_smoothtris0 (tests/data/meshes), open meshes (catmark_xord_boundary,
- * _edgecorner, _fvar_bound3, _quadstrips, both boundary modes) and a generated mesh whose
+ * _edgecorner, _fvar_bound3, _quadstrips, both boundary modes), catmark_cube with two
+ * infinitely sharp edges (a valence-3 crease vertex and two darts), and a generated mesh whose
  * extraordinary vertices have every valence 3..max_valence and one above
  * it (run-time table): disjoint n-gonal prisms, n = 3..max+1, whose cap
  * centres get valence n after the first Catmull–Clark step and whose
@@ -126,13 +127,17 @@ static int load(const char *file, mesh *m)
     return 0;
 }
 
-/* Boundary interpolation of the meshes built next (open meshes). */
+/* Boundary interpolation of the meshes built next (open meshes), and
+ * their infinitely sharp creases. */
 static int g_boundary = ccs_boundary_edge_and_corner;
+static int g_ncrease, g_crease[8];
+static double g_sharp[4] = {10, 10, 10, 10};
 
 static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
 {
     ccs_mesh cm = {.vertex_count = m->nv, .positions = m->pos, .face_count = m->nf, .face_sizes = m->sizes,
-                   .face_vertices = m->verts, .boundary = g_boundary};
+                   .face_vertices = m->verts, .boundary = g_boundary,
+                   .crease_count = g_ncrease, .crease_vertices = g_crease, .crease_sharpness = g_sharp};
     size_t bytes;
     ccs_error err;
     if (ccs_surface_memory_bound(&cm, sch, &bytes) != ccs_status_ok) return NULL;
@@ -562,6 +567,15 @@ int main(int argc, char **argv)
         g_boundary = ccs_boundary_edge_and_corner;
         free(om.pos); free(om.sizes); free(om.verts);
     }
+    /* Infinitely sharp creases: two edges of the cube's first face, a
+     * crease vertex and two darts of valence 3 (fans with their own
+     * limit point, CCSK_FAN_DART). */
+    g_ncrease = 2;
+    g_crease[0] = ms[0].verts[0]; g_crease[1] = ms[0].verts[1];
+    g_crease[2] = ms[0].verts[1]; g_crease[3] = ms[0].verts[2];
+    test_mesh(ctx, &ms[0], &cc, "CC creased", nrand / 5);
+    test_mesh(ctx, &ms[0], NULL, "paper creased", nrand / 5);
+    g_ncrease = 0;
     test_batches(&ms[0]);
     test_selectors();
     test_errors();

@@ -12,8 +12,9 @@
  *     limit point; a wrong one would jump: the stored nets are relative to
  *     it), |P(2^-k, 2^-k) - P(0, 0)| <= 4 * 0.7^k * size;
  *   - a topology and ccs_surface_update of moved positions equal a
- *     ccs_surface_build of them bit for bit, and a sample set equals
- *     ccs_surface_evaluate bit for bit;
+ *     ccs_surface_build of them bit for bit, a sample set equals
+ *     ccs_surface_evaluate bit for bit, and ccs_surface_evaluate_grid
+ *     equals it to rounding (1e-13 of the size);
  *   - crease errors: not an edge, repeated edge or vertex, negative or NaN
  *     sharpness (invalid_crease, naming the edge), semi-sharp values
  *     (semi_sharp_not_supported), NULL arrays (invalid_argument).
@@ -340,6 +341,19 @@ static void check_update_and_set(const cfg *c, int boundary)
         CHECK(ccs_sample_set_build(us, smp, (size_t)n, setm, setb, &set, &err) == ccs_status_ok);
         if (set) ccs_sample_set_evaluate(bs, set, &oz, &err);
         CHECK_MSG(memcmp(x, z, sizeof(double) * 9 * n) == 0, "%s: sample set differs", c->name);
+        /* The grid path: ccs_surface_evaluate's values to rounding. */
+        double gw = 0, g[3 * 81], e[3];
+        for (int f = 0; f < P; ++f) {
+            ccs_outputs og = {0}, oe = {0};
+            og.P = g; oe.P = e;
+            CHECK(ccs_surface_evaluate_grid(us, f, 8, &og, &err) == ccs_status_ok);
+            for (int q = 0; q < 81; ++q) {
+                ccs_sample one = {f, (q % 9) / 8.0, (q / 9) / 8.0};
+                ccs_surface_evaluate(us, &one, 1, &oe, &err);
+                gw = fmax(gw, uu_dist(g + 3 * q, e));
+            }
+        }
+        CHECK_MSG(gw <= 1e-13 * uu_bbox_diag(&b), "%s: grid differs by %.3g", c->name, gw);
         free(setm); free(smp); free(x); free(y); free(z);
     }
     free(bm); free(scr); free(tm); free(um);
