@@ -174,8 +174,9 @@ ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_
         }
     for (int v = 0; v < V1; ++v)
         if ((m->vflags[v] & CCS_VF_DART) && m->valence[v] < 3) {
-            ccs__set_error(err, ccs_status_invalid_valence, m->face_of[m->out_he[v]], v < V ? v : cs->dup_src[v - V],
-                           -1, -1, "vertex %d has valence %d: valences below 3 are not supported", v, m->valence[v]);
+            int iv = v < V ? v : cs->dup_src[v - V];
+            ccs__set_error(err, ccs_status_invalid_valence, m->face_of[m->out_he[v]], iv, -1, -1,
+                           "vertex %d has valence %d: valences below 3 are not supported", iv, m->valence[v]);
             return ccs_status_invalid_valence;
         }
     if (m->pos)

@@ -220,19 +220,19 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
      * and an open fan from the boundary half-edge on the boundary. */
     for (int v = 0; v < m->V; ++v) {
         if (m->out_he[v] < 0) continue;
-        int h0 = m->out_he[v], x = h0, steps = 0;
+        int h0 = m->out_he[v], x = h0, steps = 0, iv = v < V ? v : m->dup_src[v - V];  /* the input's id */
         do {
             x = m->twin[ccs__prev(m, x)];
             ++steps;
         } while (x != h0 && x >= 0 && steps <= m->valence[v]);
         if (steps != m->valence[v]) {
-            ccs__set_error(err, ccs_status_non_manifold_vertex, m->face_of[h0], v, -1, -1,
-                           "vertex %d is non-manifold: its faces form more than one fan", v);
+            ccs__set_error(err, ccs_status_non_manifold_vertex, m->face_of[h0], iv, -1, -1,
+                           "vertex %d is non-manifold: its faces form more than one fan", iv);
             return ccs_status_non_manifold_vertex;
         }
         if ((m->vflags[v] & CCS_VF_BOUNDARY) && m->valence[v] > CCS_FAN_CAP) {
-            ccs__set_error(err, ccs_status_valence_too_high, m->face_of[h0], v, -1, -1,
-                           "boundary vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
+            ccs__set_error(err, ccs_status_valence_too_high, m->face_of[h0], iv, -1, -1,
+                           "boundary vertex %d has %d faces (at most %d)", iv, m->valence[v], CCS_FAN_CAP);
             return ccs_status_valence_too_high;
         }
         if ((m->vflags[v] & (CCS_VF_BOUNDARY | CCS_VF_CUT)) == CCS_VF_BOUNDARY && m->valence[v] == 1 &&

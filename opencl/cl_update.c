@@ -109,7 +109,7 @@ static void refine_rows(csr *c, const ccs_hemesh *m, const int *edge_of, int E)
         int n = m->valence[v];
         if (m->vflags[v] & CCS_VF_CORNER) {
             row_add(c, v, 1.0);
-        } else if (m->vflags[v] & CCS_VF_BOUNDARY) {
+        } else if ((m->vflags[v] & CCS_VF_BOUNDARY) && !ccs__smooth_dart(m->vflags[v])) {
             int h0 = m->out_he[v], h = h0;
             while (m->twin[ccs__prev(m, h)] >= 0) h = m->twin[ccs__prev(m, h)];
             row_add(c, ccs__dest(m, h0), 0.125);
@@ -252,6 +252,8 @@ typedef struct dcsr { cl_mem out, start, col, w; unsigned rows; } dcsr;
 struct ccs_cl_topology {
     ccs_cl_context *c;
     int vertex_count, levels, level_v[3];
+    int v0, *dups;                /* level-0 count, and the input vertex each
+                                     copy made at creases repeats */
     unsigned char *tmpl;          /* the surface's static part (host copy) */
     cl_mem pos[2];                /* positions of levels 0 .. levels-1 */
     dcsr lev[2], extra;
@@ -299,7 +301,7 @@ void ccs_cl_topology_release(ccs_cl_topology *t)
                     t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings, t->fans, t->tan};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
     for (int i = 0; i < t->nkinds; ++i) free(t->kinds[i].jobs.v);
-    free(t->kinds); free(t->tmpl); free(t->stage);
+    free(t->kinds); free(t->tmpl); free(t->stage); free(t->dups);
     free(t);
 }
 
@@ -348,8 +350,11 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     t->vertex_count = topo->vertex_count;
     t->levels = topo->levels;
     t->tmpl = malloc(topo->static_bytes);
-    t->stage = malloc(sizeof(float) * 3 * (size_t)(topo->vertex_count ? topo->vertex_count : 1));
-    if (!t->tmpl || !t->stage) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
+    t->v0 = topo->vertex_count + topo->dup_count;
+    t->stage = malloc(sizeof(float) * 3 * (size_t)(t->v0 ? t->v0 : 1));
+    t->dups = malloc(sizeof(int) * (size_t)(topo->dup_count ? topo->dup_count : 1));
+    if (t->dups) memcpy(t->dups, CCS_CAT(topo, topo->off_dups, int), sizeof(int) * (size_t)topo->dup_count);
+    if (!t->tmpl || !t->stage || !t->dups) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
     memcpy(t->tmpl, tmpl, topo->static_bytes);
 
     /* Isolation steps. */
@@ -420,7 +425,7 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         goto done;
     }
     for (int l = 0; l < topo->levels; ++l) {
-        t->pos[l] = put(t, NULL, sizeof(float) * 3 * (size_t)(l ? t->level_v[l] : topo->vertex_count), CL_MEM_READ_WRITE, err, &st);
+        t->pos[l] = put(t, NULL, sizeof(float) * 3 * (size_t)(l ? t->level_v[l] : t->v0), CL_MEM_READ_WRITE, err, &st);
         put_csr(t, &lev[l], &t->lev[l], err, &st);
     }
     put_csr(t, &extra, &t->extra, err, &st);
@@ -529,6 +534,8 @@ static ccs_cl_status stage(ccs_cl_topology *t, const void *positions, size_t str
             return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "vertex %d has a non-finite coordinate%s", v,
                                 isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) ? " in float" : "");
     }
+    for (int d = 0; d < t->v0 - t->vertex_count; ++d)
+        memcpy(t->stage + 3 * ((size_t)t->vertex_count + (size_t)d), t->stage + 3 * (size_t)t->dups[d], sizeof(float) * 3);
     return ccs_cl_status_ok;
 }
 
@@ -548,7 +555,7 @@ static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t st
         s->topology = t;
     }
     cl_mem data = s->data;
-    size_t bytes = sizeof(float) * 3 * (size_t)t->vertex_count;
+    size_t bytes = sizeof(float) * 3 * (size_t)t->v0;
     cl_int e = bytes ? clEnqueueWriteBuffer(t->c->queue, t->levels ? t->pos[0] : data, CL_TRUE, 0, bytes, t->stage, 0,
                                             NULL, NULL)
                      : CL_SUCCESS;
