@@ -63,10 +63,14 @@ typedef struct obj_parser {
     obj_vec corners;     /* int */
     obj_vec corner_sharp;/* double */
     obj_vec holes;       /* int */
+    obj_vec creases;     /* int[2] */
+    obj_vec crease_sharp;/* double */
+    obj_vec crease_lines;/* int */
     obj_vec records;     /* ccs_obj_record, text as an offset into texts */
     obj_vec texts;       /* char */
     int any_tex;
     int interpolate_boundary, interpolate_boundary_line;
+    int crease_method, crease_method_line;
     char ignored[256];
 } obj_parser;
 
@@ -274,6 +278,67 @@ static void note_ignored_tag(obj_parser *p, const char *name)
     memcpy(p->ignored + len, name, nlen + 1);
 }
 
+/* `t crease 2n/1/0 a0 b0 ... an-1 bn-1 s` (one sharpness for every pair)
+ * or `2n/n/0 ... s0 ... sn-1`: pairs, not a polyline, as OpenSubdiv's
+ * regression harness reads them (far_utils.h). */
+static int parse_crease(obj_parser *p, char *rest, long long ni, long long nf)
+{
+    long long k, pairs = ni / 2;
+    double s = 0.0;
+    char *tok;
+    if (ni < 2 || ni % 2 != 0)
+        return fail(p, "crease tag needs pairs of vertex indices, not %lld", ni);
+    if (nf != 1 && nf != pairs)
+        return fail(p, "crease tag needs 1 sharpness or 1 per pair (%lld), not %lld", pairs, nf);
+    for (k = 0; k < ni; k += 2) {
+        int e[2], j;
+        for (j = 0; j < 2; ++j) {
+            tok = next_token(&rest);
+            if (!tok)
+                return fail(p, "crease tag ends after %lld of %lld vertex indices", k + j, ni);
+            if (parse_int_token(tok, &e[j]) != 0 || e[j] < 0)
+                return fail(p, "bad vertex index '%.40s' in crease tag", tok);
+        }
+        if (vec_push(&p->creases, e) != 0) return out_of_memory(p);
+        if (vec_push(&p->crease_lines, &p->line) != 0) return out_of_memory(p);
+    }
+    for (k = 0; k < nf; ++k) {
+        tok = next_token(&rest);
+        if (!tok) return fail(p, "crease tag ends after %lld of %lld sharpness values", k, nf);
+        if (parse_double(tok, &s) != 0) return fail(p, "bad sharpness '%.40s' in crease tag", tok);
+        if (!isfinite(s)) return fail(p, "non-finite sharpness '%.40s' in crease tag", tok);
+        if (vec_push(&p->crease_sharp, &s) != 0) return out_of_memory(p);
+    }
+    while (p->crease_sharp.count < p->creases.count)
+        if (vec_push(&p->crease_sharp, &s) != 0) return out_of_memory(p);
+    return 0;
+}
+
+/* `t creasemethod 0/0/1 normal|chaikin` (the shapes' and far_utils.h's
+ * form; "uniform" is Sdc's name for normal) or `1/0/0 0|1`. */
+static int parse_crease_method(obj_parser *p, char *rest, long long ni, long long nf, long long ns)
+{
+    long long k;
+    const char *value;
+    int m = -1;
+    if (ns >= 1) {
+        for (k = 0; k < ni + nf && next_token(&rest) != NULL; ++k) continue;
+        value = next_token(&rest);
+        if (!value) return fail(p, "creasemethod tag without its value");
+        if (strcmp(value, "normal") == 0 || strcmp(value, "uniform") == 0) m = 0;
+        else if (strcmp(value, "chaikin") == 0) m = 1;
+        else return fail(p, "unknown crease method '%.40s' (normal or chaikin)", value);
+    } else if (ni >= 1) {
+        if (parse_int_token(next_token(&rest), &m) != 0 || (m != 0 && m != 1))
+            return fail(p, "bad creasemethod tag (0 normal or 1 chaikin)");
+    } else {
+        return fail(p, "creasemethod tag without its value");
+    }
+    p->crease_method = m;
+    p->crease_method_line = p->line;
+    return 0;
+}
+
 /* `t name nints/nfloats/nstrings ints... floats... strings...` */
 static int parse_tag(obj_parser *p, char *rest)
 {
@@ -327,6 +392,10 @@ static int parse_tag(obj_parser *p, char *rest)
             if (nf == 0) sharp = 0.0;
             if (vec_push(&p->corner_sharp, &sharp) != 0) return out_of_memory(p);
         }
+    } else if (strcmp(namebuf, "crease") == 0) {
+        return parse_crease(p, rest, ni, nf);
+    } else if (strcmp(namebuf, "creasemethod") == 0) {
+        return parse_crease_method(p, rest, ni, nf, ns);
     } else if (strcmp(namebuf, "hole") == 0) {
         for (k = 0; k < ni; ++k) {
             int f;
@@ -354,6 +423,9 @@ static void parser_free(obj_parser *p)
     free(p->corners.data);
     free(p->corner_sharp.data);
     free(p->holes.data);
+    free(p->creases.data);
+    free(p->crease_sharp.data);
+    free(p->crease_lines.data);
     free(p->records.data);
     free(p->texts.data);
 }
@@ -420,6 +492,14 @@ static int check_indices(obj_parser *p)
         if (((const int *)p->corners.data)[k] >= nv)
             return fail(p, "corner tag vertex %d beyond %d vertices",
                         ((const int *)p->corners.data)[k], nv);
+    for (k = 0; k < 2 * p->creases.count; ++k) {
+        int v = ((const int *)p->creases.data)[k];
+        if (v >= nv) {
+            p->line = ((const int *)p->crease_lines.data)[k / 2];
+            return fail(p, "crease tag vertex %d beyond %d vertices", v, nv);
+        }
+    }
+    p->line = 0;
     for (k = 0; k < p->holes.count; ++k)
         if (((const int *)p->holes.data)[k] >= (int)p->face_sizes.count)
             return fail(p, "hole tag face %d beyond %d faces",
@@ -439,17 +519,21 @@ int ccs_obj_parse(const char *text, size_t length, const char *name,
     if (!obj) return -1;
     memset(obj, 0, sizeof *obj);
     obj->interpolate_boundary = -1;
+    obj->crease_method = -1;
     memset(&p, 0, sizeof p);
     p.name = name ? name : "<obj>";
     p.err = err;
     p.errlen = errlen;
     p.interpolate_boundary = -1;
+    p.crease_method = -1;
     p.positions.elem = 3 * sizeof(double);
     p.texcoords.elem = 2 * sizeof(double);
     p.face_sizes.elem = p.face_verts.elem = p.face_tex.elem = sizeof(int);
     p.face_lines.elem = p.corners.elem = p.holes.elem = sizeof(int);
     p.vertex_lines.elem = sizeof(int);
-    p.corner_sharp.elem = sizeof(double);
+    p.corner_sharp.elem = p.crease_sharp.elem = sizeof(double);
+    p.creases.elem = 2 * sizeof(int);
+    p.crease_lines.elem = sizeof(int);
     p.records.elem = sizeof(ccs_obj_record);
     p.texts.elem = 1;
 
@@ -504,6 +588,12 @@ int ccs_obj_parse(const char *text, size_t length, const char *name,
     obj->corner_sharpness = (double *)p.corner_sharp.data;
     obj->hole_count = (int)p.holes.count;
     obj->hole_faces = (int *)p.holes.data;
+    obj->crease_count = (int)p.creases.count;
+    obj->crease_vertices = (int *)p.creases.data;
+    obj->crease_sharpness = (double *)p.crease_sharp.data;
+    obj->crease_lines = (int *)p.crease_lines.data;
+    obj->crease_method = p.crease_method;
+    obj->crease_method_line = p.crease_method_line;
     for (i = 0; i < sizeof obj->ignored_tags && p.ignored[i]; ++i)
         obj->ignored_tags[i] = p.ignored[i];
     obj->ignored_tags[sizeof obj->ignored_tags - 1] = '\0';
@@ -526,6 +616,7 @@ int ccs_obj_load(const char *path, ccs_obj *obj, char *err, size_t errlen)
     if (!obj) return -1;
     memset(obj, 0, sizeof *obj);
     obj->interpolate_boundary = -1;
+    obj->crease_method = -1;
     if (!path) {
         if (err && errlen) snprintf(err, errlen, "(null): no path");
         return -1;
@@ -587,8 +678,12 @@ void ccs_obj_free(ccs_obj *obj)
     free(obj->corner_vertices);
     free(obj->corner_sharpness);
     free(obj->hole_faces);
+    free(obj->crease_vertices);
+    free(obj->crease_sharpness);
+    free(obj->crease_lines);
     free(obj->records);
     free(obj->record_text);
     memset(obj, 0, sizeof *obj);
     obj->interpolate_boundary = -1;
+    obj->crease_method = -1;
 }

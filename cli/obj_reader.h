@@ -1,8 +1,11 @@
 /* OBJ control-mesh reader (C99; allocates with malloc — it is not part of
  * the core library). Reads `v`, `vt` and `f` records (v, v/vt, v//vn,
  * v/vt/vn forms; negative indices count back from the last record),
- * OpenSubdiv's `t` tags, and lists `mtllib`, `usemtl`, `g` and `o` records
- * with their text (interpreted by the caller); other records are ignored.
+ * OpenSubdiv's `t` tags (`t crease 2n/1/0 a0 b0 ... s`, or 2n/n/0 with a
+ * sharpness per pair, as OpenSubdiv's regression harness reads them;
+ * `t creasemethod 0/0/1 normal|chaikin`, or 1/0/0 0|1), and lists
+ * `mtllib`, `usemtl`, `g` and `o` records with their text (interpreted by
+ * the caller); other records are ignored.
  * Errors name the file, the line and the reason:
  * "mesh.obj:12: face index 9 beyond 8 vertices". */
 #ifndef CCS_OBJ_READER_H
@@ -47,8 +50,17 @@ typedef struct ccs_obj {
     double *corner_sharpness;
     int hole_count;
     int *hole_faces;          /* `t hole` faces */
+    /* `t crease` edges in file order, as written: repeats, pairs that are
+     * no edge and negative sharpness are left to the caller. */
+    int crease_count;
+    int *crease_vertices;     /* 2 per crease */
+    double *crease_sharpness; /* 1 per crease (finite) */
+    int *crease_lines;        /* source line of each crease's tag */
+    int crease_method;        /* `t creasemethod`: -1 absent, else
+                                 ccs_crease_method (0 normal, 1 chaikin) */
+    int crease_method_line;   /* its source line (the last one), 0 */
     char ignored_tags[256];   /* comma-separated names of tags not honoured
-                                 (e.g. "crease,vertexedit"), "" when none;
+                                 (e.g. "vertexedit,faceedit"), "" when none;
                                  `smoothtriangles catmark` (the default rule)
                                  is not listed */
     int *vertex_lines;        /* source line of each `v` record */

@@ -81,8 +81,14 @@ static void test_tags(void)
     CHECK(o.interpolate_boundary == 2 && o.interpolate_boundary_line == 5);
     CHECK(o.corner_count == 2 && o.corner_vertices[1] == 2 && o.corner_sharpness[1] == 3.5);
     CHECK(o.hole_count == 1 && o.hole_faces[0] == 0);
-    CHECK_MSG(strcmp(o.ignored_tags, "crease,vertexedit") == 0, "ignored '%s'", o.ignored_tags);
+    CHECK_MSG(strcmp(o.ignored_tags, "vertexedit") == 0, "ignored '%s'", o.ignored_tags);
+    CHECK(o.crease_count == 2 && o.crease_vertices[0] == 0 && o.crease_vertices[1] == 1 &&
+          o.crease_vertices[2] == 1 && o.crease_vertices[3] == 2);
+    CHECK(o.crease_sharpness[0] == 2.0 && o.crease_sharpness[1] == 1.0);
+    CHECK(o.crease_lines[0] == 8 && o.crease_lines[1] == 10);
+    CHECK(o.crease_method == -1 && o.crease_method_line == 0);
     ccs_obj_free(&o);
+    CHECK(o.crease_count == 0 && o.crease_vertices == NULL && o.crease_method == -1);
 
     /* smoothtriangles: "catmark" is the default rule, not an ignored tag;
      * the last interpolateboundary wins, with its line. */
@@ -102,6 +108,64 @@ static void test_tags(void)
     ccs_obj_free(&o);
     CHECK(parse("v 0 0 0\n", &o, err) == 0 && o.interpolate_boundary == -1 && o.interpolate_boundary_line == 0);
     ccs_obj_free(&o);
+}
+
+/* `t crease`: pairs (not a polyline) with one sharpness for all or one per
+ * pair, kept as written (repeats, non-edges and negative values are the
+ * caller's); `t creasemethod` by name or number, the last one wins. */
+static void test_creases(void)
+{
+    ccs_obj o;
+    char err[256];
+    const char *t =
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+        "t crease 4/1/0 0 1 2 3 10\n"
+        "t crease 6/3/0 1 2 3 0 0 2 -1 4.5 0\n"
+        "t crease 2/1/1 1 0 2.5 extra\n"
+        "t creasemethod 0/0/1 chaikin\n";
+    CHECK_MSG(parse(t, &o, err) == 0, "%s", err);
+    CHECK(o.crease_count == 6);
+    {
+        const int v[12] = {0, 1, 2, 3, 1, 2, 3, 0, 0, 2, 1, 0};
+        const double s[6] = {10, 10, -1, 4.5, 0, 2.5};
+        const int l[6] = {6, 6, 7, 7, 7, 8};
+        int k;
+        for (k = 0; k < 12; ++k) CHECK_MSG(o.crease_vertices[k] == v[k], "vertex %d", k);
+        for (k = 0; k < 6; ++k) CHECK_MSG(o.crease_sharpness[k] == s[k] && o.crease_lines[k] == l[k], "crease %d", k);
+    }
+    CHECK(o.crease_method == 1 && o.crease_method_line == 9 && o.ignored_tags[0] == '\0');
+    ccs_obj_free(&o);
+    CHECK(parse("t creasemethod 0/0/1 normal\nt creasemethod 0/0/1 uniform\n", &o, err) == 0);
+    CHECK(o.crease_method == 0 && o.crease_method_line == 2);
+    ccs_obj_free(&o);
+    CHECK(parse("t creasemethod 1/0/0 1\n", &o, err) == 0 && o.crease_method == 1);
+    ccs_obj_free(&o);
+    /* The shapes' own forms. */
+    CHECK(ccs_obj_load(CCS_DATA_DIR "/meshes/catmark_chaikin0.obj", &o, err, sizeof err) == 0);
+    CHECK(o.crease_count == 28 && o.crease_method == 0);
+    ccs_obj_free(&o);
+    CHECK(ccs_obj_load(CCS_DATA_DIR "/meshes/catmark_cube_creases0.obj", &o, err, sizeof err) == 0);
+    CHECK(o.crease_count > 0 && o.crease_method == -1);
+    ccs_obj_free(&o);
+
+    expect_error("v 0 0 0\nt crease 3/1/0 0 1 2 1\n", "m.obj:2: crease tag needs pairs of vertex indices, not 3");
+    expect_error("t crease 0/1/0 1\n", "m.obj:1: crease tag needs pairs of vertex indices, not 0");
+    expect_error("t crease 4/0/0 0 1 1 2\n", "m.obj:1: crease tag needs 1 sharpness or 1 per pair (2), not 0");
+    expect_error("t crease 4/3/0 0 1 1 2 1 1 1\n", "m.obj:1: crease tag needs 1 sharpness or 1 per pair (2), not 3");
+    expect_error("t crease 2/1/0 0\n", "m.obj:1: crease tag ends after 1 of 2 vertex indices");
+    expect_error("t crease 2/1/0 0 1\n", "m.obj:1: crease tag ends after 0 of 1 sharpness values");
+    expect_error("t crease 2/1/0 0 x 1\n", "m.obj:1: bad vertex index 'x' in crease tag");
+    expect_error("t crease 2/1/0 0 -1 1\n", "m.obj:1: bad vertex index '-1' in crease tag");
+    expect_error("t crease 2/1/0 0 1.5 1\n", "m.obj:1: bad vertex index '1.5' in crease tag");
+    expect_error("t crease 2/1/0 0 1 hard\n", "m.obj:1: bad sharpness 'hard' in crease tag");
+    expect_error("t crease 2/1/0 0 1 inf\n", "m.obj:1: non-finite sharpness 'inf' in crease tag");
+    expect_error("t crease 2/1/0 0 1 nan\n", "m.obj:1: non-finite sharpness 'nan' in crease tag");
+    expect_error("t crease 2/1 0 1 1\n", "m.obj:1: bad counts '2/1' in tag 'crease'");
+    expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\nt crease 2/1/0 0 1 10\nt crease 2/1/0 2 3 10\n",
+                 "m.obj:7: crease tag vertex 3 beyond 3 vertices");
+    expect_error("t creasemethod 0/0/1 smooth\n", "m.obj:1: unknown crease method 'smooth' (normal or chaikin)");
+    expect_error("t creasemethod 0/0/0\n", "m.obj:1: creasemethod tag without its value");
+    expect_error("t creasemethod 1/0/0 2\n", "m.obj:1: bad creasemethod tag (0 normal or 1 chaikin)");
 }
 
 static void test_errors(void)
@@ -237,6 +301,7 @@ int main(void)
 {
     test_valid();
     test_tags();
+    test_creases();
     test_records();
     test_errors();
     test_load();
