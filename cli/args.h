@@ -26,6 +26,14 @@
     "                      't interpolateboundary' (1 edge-and-corner, 2\n"       \
     "                      edge-only), else edge-and-corner\n"
 
+// What the commands make of an OBJ's OpenSubdiv tags, shared likewise.
+#define CCS_CLI_TAGS_HELP                                                       \
+    "OpenSubdiv tags: 't interpolateboundary', 't corner' and 't crease' (edges\n" \
+    "by vertex pairs; a later tag on an edge replaces an earlier one) are\n"     \
+    "honoured, corners and creases infinitely sharp: semi-sharp values (below\n" \
+    "10) are taken as infinite, with a warning. Other tags are named in a\n"     \
+    "warning and ignored.\n"
+
 namespace ccs_cli {
 
 // Exit codes.

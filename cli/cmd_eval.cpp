@@ -28,6 +28,8 @@ const char kHelp[] =
     "vertex (u = v = 0 of its ptex face) the derivatives are written as 0.\n"
     "Errors are reported as '<stdin>:LINE: reason' with a non-zero exit status.\n"
     "\n"
+    CCS_CLI_TAGS_HELP
+    "\n"
     "Options:\n"
     CCS_CLI_SCHEME_HELP
     CCS_CLI_BOUNDARY_HELP

@@ -22,8 +22,9 @@ const char kHelp[] =
     "Prints vertex and face counts, faces by size, the valence histogram,\n"
     "extraordinary vertices, the boundary (edges, vertices, boundary vertices of\n"
     "other than two faces, corners, the boundary interpolation and where it came\n"
-    "from), non-manifold problems and whether ccsmooth supports the mesh (the\n"
-    "answer of ccs_surface_build).\n"
+    "from), the creases (`t crease` edges, all infinitely sharp: semi-sharp ones\n"
+    "are rounded up; darts and crease vertices), non-manifold problems and\n"
+    "whether ccsmooth supports the mesh (the answer of ccs_surface_build).\n"
     "Exit status: 0 supported, 1 not supported or unreadable, 2 bad arguments.\n"
     "\n"
     "Options:\n"
@@ -180,8 +181,8 @@ int run_info(int argc, char **argv)
     std::printf("extraordinary vertices (interior, valence != 4): %lld, by valence: %s\n", interior_ev,
                 histogram(ev_valences).c_str());
     std::printf("boundary edges: %lld (%lld boundary vertices)\n", boundary, boundary_vertices);
+    const MeshBoundary mb = mesh_boundary(o, tags.boundary, tags.corners);
     {
-        const MeshBoundary mb = mesh_boundary(o, tags.boundary, tags.corners);
         std::map<int, long long> bev;
         long long tagged = 0, one_face = 0;  // one_face: untagged
         for (int v = 0; v < o.vertex_count; ++v) {
@@ -204,6 +205,27 @@ int run_info(int argc, char **argv)
         else
             std::printf("boundary interpolation: %s (%s)\n", boundary_name(tags.boundary),
                         tags.boundary_source.c_str());
+    }
+    {
+        // Sdc's rule at an interior vertex from its crease edges: 1 dart,
+        // 2 crease, 3 or more corner.
+        std::vector<int> sharp(static_cast<size_t>(o.vertex_count), 0);
+        for (int v : tags.crease_vertices) ++sharp[static_cast<size_t>(v)];
+        long long by_rule[3] = {0, 0, 0};
+        for (int v = 0; v < o.vertex_count; ++v) {
+            const size_t x = static_cast<size_t>(v);
+            if (sharp[x] > 0 && !mb.on_boundary[x]) ++by_rule[std::min(sharp[x], 3) - 1];
+        }
+        std::printf("crease edges (infinitely sharp): %zu, of them semi-sharp in the file: %d\n",
+                    tags.crease_sharpness.size(), tags.crease_semi_sharp);
+        std::printf("crease tags: %d pairs: %d repeated (the later holds), %d sharpness 0 (smooth), %d not an "
+                    "edge (ignored)\n",
+                    tags.crease_pairs, tags.crease_repeated, tags.crease_smooth, tags.crease_not_edges);
+        std::printf("interior crease vertices: %lld: darts (one crease edge) %lld, creases (two) %lld, corners "
+                    "(three or more) %lld\n",
+                    by_rule[0] + by_rule[1] + by_rule[2], by_rule[0], by_rule[1], by_rule[2]);
+        std::printf("crease method: %s (%s)\n", tags.crease_method == ccs_crease_chaikin ? "chaikin" : "uniform",
+                    tags.crease_method_source.c_str());
     }
     std::printf("non-manifold edges (more than two faces): %lld\n", nonmanifold_edges);
     std::printf("edges used twice in one direction (inconsistent orientation): %lld\n", flipped);

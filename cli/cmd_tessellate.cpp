@@ -34,6 +34,8 @@ const char kHelp[] =
     "so a closed input gives a closed, consistently oriented triangle mesh, and\n"
     "an open one a mesh whose only edges of one triangle lie on its boundary.\n"
     "\n"
+    CCS_CLI_TAGS_HELP
+    "\n"
     "Options:\n"
     "  -o, --output FILE   output file, .glb or .gltf (required)\n"
     "  --level N           uniform: each ptex face split into 2^N x 2^N quads,\n"

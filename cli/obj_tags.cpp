@@ -1,5 +1,9 @@
 #include "obj_tags.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+
 namespace ccs_cli {
 
 const char *boundary_name(int mode)
@@ -23,6 +27,96 @@ std::string tag_value_name(int v)
 std::string corner_count_phrase(int n)
 {
     return std::to_string(n) + (n == 1 ? " corner tag vertex has" : " corner tag vertices have");
+}
+
+// "1 crease tag edge has" / "3 crease tag edges have".
+std::string crease_count_phrase(int n)
+{
+    return std::to_string(n) + (n == 1 ? " crease tag edge has" : " crease tag edges have");
+}
+
+uint64_t edge_key(int a, int b)
+{
+    const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
+    return (static_cast<uint64_t>(hi) << 32) | lo;
+}
+
+// `t crease` as OpenSubdiv reads it (Far's TopologyDescriptor and the
+// regression harness), then rounded to what the library evaluates.
+void plan_creases(const ccs_obj &obj, const std::string &path, TagPlan &p)
+{
+    p.crease_method = obj.crease_method == 1 ? ccs_crease_chaikin : ccs_crease_uniform;
+    const std::string method_at = path + ":" + std::to_string(obj.crease_method_line);
+    p.crease_method_source = obj.crease_method >= 0 ? "t creasemethod at " + method_at : "default";
+    if (obj.crease_count == 0) return;
+
+    // Edge -> its entry (-1: not an edge of the mesh).
+    std::unordered_map<uint64_t, int> entry;
+    for (int f = 0, at = 0; f < obj.face_count; at += obj.face_sizes[f], ++f)
+        for (int k = 0, n = obj.face_sizes[f]; k < n; ++k)
+            entry.emplace(edge_key(obj.face_vertices[at + k], obj.face_vertices[at + (k + 1) % n]), -1);
+    std::vector<double> sharp;  // per entry, as the last tag says
+    int first_not_edge = -1;
+    p.crease_pairs = obj.crease_count;
+    for (int i = 0; i < obj.crease_count; ++i) {
+        const int a = obj.crease_vertices[2 * i], b = obj.crease_vertices[2 * i + 1];
+        auto it = a == b ? entry.end() : entry.find(edge_key(a, b));
+        if (it == entry.end()) {
+            if (p.crease_not_edges++ == 0) first_not_edge = i;
+            continue;
+        }
+        const double s = std::max(0.0, obj.crease_sharpness[i]);
+        if (it->second >= 0) {
+            ++p.crease_repeated;
+            sharp[static_cast<size_t>(it->second)] = s;
+            p.crease_lines[static_cast<size_t>(it->second)] = obj.crease_lines[i];
+            continue;
+        }
+        it->second = static_cast<int>(sharp.size());
+        sharp.push_back(s);
+        p.crease_vertices.push_back(a);
+        p.crease_vertices.push_back(b);
+        p.crease_lines.push_back(obj.crease_lines[i]);
+    }
+    if (first_not_edge >= 0) {
+        const int i = first_not_edge;
+        std::string w = path + ":" + std::to_string(obj.crease_lines[i]) + ": warning: crease tag pair (" +
+                        std::to_string(obj.crease_vertices[2 * i]) + ", " +
+                        std::to_string(obj.crease_vertices[2 * i + 1]) + ") is not an edge of the mesh: ignored";
+        if (p.crease_not_edges > 1)
+            w += " (and " + std::to_string(p.crease_not_edges - 1) + " more such pairs)";
+        p.warnings += w + "\n";
+    }
+
+    // Sharpness 0 is smooth: dropped. Semi-sharp: raised to infinite, as
+    // semi-sharp corners are.
+    size_t kept = 0;
+    int first_semi_line = 0;
+    for (size_t e = 0; e < sharp.size(); ++e) {
+        if (!(sharp[e] > 0)) {
+            ++p.crease_smooth;
+            continue;
+        }
+        if (sharp[e] < CCS_SHARPNESS_INFINITE) {
+            if (p.crease_semi_sharp++ == 0 || p.crease_lines[e] < first_semi_line) first_semi_line = p.crease_lines[e];
+            sharp[e] = CCS_SHARPNESS_INFINITE;
+        }
+        p.crease_vertices[2 * kept] = p.crease_vertices[2 * e];
+        p.crease_vertices[2 * kept + 1] = p.crease_vertices[2 * e + 1];
+        p.crease_lines[kept] = p.crease_lines[e];
+        sharp[kept++] = sharp[e];
+    }
+    p.crease_vertices.resize(2 * kept);
+    p.crease_lines.resize(kept);
+    sharp.resize(kept);
+    p.crease_sharpness = sharp;
+    if (p.crease_semi_sharp) {
+        std::string w = path + ":" + std::to_string(first_semi_line) + ": warning: " +
+                        crease_count_phrase(p.crease_semi_sharp) +
+                        " sharpness below 10: taken as infinitely sharp (semi-sharp creases are not supported yet";
+        if (p.crease_method == ccs_crease_chaikin) w += "; t creasemethod chaikin at " + method_at + " has no effect";
+        p.warnings += w + ")\n";
+    }
 }
 
 }  // namespace
@@ -76,6 +170,8 @@ TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryCho
         if (p.smooth) w += corner_count_phrase(p.smooth) + " sharpness 0: ignored (smooth)";
         p.warnings += w + "\n";
     }
+
+    plan_creases(obj, path, p);
 
     // Everything else the reader met and nothing honours.
     std::string &ignored = p.ignored;

@@ -1,7 +1,8 @@
 // How the tool honours an OBJ's OpenSubdiv tags: the boundary interpolation
 // (--boundary, else `t interpolateboundary`, else edge-and-corner), the
-// corner vertices (`t corner`, all taken as infinitely sharp), and a warning
-// line for each thing it does not honour.
+// corner vertices (`t corner`) and crease edges (`t crease`, both taken as
+// infinitely sharp: the library does not evaluate semi-sharp values yet),
+// and a warning line for each thing it does not honour.
 #ifndef CCS_CLI_OBJ_TAGS_H
 #define CCS_CLI_OBJ_TAGS_H
 
@@ -33,6 +34,21 @@ struct TagPlan {
     std::vector<int> corners;  // `t corner` vertices of sharpness > 0
     int semi_sharp = 0;        // of them below 10 (OpenSubdiv's infinity)
     int smooth = 0;            // corner tags of sharpness <= 0 (no effect)
+    // Creases for the library, in OpenSubdiv's reading of the tags: pairs
+    // that are edges of the mesh, one entry per edge (a later tag replaces
+    // an earlier one), sharpness > 0 (negative reads as 0); semi-sharp ones
+    // (0 < s < 10) raised to CCS_SHARPNESS_INFINITE.
+    std::vector<int> crease_vertices;      // 2 per crease
+    std::vector<double> crease_sharpness;  // >= CCS_SHARPNESS_INFINITE
+    std::vector<int> crease_lines;         // the tag that set each
+    int crease_pairs = 0;       // pairs in the file's crease tags
+    int crease_semi_sharp = 0;  // crease edges below 10 in the file
+    int crease_repeated = 0;    // pairs replaced by a later tag
+    int crease_smooth = 0;      // edges left at sharpness 0: dropped
+    int crease_not_edges = 0;   // pairs that are no edge: ignored
+    int crease_method = ccs_crease_uniform;  // passed on; matters for
+                                             // semi-sharp values only
+    std::string crease_method_source;  // "default" or "t creasemethod at FILE:LINE"
     std::string ignored;       // names of the tags ignored, ", "-separated
     std::string warnings;      // "FILE[:LINE]: warning: ...\n" lines
 };

@@ -68,6 +68,16 @@ static int face_with_edge(const ccs_obj &obj, int a, int b)
     return -1;
 }
 
+std::string LoadedMesh::edge_location(int a, int b, bool crease) const
+{
+    const std::vector<int> &cv = tags_.crease_vertices;
+    if (crease)
+        for (size_t i = 0; i < tags_.crease_lines.size(); ++i)
+            if ((cv[2 * i] == a && cv[2 * i + 1] == b) || (cv[2 * i] == b && cv[2 * i + 1] == a))
+                return path_ + ":" + std::to_string(tags_.crease_lines[i]);
+    return face_location(face_with_edge(obj_, a, b));
+}
+
 bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
                        ccs_status *status_out)
 {
@@ -88,6 +98,10 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
     mesh.boundary = tags_.boundary;
     mesh.corner_count = static_cast<int>(tags_.corners.size());
     mesh.corner_vertices = tags_.corners.empty() ? nullptr : tags_.corners.data();
+    mesh.crease_count = static_cast<int>(tags_.crease_sharpness.size());
+    mesh.crease_vertices = tags_.crease_vertices.empty() ? nullptr : tags_.crease_vertices.data();
+    mesh.crease_sharpness = tags_.crease_sharpness.empty() ? nullptr : tags_.crease_sharpness.data();
+    mesh.crease_method = tags_.crease_method;
 
     ccs_error e;
     std::memset(&e, 0, sizeof e);
@@ -124,7 +138,8 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
         if (e.face >= 0)
             where = face_location(e.face);
         else if (e.edge_v0 >= 0 && e.edge_v1 >= 0)
-            where = face_location(face_with_edge(obj_, e.edge_v0, e.edge_v1));
+            where = edge_location(e.edge_v0, e.edge_v1,
+                                  st == ccs_status_invalid_crease || st == ccs_status_semi_sharp_not_supported);
         else if (e.vertex >= 0)
             where = vertex_location(e.vertex);
         e.message[sizeof e.message - 1] = '\0';

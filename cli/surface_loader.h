@@ -35,7 +35,7 @@ public:
     bool load(const std::string &path, std::string &err,
               const BoundaryChoice &boundary = BoundaryChoice());
     // Builds the surface (memory bound, malloc, build, realloc down) with
-    // the boundary interpolation and corners of tags(). On failure `err`
+    // the boundary interpolation, corners and creases of tags(). On failure `err`
     // names the element ("file:line: status: message") and `status` is the
     // library's answer (ccs_status_invalid_argument for tags().error).
     bool build(const SchemeChoice &scheme, std::string &err,
@@ -50,6 +50,9 @@ public:
     // "file:line" of an input face / vertex (just "file" when unknown).
     std::string face_location(int face) const;
     std::string vertex_location(int vertex) const;
+    // An edge's: with `crease`, the line of its crease tag (the library
+    // refused that crease), else of a face using it.
+    std::string edge_location(int a, int b, bool crease) const;
 
     // Warnings about OBJ tags the tool does not honour (or overrides), one
     // per line, empty when none.

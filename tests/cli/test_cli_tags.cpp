@@ -5,6 +5,8 @@
 //     and vertices, boundary vertices of other than two faces and corners;
 //   - `t corner` vertices are interpolated (their limit point is the control
 //     point), also semi-sharp ones (rounded up, with a warning);
+//   - `t crease` and `t creasemethod` are honoured (test_cli_creases), with
+//     their own warning for semi-sharp values;
 //   - every other tag is named in one warning line, once per run, by every
 //     command; `smoothtriangles catmark` (the default rule) is not.
 // Usage: test_cli_tags PATH/TO/ccsmooth
@@ -105,8 +107,14 @@ int main(int argc, char **argv)
                            "t facevaryinginterpolateboundary 1/0/0 1\nt smoothtriangles 0/0/1 smooth\n"
                            "t vertexedit 0/0/0\nt corner 1/1/0 3 2.0\nt corner 1/1/0 5 0\nt corner 1/1/0 6 10\n");
     const std::string ignored_line =
-        tagged + ": warning: tags ignored (not supported yet): crease, vertexedit, creasemethod, "
-                 "facevaryinginterpolateboundary, smoothtriangles, hole\n";
+        tagged + ": warning: tags ignored (not supported yet): vertexedit, facevaryinginterpolateboundary, "
+                 "smoothtriangles, hole\n";
+    const int cube_lines = static_cast<int>(count(read_file(data_mesh("catmark_cube")), "\n"));
+    const std::string crease_line =
+        tagged + ":" + std::to_string(cube_lines + 1) +
+        ": warning: 1 crease tag edge has sharpness below 10: taken as infinitely sharp (semi-sharp creases are not "
+        "supported yet; t creasemethod chaikin at " + tagged + ":" + std::to_string(cube_lines + 5) +
+        " has no effect)\n";
     const std::string corner_line =
         tagged + ": warning: 1 corner tag vertex has sharpness below 10: taken as infinitely sharp (semi-sharp "
                  "corners are not supported); 1 corner tag vertex has sharpness 0: ignored (smooth)\n";
@@ -119,11 +127,12 @@ int main(int argc, char **argv)
         argv.insert(argv.end(), c.begin(), c.end());
         RunResult r = run(argv, "0 0.5 0.5\n");
         CHECK_MSG(r.status == 0 && count(r.err, ignored_line) == 1 && count(r.err, corner_line) == 1 &&
-                      count(r.err, "warning:") == 2,
+                      count(r.err, crease_line) == 1 && count(r.err, "warning:") == 3,
                   "%s: exit %d: %s", c[0].c_str(), r.status, r.err.c_str());
         if (c[0] == "info")
-            CHECK_MSG(contains(r.out, "tags not honoured: crease, vertexedit, creasemethod, "
-                                      "facevaryinginterpolateboundary, smoothtriangles, hole\n") &&
+            CHECK_MSG(contains(r.out, "tags not honoured: vertexedit, facevaryinginterpolateboundary, "
+                                      "smoothtriangles, hole\n") &&
+                          contains(r.out, "crease edges (infinitely sharp): 2, of them semi-sharp in the file: 1\n") &&
                           contains(r.out, "corners (interpolated vertices): 2: 2 tagged (t corner)") &&
                           contains(r.out, "semi-sharp corner tags (taken as infinitely sharp): 1\n"),
                       "info tagged: %s", r.out.c_str());
