@@ -42,6 +42,16 @@ if build_cli
     test('cli_curvature', test_cli_curvature, args: [ccsmooth_exe],
       suite: 'cli', timeout: 300)
 
+    # t crease through the tool: tag semantics, info, errors, and the
+    # tessellated crease on the B-spline of its polygon.
+    test_cli_creases = executable('test_cli_creases', 'test_cli_creases.cpp',
+      cpp_args: test_c_args,
+      include_directories: cli_test_inc,
+      link_with: gltf_load_lib,
+      dependencies: [cli_core_dep] + test_dep,
+      override_options: ['cpp_std=c++17'])
+    test('cli_creases', test_cli_creases, args: [ccsmooth_exe], suite: 'cli', timeout: 300)
+
     # Adaptive tessellation: error against the exact surface and size
     # against uniform levels (mesh_distance.h, tess_error.h); the benchmark
     # is built, not a test: build/tests/cli/bench_adaptive.

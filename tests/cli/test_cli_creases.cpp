@@ -1,0 +1,364 @@
+// Suite 'cli': `t crease` through the tool (issue 18).
+//   1. Tag semantics, as OpenSubdiv reads them, seen through `info` and the
+//      warnings: a later tag on an edge wins, negative sharpness is 0,
+//      sharpness 0 is dropped, a pair that is no edge is ignored with a
+//      file:line warning, semi-sharp values are taken as infinite with one
+//      warning; darts, crease and corner vertices counted.
+//   2. Reader errors reach the user as file:line: reason.
+//   3. Tessellation: a 2x2-split cube with its equator creased (s = 10): the
+//      glTF is watertight and its points on the equator lie on the uniform
+//      cubic B-spline of the 8 crease vertices (computed here, and checked
+//      on the open upper half, whose boundary it is); a cube with
+//      all 12 edges creased is the cube itself (flat faces: every point on
+//      the control cube, face centres at the face centroids).
+// Usage: test_cli_creases PATH/TO/ccsmooth
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "cli_test_util.h"
+#include "gltf_load.h"
+#include "obj_reader.h"
+
+using namespace clitest;
+
+namespace {
+
+std::string g_tool;
+
+// The cube [-1,1]^3 with each face split into 2x2 quads (26 vertices, all
+// of valence 4 but the 8 cube corners), counter-clockwise from outside; the
+// rows z = +-1 are shrunk by half in x and y, so that a crease along the
+// equator z = 0 changes the limit there (on the plain cube the smooth
+// equator is the crease's B-spline too).
+struct SplitCube {
+    std::map<std::array<int, 3>, int> index;  // lattice point -> 0-based vertex
+    std::string obj;
+    int at(int x, int y, int z) const { return index.at({x, y, z}); }
+    // " a b" with OBJ tag (0-based) indices.
+    std::string pair(std::array<int, 3> a, std::array<int, 3> b) const
+    {
+        return " " + std::to_string(index.at(a)) + " " + std::to_string(index.at(b));
+    }
+};
+
+// upper_only: only the faces at z >= 0 (an open mesh whose boundary is the
+// equator; its vertices below stay, in no face).
+SplitCube split_cube(bool upper_only = false)
+{
+    SplitCube c;
+    std::string verts, faces;
+    auto vertex = [&](std::array<int, 3> p) {
+        auto it = c.index.find(p);
+        if (it != c.index.end()) return it->second;
+        const int id = static_cast<int>(c.index.size());
+        c.index[p] = id;
+        const double shrink = p[2] == 0 ? 1.0 : 0.5;
+        verts += "v " + std::to_string(p[0] * shrink) + " " + std::to_string(p[1] * shrink) + " " +
+                 std::to_string(p[2]) + "\n";
+        return id;
+    };
+    for (int axis = 0; axis < 3; ++axis)
+        for (int sign = -1; sign <= 1; sign += 2) {
+            // e_b x e_c = e_axis; swapping u and v for the negative face.
+            const int b = (axis + 1) % 3, cc = (axis + 2) % 3;
+            const int ua = sign > 0 ? b : cc, va = sign > 0 ? cc : b;
+            for (int i = -1; i < 1; ++i)
+                for (int j = -1; j < 1; ++j) {
+                    int id[4];
+                    bool below = false;
+                    const int uv[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+                    for (int k = 0; k < 4; ++k) {
+                        std::array<int, 3> p{};
+                        p[static_cast<size_t>(axis)] = sign;
+                        p[static_cast<size_t>(ua)] = uv[k][0];
+                        p[static_cast<size_t>(va)] = uv[k][1];
+                        id[k] = vertex(p);
+                        below = below || p[2] < 0;
+                    }
+                    if (upper_only && below) continue;
+                    faces += "f " + std::to_string(id[0] + 1) + " " + std::to_string(id[1] + 1) + " " +
+                             std::to_string(id[2] + 1) + " " + std::to_string(id[3] + 1) + "\n";
+                }
+        }
+    c.obj = verts + faces;
+    return c;
+}
+
+// The equator z = 0, counter-clockwise seen from +z.
+const std::array<int, 3> kEquator[8] = {{1, 0, 0},  {1, 1, 0},   {0, 1, 0},  {-1, 1, 0},
+                                        {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}, {1, -1, 0}};
+
+size_t line_count(const std::string &s)
+{
+    size_t n = 0;
+    for (char ch : s) n += ch == '\n';
+    return n;
+}
+
+// Uniform cubic B-spline of the closed polygon P at segment i, t in [0,1].
+void bspline(const double (*P)[3], int n, int i, double t, double *out)
+{
+    const double w[4] = {(1 - t) * (1 - t) * (1 - t) / 6, (3 * t * t * t - 6 * t * t + 4) / 6,
+                         (-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6, t * t * t / 6};
+    for (int x = 0; x < 3; ++x) {
+        out[x] = 0;
+        for (int k = 0; k < 4; ++k) out[x] += w[k] * P[((i + k - 1) % n + n) % n][x];
+    }
+}
+
+double dist2(const double *a, const double *b)
+{
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+}
+
+// Distance from q to the closed B-spline: dense samples, then golden-section
+// refinement around the best one.
+double distance_to_bspline(const double (*P)[3], int n, const double *q)
+{
+    const int steps = 256;
+    int bi = 0;
+    double bt = 0, bd = 1e300, p[3];
+    for (int i = 0; i < n; ++i)
+        for (int s = 0; s <= steps; ++s) {
+            bspline(P, n, i, static_cast<double>(s) / steps, p);
+            const double d = dist2(p, q);
+            if (d < bd) { bd = d; bi = i; bt = static_cast<double>(s) / steps; }
+        }
+    double lo = std::max(0.0, bt - 1.0 / steps), hi = std::min(1.0, bt + 1.0 / steps);
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    for (int it = 0; it < 80; ++it) {
+        const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+        double pa[3], pb[3];
+        bspline(P, n, bi, a, pa);
+        bspline(P, n, bi, b, pb);
+        if (dist2(pa, q) < dist2(pb, q)) hi = b; else lo = a;
+    }
+    bspline(P, n, bi, (lo + hi) / 2, p);
+    return std::sqrt(std::min(bd, dist2(p, q)));
+}
+
+// Closed and consistently oriented after welding equal positions: every
+// directed edge once, with its reverse once. Returns the number of bad ones.
+long long watertight_defects(const GltfData &g)
+{
+    std::map<std::array<float, 3>, uint32_t> weld;
+    const std::vector<float> &pos = g["POSITION"];
+    std::vector<uint32_t> id(g.vertex_count);
+    for (size_t v = 0; v < g.vertex_count; ++v)
+        id[v] = weld.emplace(std::array<float, 3>{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]},
+                             static_cast<uint32_t>(weld.size()))
+                    .first->second;
+    std::unordered_map<uint64_t, int> directed;
+    long long bad = 0;
+    for (size_t t = 0; 3 * t < g.indices.size(); ++t) {
+        const uint32_t tri[3] = {id[g.indices[3 * t]], id[g.indices[3 * t + 1]], id[g.indices[3 * t + 2]]};
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) ++bad;
+        for (int k = 0; k < 3; ++k) ++directed[(static_cast<uint64_t>(tri[k]) << 32) | tri[(k + 1) % 3]];
+    }
+    for (const auto &kv : directed) {
+        auto rev = directed.find((kv.first << 32) | (kv.first >> 32));
+        if (kv.second != 1 || rev == directed.end() || rev->second != 1) ++bad;
+    }
+    return bad;
+}
+
+bool tessellate(const std::string &obj, const std::string &glb, int level, GltfData &g, RunResult &r)
+{
+    r = run({g_tool, "tessellate", obj, "-o", glb, "--level", std::to_string(level)});
+    std::string err;
+    if (r.status != 0) return false;
+    if (!load_gltf(glb, g, err)) {
+        r.err += "load_gltf: " + err;
+        return false;
+    }
+    return true;
+}
+
+void test_tags(const TempDir &dir)
+{
+    const SplitCube c = split_cube();
+    std::string loop;
+    for (int k = 0; k < 8; ++k) loop += c.pair(kEquator[k], kEquator[(k + 1) % 8]);
+    const std::string tags =
+        "t crease 16/1/0" + loop + " 10\n" +                                      // +1: the equator
+        "t crease 2/1/0" + c.pair(kEquator[2], kEquator[3]) + " 3\n" +            // +2: later wins: semi-sharp
+        "t crease 2/1/0" + c.pair({0, 0, 1}, {1, 0, 1}) + " 10\n" +               // +3: a dart at (0,0,1)
+        "t crease 2/1/0" + c.pair({1, 0, 0}, {1, 0, 1}) + " 12\n" +               // +4: (1,0,0) a corner
+        "t crease 4/2/0" + c.pair({0, 0, -1}, {1, 0, -1}) + c.pair({0, 0, -1}, {0, 1, -1}) + " 10 -2\n" +  // +5
+        "t crease 2/1/0" + c.pair({0, 0, 1}, {1, 1, 1}) + " 10\n" +               // +6: a diagonal
+        "t crease 2/1/0" + c.pair({0, 0, 1}, {0, 0, 1}) + " 10\n" +               // +7: no edge either
+        "t crease 2/1/0" + c.pair({1, 0, -1}, {0, 0, -1}) + " 0\n";               // +8: the +5 edge smooth
+    const std::string path = dir / "tags.obj";
+    write_file(path, c.obj + tags);
+    const size_t base = line_count(c.obj);
+    auto at = [&](size_t k) { return path + ":" + std::to_string(base + k); };
+    RunResult r = run({g_tool, "info", path});
+    CHECK_MSG(r.status == 0, "info tags: exit %d: %s", r.status, r.err.c_str());
+    const char *lines[] = {
+        "crease edges (infinitely sharp): 10, of them semi-sharp in the file: 1\n",
+        "crease tags: 16 pairs: 2 repeated (the later holds), 2 sharpness 0 (smooth), 2 not an edge (ignored)\n",
+        "interior crease vertices: 10: darts (one crease edge) 1, creases (two) 8, corners (three or more) 1\n",
+        "crease method: uniform (default)\n", "supported: yes\n"};
+    for (const char *l : lines) CHECK_MSG(contains(r.out, l), "info tags: no line '%s' in:\n%s", l, r.out.c_str());
+    const std::string not_edge = at(6) + ": warning: crease tag pair (" + std::to_string(c.at(0, 0, 1)) + ", " +
+                                 std::to_string(c.at(1, 1, 1)) +
+                                 ") is not an edge of the mesh: ignored (and 1 more such pairs)\n";
+    const std::string semi = at(2) + ": warning: 1 crease tag edge has sharpness below 10: taken as infinitely "
+                                     "sharp (semi-sharp creases are not supported yet)\n";
+    for (const char *cmd : {"info", "eval"}) {
+        RunResult w = run({g_tool, cmd, path}, "0 0.5 0.5\n");
+        size_t warnings = 0;
+        for (size_t i = w.err.find("warning:"); i != std::string::npos; i = w.err.find("warning:", i + 1)) ++warnings;
+        CHECK_MSG(w.status == 0 && contains(w.err, not_edge) && contains(w.err, semi) && warnings == 2,
+                  "%s warnings:\n%s\nexpected:\n%s%s", cmd, w.err.c_str(), not_edge.c_str(), semi.c_str());
+    }
+    // The chaikin note joins the semi-sharp warning; without semi-sharp
+    // values the method needs no word.
+    write_file(dir / "chaikin.obj", c.obj + tags + "t creasemethod 0/0/1 chaikin\n");
+    r = run({g_tool, "info", dir / "chaikin.obj"});
+    CHECK_MSG(contains(r.err, "(semi-sharp creases are not supported yet; t creasemethod chaikin at " +
+                                  (dir / "chaikin.obj") + ":" + std::to_string(base + 9) + " has no effect)\n") &&
+                  contains(r.out, "crease method: chaikin (t creasemethod at " + (dir / "chaikin.obj") + ":" +
+                                      std::to_string(base + 9) + ")\n"),
+              "chaikin: %s%s", r.err.c_str(), r.out.c_str());
+    write_file(dir / "chaikin10.obj", c.obj + "t crease 16/1/0" + loop + " 10\nt creasemethod 0/0/1 chaikin\n");
+    r = run({g_tool, "info", dir / "chaikin10.obj"});
+    CHECK_MSG(r.status == 0 && r.err.empty(), "chaikin, s = 10: %s", r.err.c_str());
+}
+
+void test_errors(const TempDir &dir)
+{
+    const SplitCube c = split_cube();
+    const size_t base = line_count(c.obj);
+    const struct {
+        const char *tag, *reason;
+    } cases[] = {
+        {"t crease 2/1/0 0 26 10\n", "crease tag vertex 26 beyond 26 vertices"},
+        {"t crease 3/1/0 0 1 2 10\n", "crease tag needs pairs of vertex indices, not 3"},
+        {"t crease 2/1/0 0 1 sharp\n", "bad sharpness 'sharp' in crease tag"},
+        {"t creasemethod 0/0/1 smooth\n", "unknown crease method 'smooth' (normal or chaikin)"},
+    };
+    for (const auto &k : cases) {
+        const std::string path = dir / "bad.obj";
+        write_file(path, c.obj + "# a comment\n" + k.tag);
+        RunResult r = run({g_tool, "info", path});
+        const std::string want = "ccsmooth: " + path + ":" + std::to_string(base + 2) + ": " + k.reason + "\n";
+        CHECK_MSG(r.status == 1 && r.err == want, "%s: exit %d, '%s', expected '%s'", k.tag, r.status,
+                  r.err.c_str(), want.c_str());
+    }
+}
+
+// half: the upper half alone, whose boundary is the equator: the same curve
+// (an infinitely sharp crease splits the surface into two open ones), a
+// check of this test against the library's boundaries.
+void test_equator(const TempDir &dir, bool half)
+{
+    const SplitCube c = split_cube(half);
+    const char *what = half ? "upper half (boundary)" : "equator crease";
+    std::string loop;
+    for (int k = 0; k < 8; ++k) loop += c.pair(kEquator[k], kEquator[(k + 1) % 8]);
+    const std::string path = dir / "equator.obj";
+    write_file(path, c.obj + (half ? std::string() : "t crease 16/1/0" + loop + " 10\n"));
+    const int level = 3;
+    GltfData g;
+    RunResult r;
+    if (!tessellate(path, dir / "equator.glb", level, g, r)) {
+        CHECK_MSG(false, "%s: exit %d: %s", what, r.status, r.err.c_str());
+        return;
+    }
+    if (!half) CHECK_MSG(watertight_defects(g) == 0, "equator: %lld watertightness defects", watertight_defects(g));
+    double P[8][3];
+    for (int k = 0; k < 8; ++k)
+        for (int x = 0; x < 3; ++x) P[k][x] = kEquator[k][static_cast<size_t>(x)];
+    // The surface is symmetric in z, so its points at z = 0 are the crease.
+    const std::vector<float> &pos = g["POSITION"];
+    size_t on = 0;
+    double worst = 0;
+    std::map<std::array<float, 3>, int> distinct;
+    for (size_t v = 0; v < g.vertex_count; ++v) {
+        if (std::fabs(pos[3 * v + 2]) > 1e-6) continue;
+        if (!distinct.emplace(std::array<float, 3>{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]}, 0).second) continue;
+        const double q[3] = {pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
+        worst = std::max(worst, distance_to_bspline(P, 8, q));
+        ++on;
+    }
+    std::printf("  %s: %zu points at z = 0, farthest %.3g from the B-spline\n", what, on, worst);
+    CHECK_MSG(on == static_cast<size_t>(8 << level), "%s: %zu points at z = 0, expected %d", what, on, 8 << level);
+    CHECK_MSG(worst < 1e-6, "%s: a point %.3g from the B-spline of the equator", what, worst);
+}
+
+void test_sharp_cube(const TempDir &dir)
+{
+    const std::string cube = data_mesh("catmark_cube");
+    ccs_obj o;
+    char msg[256];
+    CHECK(ccs_obj_load(cube.c_str(), &o, msg, sizeof msg) == 0);
+    std::string tags = "t crease 24/1/0";
+    std::map<std::pair<int, int>, int> seen;
+    for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f)
+        for (int k = 0; k < o.face_sizes[f]; ++k) {
+            const int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % o.face_sizes[f]];
+            if (seen.emplace(std::make_pair(std::min(a, b), std::max(a, b)), 0).second)
+                tags += " " + std::to_string(a) + " " + std::to_string(b);
+        }
+    CHECK(seen.size() == 12);
+    const std::string path = dir / "sharp_cube.obj";
+    write_file(path, read_file(cube) + tags + " 10\n");
+    GltfData g;
+    RunResult r;
+    if (tessellate(path, dir / "sharp_cube.glb", 3, g, r)) {
+        CHECK_MSG(watertight_defects(g) == 0, "sharp cube: %lld watertightness defects", watertight_defects(g));
+        // Every point on the plane of a control face, inside it: the control
+        // cube (a square prism of half-diagonal sqrt 2 in xy, z in [-1, 1]).
+        const std::vector<float> &pos = g["POSITION"];
+        double worst = 0;
+        for (size_t v = 0; v < g.vertex_count; ++v) {
+            const double x = pos[3 * v], y = pos[3 * v + 1], z = pos[3 * v + 2];
+            const double side = std::max(std::fabs(x + y), std::fabs(x - y)) / std::sqrt(2.0);
+            worst = std::max(worst, std::fabs(std::max(side, std::fabs(z)) - 1.0));
+        }
+        std::printf("  all-sharp cube: points %.3g off the control cube\n", worst);
+        CHECK_MSG(worst < 1e-6, "sharp cube: a point %.3g off the control cube", worst);
+    } else {
+        CHECK_MSG(false, "sharp cube: exit %d: %s", r.status, r.err.c_str());
+    }
+    // Face centres: the centroid of the face's control points.
+    std::string samples;
+    for (int f = 0; f < o.face_count; ++f) samples += std::to_string(f) + " 0.5 0.5\n";
+    r = run({g_tool, "eval", path}, samples);
+    std::istringstream in(r.out);
+    double worst = 0;
+    bool ok = r.status == 0;
+    for (int f = 0, at = 0; f < o.face_count && ok; at += o.face_sizes[f], ++f) {
+        double p[9], centroid[3] = {0, 0, 0};
+        for (int k = 0; k < 9 && ok; ++k) ok = static_cast<bool>(in >> p[k]);
+        for (int k = 0; k < 4; ++k)
+            for (int x = 0; x < 3; ++x) centroid[x] += o.positions[3 * o.face_vertices[at + k] + x] / 4;
+        if (ok) worst = std::max(worst, std::sqrt(dist2(p, centroid)));
+    }
+    CHECK_MSG(ok, "sharp cube eval: exit %d: %s", r.status, r.err.c_str());
+    std::printf("  all-sharp cube: face centres %.3g from the face centroids\n", worst);
+    CHECK_MSG(worst < 1e-12, "sharp cube: a face centre %.3g from its face's centroid", worst);
+    ccs_obj_free(&o);
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) return 2;
+    g_tool = argv[1];
+    TempDir dir;
+    test_tags(dir);
+    test_errors(dir);
+    test_equator(dir, true);
+    test_equator(dir, false);
+    test_sharp_cube(dir);
+    return TEST_RESULT();
+}
