@@ -154,7 +154,8 @@ int main(int argc, char **argv) {
         std::string path = dir + "/" + names[i] + ".obj";
         if (ccs_obj_load(path.c_str(), &o, err, sizeof err) != 0) { std::printf("%s: %s\n", names[i].c_str(), err); ++failures; continue; }
         std::string tags = o.ignored_tags;
-        bool ok_tags = o.corner_count == 0 && o.hole_count == 0 && (tags.empty() || tags == "smoothtriangles");
+        bool ok_tags = o.corner_count == 0 && o.hole_count == 0 && o.crease_count == 0 &&
+                       (tags.empty() || tags == "smoothtriangles");
         if (tags == "smoothtriangles") {
             // only the default rule ("catmark") keeps OpenSubdiv's defaults
             FILE *f = std::fopen(path.c_str(), "rb");
