@@ -41,6 +41,47 @@ using namespace clitest;
 
 namespace {
 
+// Sides of ptex faces that lie on a crease edge: (ptex face, side) with side
+// 0 v = 0, 1 u = 1, 2 v = 1, 3 u = 0 (a quad's edges 01, 12, 23, 30; an
+// n-gon's sub-face k has its half of edge k,k+1 at v = 0 and of k-1,k at
+// u = 0).
+std::vector<std::pair<int, int>> crease_ptex_sides(const ccs_obj &o, const ccs_cli::TagPlan &tags)
+{
+    std::vector<std::pair<int, int>> creased, out;
+    for (size_t i = 0; i < tags.crease_lines.size(); ++i) {
+        const int a = tags.crease_vertices[2 * i], b = tags.crease_vertices[2 * i + 1];
+        creased.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::sort(creased.begin(), creased.end());
+    auto is_crease = [&](int a, int b) {
+        return std::binary_search(creased.begin(), creased.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+    };
+    for (int f = 0, at = 0, ptex = 0; f < o.face_count; at += o.face_sizes[f], ++f) {
+        const int n = o.face_sizes[f];
+        const int *fv = &o.face_vertices[at];
+        if (n == 4) {
+            for (int k = 0; k < 4; ++k)
+                if (is_crease(fv[k], fv[(k + 1) % 4])) out.emplace_back(ptex, k);
+            ++ptex;
+            continue;
+        }
+        for (int k = 0; k < n; ++k, ++ptex) {
+            if (is_crease(fv[k], fv[(k + 1) % n])) out.emplace_back(ptex, 0);
+            if (is_crease(fv[(k + n - 1) % n], fv[k])) out.emplace_back(ptex, 3);
+        }
+    }
+    return out;
+}
+
+bool on_crease(const std::vector<std::pair<int, int>> &sides, const ccs_sample &q)
+{
+    for (const auto &s : sides)
+        if (s.first == q.face && ((s.second == 0 && q.v == 0) || (s.second == 1 && q.u == 1) ||
+                                  (s.second == 2 && q.v == 1) || (s.second == 3 && q.u == 0)))
+            return true;
+    return false;
+}
+
 std::string g_tool;
 
 struct Mode {
@@ -576,11 +617,13 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
     // 6. Unit normals that agree with the output's own geometry (except at
     // `t corner` vertices, where the surface has no normal: inside the mesh
     // the tip of a spike, which every sector leaves in one direction; on the
-    // boundary a kink between the sectors).
+    // boundary a kink between the sectors; and along creases, where each
+    // point has one side's normal).
     {
         const ccs_obj &o = mesh.obj();
         std::vector<const double *> spikes;
         for (int v : mesh.tags().corners) spikes.push_back(&o.positions[3 * static_cast<size_t>(v)]);
+        const std::vector<std::pair<int, int>> ptex_sides = crease_ptex_sides(o, mesh.tags());
         double worst_len = 0, worst_angle = 0, sum_angle = 0;
         for (size_t v = 0; v < V; ++v) {
             const float *n = &g["NORMAL"][3 * v];
@@ -592,7 +635,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                 const float *p = &g["POSITION"][3 * v];
                 spike = spike || std::fabs(p[0] - x[0]) + std::fabs(p[1] - x[1]) + std::fabs(p[2] - x[2]) < 1e-6 * diag;
             }
-            if (spike) continue;
+            if (spike || on_crease(ptex_sides, tm.sample(tm.vertex_point[v]))) continue;
             const double *f = &fd[3 * wid[v]];
             double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
             double c = (f[0] * n[0] + f[1] * n[1] + f[2] * n[2]) / (fl * len);
