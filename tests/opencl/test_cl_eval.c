@@ -131,6 +131,12 @@ static int load(const char *file, mesh *m)
  * their infinitely sharp creases. */
 static int g_boundary = ccs_boundary_edge_and_corner;
 static int g_ncrease, g_crease[8];
+/* The rounding gathered in a fan's relative net, in eps32 |S'| / r (see
+ * compare()): measured up to ~50 at boundary fans. At a dart of valence 3
+ * it measured 5.7e3 at r = 2.7e-11 (the dart's subdominant eigenvalue,
+ * 0.462, makes |S'| tend to 0 like r^0.11, so a bound in |S'| undercounts
+ * its net's size); the creased run allows 16384. */
+static double g_fan_rounding = 256;
 static double g_sharp[4] = {10, 10, 10, 10};
 
 static ccs_surface *build(const mesh *m, const ccs_scheme *sch)
@@ -210,7 +216,7 @@ static long compare(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *
         double side = ldexp(1.0, dmax), gu = q[i].u * side, gv = q[i].v * side;
         double ru = fabs(gu - floor(gu + 0.5)), rv = fabs(gv - floor(gv + 0.5)), r = sqrt(ru * ru + rv * rv) / side;
         double d1ref = fmax(n3(cpu + 3 * (n + i)), n3(cpu + 3 * (2 * n + i)));
-        double fan2 = 256 * 6e-8 * d1ref / (side * fmax(r, 1e-300));
+        double fan2 = g_fan_rounding * 6e-8 * d1ref / (side * fmax(r, 1e-300));
         for (int k = 1; k < (d2 ? 6 : 3); ++k) {
             const double *a = gpu + 3 * (k * n + i), *b = cpu + 3 * (k * n + i);
             double e = d3(a, b), ref = n3(b), tol = 1e-3 * ref + (k < 3 ? s1 : s2 + fan2);
@@ -221,8 +227,9 @@ static long compare(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *
             if (k < 3 && ref >= 1e-2 * diag && e / ref > me->d1_rel) me->d1_rel = e / ref;
             if (!(e <= tol)) {
                 if (bad++ < 5)
-                    fprintf(stderr, "%s: sample %zu (face %d, %.9g, %.9g): derivative %d error %.3g, |ref| %.3g\n", what,
-                            i, q[i].face, q[i].u, q[i].v, k, e, ref);
+                    fprintf(stderr, "%s: sample %zu (face %d, %.9g, %.9g): derivative %d error %.3g, |ref| %.3g "
+                            "(fan rounding: %.3g eps32 |S'| / r)\n", what, i, q[i].face, q[i].u, q[i].v, k, e, ref,
+                            e * side * fmax(r, 1e-300) / (6e-8 * d1ref));
             }
         }
     }
@@ -573,9 +580,11 @@ int main(int argc, char **argv)
     g_ncrease = 2;
     g_crease[0] = ms[0].verts[0]; g_crease[1] = ms[0].verts[1];
     g_crease[2] = ms[0].verts[1]; g_crease[3] = ms[0].verts[2];
+    g_fan_rounding = 16384;
     test_mesh(ctx, &ms[0], &cc, "CC creased", nrand / 5);
     test_mesh(ctx, &ms[0], NULL, "paper creased", nrand / 5);
     g_ncrease = 0;
+    g_fan_rounding = 256;
     test_batches(&ms[0]);
     test_selectors();
     test_errors();
