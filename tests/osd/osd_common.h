@@ -13,6 +13,9 @@
 
 #include <dirent.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -34,6 +37,62 @@ inline std::vector<std::string> obj_names(const std::string &dir) {
     }
     std::sort(names.begin(), names.end());
     return names;
+}
+
+// OpenSubdiv tags of an OBJ file, read as OpenSubdiv's regression harness
+// does: `crease` takes vertex pairs (one sharpness for all, or one per
+// pair), `corner` vertices; negative sharpness becomes 0. flags: 1 hole,
+// 2 hierarchical edit.
+inline bool read_sharpness_tags(const std::string &path, std::vector<int> &cverts, std::vector<float> &csharp,
+                                std::vector<int> &corners, std::vector<float> &vsharp, unsigned &flags) {
+    FILE *fp = std::fopen(path.c_str(), "r");
+    if (!fp) return false;
+    char line[8192];
+    flags = 0;
+    while (std::fgets(line, sizeof line, fp)) {
+        const char *p = line;
+        while (*p == ' ' || *p == '\t') ++p;
+        if (p[0] != 't' || (p[1] != ' ' && p[1] != '\t')) continue;
+        char name[64];
+        int ni = 0, nfl = 0, ns = 0, n = 0;
+        if (std::sscanf(p + 2, "%63s %d/%d/%d%n", name, &ni, &nfl, &ns, &n) < 4) continue;
+        p += 2 + n;
+        std::vector<int> ints;
+        std::vector<float> fl;
+        for (int i = 0; i < ni; ++i) {
+            char *end;
+            long x = std::strtol(p, &end, 10);
+            if (end == p) break;
+            ints.push_back((int)x);
+            p = end;
+        }
+        for (int i = 0; i < nfl; ++i) {
+            char *end;
+            float x = std::strtof(p, &end);
+            if (end == p) break;
+            fl.push_back(x);
+            p = end;
+        }
+        std::string nm = name;
+        if (nm == "crease" && !fl.empty()) {
+            for (size_t j = 0; j + 1 < ints.size(); j += 2) {
+                cverts.push_back(ints[j]);
+                cverts.push_back(ints[j + 1]);
+                csharp.push_back(std::max(0.0f, fl.size() > 1 ? fl[std::min(j / 2, fl.size() - 1)] : fl[0]));
+            }
+        } else if (nm == "corner" && !fl.empty()) {
+            for (size_t j = 0; j < ints.size(); ++j) {
+                corners.push_back(ints[j]);
+                vsharp.push_back(std::max(0.0f, fl.size() > 1 ? fl[std::min(j, fl.size() - 1)] : fl[0]));
+            }
+        } else if (nm == "hole") {
+            flags |= 1;
+        } else if (nm == "vertexedit" || nm == "edgeedit" || nm == "faceedit") {
+            flags |= 2;
+        }
+    }
+    std::fclose(fp);
+    return true;
 }
 
 // Catmark with OpenSubdiv's defaults (Catmark triangle rule, edge-only

@@ -1,0 +1,876 @@
+// Infinitely sharp creases (issue 18): plain Catmull-Clark
+// (ccs_rule_catmull_clark) with ccs_mesh.crease_* / sharp_vertices against
+// OpenSubdiv, as test_osd_boundary does for open meshes: Far::TopologyRefiner
+// (Sdc CATMARK, the same creases and corners as Sdc::Crease::SHARPNESS_INFINITE)
+// refined uniformly to level L, positions interpolated with PrimvarRefiner and
+// pushed to the limit with PrimvarRefiner::Limit; every refined vertex is
+// mapped to (ptex face, u, v) through the parent/child relations
+// (osd_common.h) and ccsmooth is evaluated there.
+//
+// Cases: every manifold mesh of tests/data/meshes with `t crease` or
+// `t corner` tags (no holes, no hierarchical edits, no interior vertex of 2
+// faces), every tag made infinitely sharp whatever its value (semi-sharp
+// files become infinitely sharp cases; tags on pairs that are no edge are
+// dropped, repeated ones kept once), and synthetic meshes (synthetic()):
+// crease lines through regular vertices and through vertices of valence 3, 5
+// and 6, closed loops on a torus and a cube, corners of 3 and 4 creases, a
+// crease turning at a vertex (one face on one side), creases ending at a
+// boundary, inside (darts, also at valence 3, 5 and 6) and single-edge
+// creases, sharp vertices inside and on a crease, a crease tag on a boundary
+// edge (no effect). Both boundary modes (ccs_boundary_edge_only /
+// VTX_BOUNDARY_EDGE_ONLY, ccs_boundary_edge_and_corner / EDGE_AND_CORNER).
+// ccsmooth gets the crease sharpness as 10, 12.5 or 1000 in turn (all
+// infinite), OpenSubdiv 10.
+//   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
+//   - normals: angle(N_ccs, du x dv) <= 1e-9 rad where OpenSubdiv's limit
+//     tangents are exact: smooth interior vertices of valence 4 and crease
+//     vertices whose counter-clockwise span from the leading to the
+//     trailing sharp edge (the side Sdc's crease tangent masks describe, in
+//     which ccsmooth is evaluated there) has 2 faces; elsewhere only reported;
+//   - darts: OpenSubdiv's Limit uses the smooth limit mask at a dart
+//     (Sdc::Scheme::ComputeVertexLimitMask), which is not the limit of the
+//     dart rules (the sharp edge's edge point is a midpoint, so the smooth
+//     mask is no left eigenvector of the dart's subdivision matrix). There
+//     the reference is the limit of OpenSubdiv's own refinement: the dart's
+//     1-ring (V, E_i, D_i) maps to itself under one step, so a one-ring mesh
+//     refined once by OpenSubdiv (PrimvarRefiner::Interpolate on unit
+//     vectors) gives the 1-ring's subdivision matrix S, and S^(2^k) by
+//     repeated squaring is 2^k more levels; k grows until two successive
+//     powers move V by <= 1e-16 x diagonal. The distance of OpenSubdiv's
+//     Limit there from this limit is printed (a finding, not a failure).
+//     The same construction at smooth vertices must reproduce Limit (a
+//     self-check of the matrix);
+//   - corners: `t corner` vertices given as corner_vertices and as
+//     sharp_vertices (sharpness 10, 11 or 1e6) give equal P and N, bit for
+//     bit; sharpness-0 crease tags change nothing, bit for bit;
+//   - errors: a crease that is no edge, a repeated crease, negative, NaN or
+//     infinite sharpness give ccs_status_invalid_crease naming the edge
+//     (err.edge_v0/edge_v1); a repeated or negative sharp vertex
+//     ccs_status_invalid_crease naming it (err.vertex); semi-sharp edge or
+//     vertex values ccs_status_semi_sharp_not_supported.
+//
+// --debug-perturb drops the first crease from ccsmooth's mesh (not from
+// OpenSubdiv's): the test must then fail (test_osd_creases_fails). --quick:
+// synthetic cases only.
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyLevel.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bf_crease.h"
+#include "bruteforce.h"
+#include "ccsmooth.h"
+#include "osd_common.h"
+
+using namespace OpenSubdiv;
+using ccs_osd::Pt;
+using ccs_osd::PtexLoc;
+
+namespace {
+
+const double pos_tol = 1e-12, nrm_tol = 1e-9, conv_tol = 1e-16;
+int failures = 0;
+bool perturb = false, quick = false;
+double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
+       g_worst_next_level = 0;
+int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
+
+double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+double dist3(const double *a, const double *b) {
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return norm3(d);
+}
+void cross3(const double *a, const double *b, double *c) {
+    c[0] = a[1] * b[2] - a[2] * b[1]; c[1] = a[2] * b[0] - a[0] * b[2]; c[2] = a[0] * b[1] - a[1] * b[0];
+}
+// Angle between two lines (the sign of a normal is not compared).
+double line_angle(const double *a, const double *b) {
+    double c[3];
+    cross3(a, b, c);
+    double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return std::atan2(norm3(c), std::fabs(dot));
+}
+
+// A mesh with infinitely sharp edges (pairs) and vertices.
+struct Case {
+    std::string name;
+    int nv;
+    std::vector<double> pos;
+    std::vector<int> sizes, verts;
+    std::vector<int> creases;   // 2 per crease
+    std::vector<int> corners;
+    std::vector<int> zero_tags; // 2 per edge tagged with sharpness 0 (smooth)
+};
+
+double diagonal(const Case &c) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (size_t i = 0; i < c.verts.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], c.pos[3 * c.verts[i] + k]);
+            hi[k] = std::max(hi[k], c.pos[3 * c.verts[i] + k]);
+        }
+    return dist3(lo, hi);
+}
+
+// ---------------------------------------------------------------- OpenSubdiv
+
+Far::TopologyRefiner *make_osd(const Case &c, bool ec) {
+    Sdc::Options opts;
+    opts.SetVtxBoundaryInterpolation(ec ? Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER
+                                        : Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    opts.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
+    std::vector<int> pairs(c.creases);
+    std::vector<float> cw(c.creases.size() / 2, Sdc::Crease::SHARPNESS_INFINITE);
+    pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
+    cw.resize(pairs.size() / 2, 0.0f);
+    std::vector<float> vw(c.corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
+    Far::TopologyDescriptor desc;
+    desc.numVertices = c.nv;
+    desc.numFaces = (int)c.sizes.size();
+    desc.numVertsPerFace = &c.sizes[0];
+    desc.vertIndicesPerFace = &c.verts[0];
+    desc.numCreases = (int)cw.size();
+    desc.creaseVertexIndexPairs = pairs.empty() ? 0 : &pairs[0];
+    desc.creaseWeights = cw.empty() ? 0 : &cw[0];
+    desc.numCorners = (int)vw.size();
+    desc.cornerVertexIndices = vw.empty() ? 0 : &c.corners[0];
+    desc.cornerWeights = vw.empty() ? 0 : &vw[0];
+    typedef Far::TopologyRefinerFactory<Far::TopologyDescriptor> Factory;
+    return Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, opts));
+}
+
+// A primvar of coefficients: the refined points as combinations of the
+// 1-ring's points.
+const int MAXW = 2 * CCS_FAN_CAP + 1;
+struct W {
+    double w[MAXW];
+    void Clear(void * = 0) { std::memset(w, 0, sizeof w); }
+    void AddWithWeight(W const &s, double x) {
+        for (int k = 0; k < MAXW; ++k) w[k] += x * s.w[k];
+    }
+};
+
+struct RingLimit {
+    bool ok;
+    double p[3];
+    int squarings;   // limit taken at level L + 2^squarings
+    double last_move; // |V| change of the last squaring / diagonal
+};
+
+// Limit of vertex v of `lev` (interior, quads around it, the level's
+// positions `pts`) under OpenSubdiv's own rules: S from one refinement of
+// the 1-ring by OpenSubdiv (same sharp edges at v), then S^(2^k).
+RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, int v, bool ec, double diag) {
+    RingLimit r;
+    r.ok = false;
+    r.squarings = 0;
+    r.last_move = 0;
+    Far::ConstIndexArray vf = lev.GetVertexFaces(v), ve = lev.GetVertexEdges(v);
+    Far::ConstLocalIndexArray vfl = lev.GetVertexFaceLocalIndices(v);
+    int n = vf.size();
+    if (lev.IsVertexBoundary(v) || n != ve.size() || 2 * n + 1 > MAXW) return r;
+    // local numbering: 0 = v, 1..n = edge ends, n+1..2n = face diagonals
+    Case ring;
+    std::vector<int> glob(1, v);
+    std::vector<int> edge_end(n), diag_of(n);
+    for (int i = 0; i < n; ++i) {
+        Far::ConstIndexArray ev = lev.GetEdgeVertices(ve[i]);
+        edge_end[i] = ev[0] == v ? ev[1] : ev[0];
+        glob.push_back(edge_end[i]);
+    }
+    for (int i = 0; i < n; ++i) {
+        Far::ConstIndexArray fv = lev.GetFaceVertices(vf[i]);
+        if (fv.size() != 4) return r;
+        diag_of[i] = fv[(vfl[i] + 2) % 4];
+        glob.push_back(diag_of[i]);
+    }
+    std::vector<int> sorted(glob);
+    std::sort(sorted.begin(), sorted.end());
+    if (std::unique(sorted.begin(), sorted.end()) != sorted.end()) return r;  // not a disk
+    int m = 2 * n + 1;
+    std::vector<int> local_of(lev.GetNumVertices(), -1);
+    for (int j = 0; j < m; ++j) local_of[glob[j]] = j;
+    ring.name = "ring";
+    ring.nv = m;
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < 3; ++k) ring.pos.push_back(pts[glob[j]].p[k]);
+    for (int i = 0; i < n; ++i) {
+        Far::ConstIndexArray fv = lev.GetFaceVertices(vf[i]);
+        ring.sizes.push_back(4);
+        for (int q = 0; q < 4; ++q) ring.verts.push_back(local_of[fv[q]]);
+    }
+    for (int i = 0; i < n; ++i)
+        if (lev.GetEdgeSharpness(ve[i]) >= Sdc::Crease::SHARPNESS_INFINITE) {
+            ring.creases.push_back(0);
+            ring.creases.push_back(1 + i);
+        }
+    Far::TopologyRefiner *ref = make_osd(ring, ec);
+    if (!ref) return r;
+    ref->RefineUniform(Far::TopologyRefiner::UniformOptions(1));
+    const Far::TopologyLevel &l0 = ref->GetLevel(0), &l1 = ref->GetLevel(1);
+    std::vector<W> src(m), dst(l1.GetNumVertices());
+    for (int j = 0; j < m; ++j) { src[j].Clear(); src[j].w[j] = 1; }
+    Far::PrimvarRefinerReal<double>(*ref).Interpolate(1, src, dst);
+    // the child of each 1-ring point, in the same local order
+    std::vector<int> child(m);
+    child[0] = l0.GetVertexChildVertex(0);
+    for (int i = 0; i < n; ++i) {
+        child[1 + i] = l0.GetEdgeChildVertex(l0.FindEdge(0, 1 + i));
+        Far::ConstIndexArray f0 = l0.GetVertexFaces(0);
+        for (int q = 0; q < f0.size(); ++q) {
+            Far::ConstIndexArray fv = l0.GetFaceVertices(f0[q]);
+            if (std::find(fv.begin(), fv.end(), n + 1 + i) != fv.end()) child[n + 1 + i] = l0.GetFaceChildVertex(f0[q]);
+        }
+    }
+    delete ref;
+    std::vector<double> S(m * m), T(m * m);
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < m; ++k) S[j * m + k] = dst[child[j]].w[k];
+    double prev[3] = {pts[v].p[0], pts[v].p[1], pts[v].p[2]};
+    for (int it = 1; it <= 40; ++it) {
+        for (int j = 0; j < m; ++j)
+            for (int k = 0; k < m; ++k) {
+                double s = 0;
+                for (int q = 0; q < m; ++q) s += S[j * m + q] * S[q * m + k];
+                T[j * m + k] = s;
+            }
+        S.swap(T);
+        double p[3] = {0, 0, 0};
+        for (int k = 0; k < m; ++k)
+            for (int c = 0; c < 3; ++c) p[c] += S[k] * ring.pos[3 * k + c];
+        r.last_move = dist3(p, prev) / diag;
+        std::memcpy(r.p, p, sizeof p);
+        std::memcpy(prev, p, sizeof p);
+        r.squarings = it;
+        if (it >= 4 && r.last_move <= conv_tol) { r.ok = true; break; }
+    }
+    return r;
+}
+
+// The two sharp edges of a crease vertex (Sdc's GetSharpEdgePairOfCrease:
+// the first two in the vertex's edge order) and the faces between them.
+bool crease_span(const Far::TopologyLevel &lev, int v, int &first_face, int &span) {
+    Far::ConstIndexArray ve = lev.GetVertexEdges(v);
+    int ends[2], k = 0;
+    for (int i = 0; i < ve.size() && k < 2; ++i)
+        if (lev.GetEdgeSharpness(ve[i]) >= Sdc::Crease::SHARPNESS_INFINITE) ends[k++] = i;
+    if (k < 2) return false;
+    first_face = ends[0];
+    span = ends[1] - ends[0];
+    return true;
+}
+
+// ------------------------------------------------------------------ ccsmooth
+
+struct Built {
+    std::vector<double> mem;
+    ccs_surface *s;
+};
+
+enum CornerForm { CORNERS_AS_CORNERS, CORNERS_AS_SHARP };
+
+ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, Built &b, ccs_error *err) {
+    static const double esharp[3] = {10.0, 12.5, 1000.0}, vsharp[3] = {10.0, 11.0, 1e6};
+    std::vector<int> pairs(c.creases);
+    if (perturb && pairs.size() >= 2) pairs.erase(pairs.begin(), pairs.begin() + 2);
+    std::vector<double> sh;
+    for (size_t i = 0; i < pairs.size() / 2; ++i) sh.push_back(esharp[i % 3]);
+    if (with_zero) {
+        pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
+        sh.resize(pairs.size() / 2, 0.0);
+    }
+    std::vector<double> vs;
+    for (size_t i = 0; i < c.corners.size(); ++i) vs.push_back(vsharp[i % 3]);
+    ccs_mesh m;
+    std::memset(&m, 0, sizeof m);
+    m.vertex_count = c.nv; m.positions = &c.pos[0];
+    m.face_count = (int)c.sizes.size(); m.face_sizes = &c.sizes[0]; m.face_vertices = &c.verts[0];
+    m.boundary = ec ? ccs_boundary_edge_and_corner : ccs_boundary_edge_only;
+    m.crease_count = (int)sh.size();
+    m.crease_vertices = pairs.empty() ? 0 : &pairs[0];
+    m.crease_sharpness = sh.empty() ? 0 : &sh[0];
+    if (cf == CORNERS_AS_CORNERS) {
+        m.corner_count = (int)c.corners.size();
+        m.corner_vertices = c.corners.empty() ? 0 : &c.corners[0];
+    } else {
+        m.sharp_vertex_count = (int)c.corners.size();
+        m.sharp_vertices = c.corners.empty() ? 0 : &c.corners[0];
+        m.vertex_sharpness = vs.empty() ? 0 : &vs[0];
+    }
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0};
+    size_t bound = 0;
+    std::memset(err, 0, sizeof *err);
+    ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
+    if (st != ccs_status_ok) return st;
+    b.mem.assign(bound / 8 + 1, 0.0);
+    return ccs_surface_build(&m, &cc, &b.mem[0], bound, &b.s, err);
+}
+
+struct Eval {
+    std::vector<double> P, N;
+    std::vector<unsigned char> flags;
+};
+
+bool evaluate(const Built &b, const std::vector<ccs_sample> &smp, Eval &e, ccs_error *err) {
+    size_t n = smp.size();
+    e.P.assign(3 * n, 0); e.N.assign(3 * n, 0); e.flags.assign(n, 0);
+    ccs_outputs out;
+    std::memset(&out, 0, sizeof out);
+    out.P = &e.P[0]; out.N = &e.N[0]; out.flags = &e.flags[0];
+    return CCS_SUCCEEDED(ccs_surface_evaluate(b.s, &smp[0], n, &out, err));
+}
+
+// --------------------------------------------------------------- comparison
+
+const char *rule_name(Sdc::Crease::Rule r) {
+    switch (r) {
+    case Sdc::Crease::RULE_SMOOTH: return "smooth";
+    case Sdc::Crease::RULE_DART: return "dart";
+    case Sdc::Crease::RULE_CREASE: return "crease";
+    case Sdc::Crease::RULE_CORNER: return "corner";
+    default: return "?";
+    }
+}
+
+// The ccsmooth variants that must equal the plain build bit for bit.
+void check_equal_variants(const Case &c, bool ec, const std::vector<ccs_sample> &smp, const Eval &ref,
+                          const char *mode, int &bad) {
+    for (int variant = 0; variant < 2; ++variant) {
+        if (variant == 0 && c.corners.empty()) continue;
+        if (variant == 1 && c.zero_tags.empty()) continue;
+        Built b;
+        ccs_error err;
+        Eval e;
+        ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, b, &err);
+        const char *what = variant == 0 ? "corners as sharp_vertices" : "sharpness-0 tags";
+        if (st != ccs_status_ok || !evaluate(b, smp, e, &err)) {
+            std::printf("  %s %s: %s: %s (%s)  FAIL\n", c.name.c_str(), mode, what, ccs_status_string(st), err.message);
+            ++bad;
+        } else if (std::memcmp(&e.P[0], &ref.P[0], e.P.size() * sizeof(double)) ||
+                   std::memcmp(&e.N[0], &ref.N[0], e.N.size() * sizeof(double))) {
+            std::printf("  %s %s: %s differ from the plain build  FAIL\n", c.name.c_str(), mode, what);
+            ++bad;
+        }
+    }
+}
+
+// The 1-ring limit of each dart at level L against that of its child at
+// level L + 1 of the full refinement: equal when the one-ring mesh
+// subdivides as the whole mesh does around the dart. Returns the largest
+// difference / diagonal.
+double check_darts_next_level(const Case &c, bool ec, int level, const std::vector<int> &darts,
+                              const std::vector<RingLimit> &limits, double diag, int &bad) {
+    Far::TopologyRefiner *ref = make_osd(c, ec);
+    std::vector<Pt> refined, lp, ldu, ldv;
+    ccs_osd::refine_and_limit(*ref, level + 1, c.nv, &c.pos[0], refined, lp, ldu, ldv);
+    double worst = 0;
+    for (size_t k = 0; k < darts.size(); ++k) {
+        int child = ref->GetLevel(level).GetVertexChildVertex(darts[k]);
+        RingLimit r = ring_limit(ref->GetLevel(level + 1), refined, child, ec, diag);
+        double d = r.ok ? dist3(r.p, limits[k].p) / diag : 1.0;
+        worst = std::max(worst, d);
+        if (!(d <= pos_tol) && bad++ < 6)
+            std::printf("  %s: dart %d: 1-ring limit at level %d and at %d differ by %.3g  FAIL\n", c.name.c_str(),
+                        darts[k], level, level + 1, d);
+    }
+    delete ref;
+    return worst;
+}
+
+void run_case(const Case &c, bool ec, int level) {
+    const char *mode = ec ? "edge+corner" : "edge-only";
+    double diag = diagonal(c);
+    Built b;
+    ccs_error err;
+    ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, b, &err);
+    ++g_runs;
+    if (st != ccs_status_ok) {
+        std::printf("%-30s %-11s ccs_surface_build: %s (%s)  FAIL\n", c.name.c_str(), mode, ccs_status_string(st),
+                    err.message);
+        ++failures;
+        return;
+    }
+    Far::TopologyRefiner *ref = make_osd(c, ec);
+    if (!ref) { std::printf("%s: OpenSubdiv refiner failed  FAIL\n", c.name.c_str()); ++failures; return; }
+    std::vector<Pt> refined, lp, ldu, ldv;
+    ccs_osd::refine_and_limit(*ref, level, c.nv, &c.pos[0], refined, lp, ldu, ldv);
+    std::vector<PtexLoc> loc;
+    std::vector<std::vector<PtexLoc> > fc;
+    if (!ccs_osd::map_vertices_ptex(*ref, (int)c.sizes.size(), &c.sizes[0], loc, &fc)) {
+        std::printf("%s: vertex mapping failed  FAIL\n", c.name.c_str()); ++failures; delete ref; return;
+    }
+    const Far::TopologyLevel &ll = ref->GetLevel(level);
+    // one sample per used vertex; at a crease vertex in the face that starts
+    // the span Sdc's crease tangents describe
+    std::vector<int> idx;
+    std::vector<ccs_sample> smp;
+    std::vector<char> exact_tangents;
+    for (int i = 0; i < ll.GetNumVertices(); ++i) {
+        Far::ConstIndexArray vf = ll.GetVertexFaces(i);
+        if (vf.size() == 0) continue;
+        Sdc::Crease::Rule rule = ll.GetVertexRule(i);
+        int face = 0, span = 0;
+        bool exact = rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) && vf.size() == 4;
+        if (rule == Sdc::Crease::RULE_CREASE && crease_span(ll, i, face, span)) exact = span == 2;
+        PtexLoc q = fc[vf[face]][ll.GetVertexFaceLocalIndices(i)[face]];
+        ccs_sample s = {q.ptex, q.u, q.v};
+        smp.push_back(s);
+        idx.push_back(i);
+        exact_tangents.push_back(exact);
+    }
+    Eval e;
+    if (!evaluate(b, smp, e, &err)) {
+        std::printf("%s: evaluate: %s  FAIL\n", c.name.c_str(), err.message); ++failures; delete ref; return;
+    }
+    int n = (int)smp.size(), bad = 0, darts = 0, selfchecks = 0;
+    double worst_p = 0, worst_n = 0, worst_nu = 0, worst_dart_osd = 0, worst_move = 0;
+    int max_sq = 0;
+    std::vector<int> dart_ids;
+    std::vector<RingLimit> dart_limits;
+    for (int k = 0; k < n; ++k) {
+        int i = idx[k];
+        Sdc::Crease::Rule rule = ll.GetVertexRule(i);
+        const double *want = lp[i].p;
+        RingLimit rl;
+        if (rule == Sdc::Crease::RULE_DART || (rule == Sdc::Crease::RULE_SMOOTH && selfchecks < 8 &&
+                                                !ll.IsVertexBoundary(i))) {
+            rl = ring_limit(ll, refined, i, ec, diag);
+            if (!rl.ok) {
+                std::printf("  %s %s: vertex %d (%s): the 1-ring limit did not converge (%.3g after 2^%d levels)  FAIL\n",
+                            c.name.c_str(), mode, i, rule_name(rule), rl.last_move, rl.squarings);
+                ++bad;
+                continue;
+            }
+            worst_move = std::max(worst_move, rl.last_move);
+            max_sq = std::max(max_sq, rl.squarings);
+            double dev = dist3(rl.p, lp[i].p) / diag;
+            if (rule == Sdc::Crease::RULE_DART) {
+                ++darts;
+                worst_dart_osd = std::max(worst_dart_osd, dev);
+                want = rl.p;
+                dart_ids.push_back(i);
+                dart_limits.push_back(rl);
+            } else {  // self-check: at a smooth vertex the 1-ring limit is Limit's
+                ++selfchecks;
+                g_worst_selfcheck = std::max(g_worst_selfcheck, dev);
+                if (!(dev <= pos_tol)) {
+                    std::printf("  %s %s: self-check vertex %d: 1-ring limit %.3g from Limit  FAIL\n", c.name.c_str(),
+                                mode, i, dev);
+                    ++bad;
+                }
+            }
+        }
+        double ep = dist3(&e.P[3 * k], want) / diag;
+        double on[3];
+        cross3(ldu[i].p, ldv[i].p, on);
+        double ang = norm3(on) > 0 ? line_angle(on, &e.N[3 * k]) : 0;
+        bool exact = exact_tangents[k] != 0;
+        worst_p = std::max(worst_p, ep);
+        if (exact) worst_n = std::max(worst_n, ang);
+        else worst_nu = std::max(worst_nu, ang);
+        if (!(ep <= pos_tol) || (exact && !(ang <= nrm_tol))) {
+            if (bad++ < 6)
+                std::printf("  %s %s: vertex %d [%s, %d faces] at ptex %d (%.9g, %.9g): ccs (%.17g %.17g %.17g) "
+                            "want (%.17g %.17g %.17g) rel %.3g, normal angle %.3g rad%s  FAIL\n",
+                            c.name.c_str(), mode, i, rule_name(rule), ll.GetVertexFaces(i).size(), smp[k].face,
+                            smp[k].u, smp[k].v, e.P[3 * k], e.P[3 * k + 1], e.P[3 * k + 2], want[0], want[1], want[2],
+                            ep, ang, exact ? "" : " (not checked)");
+        }
+    }
+    check_equal_variants(c, ec, smp, e, mode, bad);
+    double next_level = dart_ids.empty() ? 0 : check_darts_next_level(c, ec, level, dart_ids, dart_limits, diag, bad);
+    g_worst_next_level = std::max(g_worst_next_level, next_level);
+    failures += bad;
+    g_points += n;
+    g_darts += darts;
+    g_selfchecks += selfchecks;
+    g_worst_p = std::max(g_worst_p, worst_p);
+    g_worst_n = std::max(g_worst_n, worst_n);
+    g_worst_n_unchecked = std::max(g_worst_n_unchecked, worst_nu);
+    g_worst_dart_osd = std::max(g_worst_dart_osd, worst_dart_osd);
+    char dart_note[160] = "";
+    if (darts)
+        std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e",
+                      darts, max_sq, worst_move, worst_dart_osd, next_level);
+    std::printf("%-30s %-11s L=%d %6d points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
+                c.name.c_str(), mode, level, n, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
+    delete ref;
+}
+
+// --------------------------------------------------------------- mesh files
+
+// `t crease` pairs and `t corner` vertices of an OBJ file; their values are
+// ignored: every tag is made infinitely sharp.
+bool read_tags(const std::string &path, Case &c, unsigned &flags) {
+    std::vector<float> csharp, vsharp;
+    return ccs_osd::read_sharpness_tags(path, c.creases, csharp, c.corners, vsharp, flags);
+}
+
+// Keeps the crease tags on edges of the mesh, each edge once, and each
+// corner once. Returns the number of tags dropped.
+int clean_tags(Case &c, const bc_mesh &m) {
+    std::set<std::pair<int, int> > seen;
+    std::vector<int> keep;
+    int dropped = 0;
+    for (size_t i = 0; i + 1 < c.creases.size(); i += 2) {
+        int a = c.creases[i], b = c.creases[i + 1];
+        std::pair<int, int> key(std::min(a, b), std::max(a, b));
+        if (a < 0 || b < 0 || a >= c.nv || b >= c.nv || bc_find_edge(&m, a, b) < 0 || !seen.insert(key).second) {
+            ++dropped;
+            continue;
+        }
+        keep.push_back(a);
+        keep.push_back(b);
+    }
+    c.creases.swap(keep);
+    std::sort(c.corners.begin(), c.corners.end());
+    c.corners.erase(std::unique(c.corners.begin(), c.corners.end()), c.corners.end());
+    return dropped;
+}
+
+int run_files() {
+    std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
+    std::vector<std::string> names = ccs_osd::obj_names(dir);
+    int meshes = 0;
+    for (size_t i = 0; i < names.size(); ++i) {
+        Case c;
+        c.name = names[i];
+        std::string path = dir + "/" + names[i] + ".obj";
+        int nv = 0, nf = 0, *sizes = 0, *verts = 0;
+        double *pos = 0;
+        char err[256];
+        unsigned flags = 0;
+        if (bf_obj_load(path.c_str(), &nv, &pos, &nf, &sizes, &verts, err, sizeof err) || !read_tags(path, c, flags)) {
+            std::printf("%s: cannot read  FAIL\n", names[i].c_str());
+            ++failures;
+            continue;
+        }
+        int total = 0;
+        for (int f = 0; f < nf; ++f) total += sizes[f];
+        c.nv = nv;
+        c.pos.assign(pos, pos + 3 * nv);
+        c.sizes.assign(sizes, sizes + nf);
+        c.verts.assign(verts, verts + total);
+        std::free(pos); std::free(sizes); std::free(verts);
+        if (c.creases.empty() && c.corners.empty()) continue;
+        if (flags) {
+            std::printf("%-30s skipped (%s)\n", c.name.c_str(), flags & 1 ? "hole" : "hierarchical edit");
+            continue;
+        }
+        bc_mesh probe;
+        unsigned probs = 0;
+        if (bc_mesh_build(&probe, c.nv, &c.pos[0], nf, &c.sizes[0], &c.verts[0], 0, 0, 0, 0, 0, 0, 0, 0, &probs,
+                          err, sizeof err)) {  // frees itself
+            std::printf("%-30s skipped (%s)\n", c.name.c_str(), err);
+            continue;
+        }
+        int dropped = clean_tags(c, probe);
+        bc_mesh_free(&probe);
+        if (dropped) std::printf("%-30s note: %d crease tags on no edge or repeated, dropped\n", c.name.c_str(), dropped);
+        for (int ec = 0; ec < 2; ++ec) run_case(c, ec == 0, total > 1000 ? 2 : 3);
+        ++meshes;
+    }
+    return meshes;
+}
+
+// ---------------------------------------------------------- synthetic cases
+
+// A disk of n sectors, each an s x s grid of quads, around a centre of
+// valence n (n = 4: a regular grid), with a bump in z. Vertex (k, i, j) of
+// sector k sits at i e_k + j e_{k+1}; spoke k is the line i e_k.
+struct Disk {
+    int n, s;
+    Case c;
+    std::vector<int> id;
+    int key(int k, int i, int j) const {
+        k %= n;
+        if (i == 0 && j == 0) return 0;
+        if (i == 0) { k = (k + 1) % n; i = j; j = 0; }
+        return (k * (s + 1) + i) * (s + 1) + j;
+    }
+    int at(int k, int i, int j) const { return id[key(k, i, j)]; }
+    // spoke k from ring a to ring b made a crease
+    void spoke(int k, int a, int b) {
+        for (int i = a; i < b; ++i) { c.creases.push_back(at(k, i, 0)); c.creases.push_back(at(k, i + 1, 0)); }
+    }
+};
+
+Disk make_disk(int n, int s, const std::string &name) {
+    Disk d;
+    d.n = n; d.s = s; d.c.name = name;
+    d.id.assign(n * (s + 1) * (s + 1), -1);
+    const double pi = 3.14159265358979323846;
+    int nv = 0;
+    for (int k = 0; k < n; ++k)
+        for (int i = 0; i <= s; ++i)
+            for (int j = 0; j <= s; ++j) {
+                int &slot = d.id[d.key(k, i, j)];
+                if (slot >= 0) continue;
+                slot = nv++;
+                double a0 = 2 * pi * k / n, a1 = 2 * pi * (k + 1) / n;
+                double x = i * std::cos(a0) + j * std::cos(a1), y = i * std::sin(a0) + j * std::sin(a1);
+                d.c.pos.push_back(x);
+                d.c.pos.push_back(y);
+                d.c.pos.push_back(0.3 * std::sin(0.9 * x + 0.2) * std::cos(0.7 * y - 0.1) + 0.05 * x * y);
+            }
+    d.c.nv = nv;
+    for (int k = 0; k < n; ++k)
+        for (int i = 0; i < s; ++i)
+            for (int j = 0; j < s; ++j) {
+                int q[4] = {d.at(k, i, j), d.at(k, i + 1, j), d.at(k, i + 1, j + 1), d.at(k, i, j + 1)};
+                d.c.sizes.push_back(4);
+                d.c.verts.insert(d.c.verts.end(), q, q + 4);
+            }
+    return d;
+}
+
+// A torus of a x b quads (closed, regular); vertex (i, j) = ring i, point j.
+struct Torus {
+    int a, b;
+    Case c;
+    int at(int i, int j) const { return ((i % a + a) % a) * b + (j % b + b) % b; }
+};
+
+Torus make_torus(int a, int b, const std::string &name) {
+    Torus t;
+    t.a = a; t.b = b; t.c.name = name; t.c.nv = a * b;
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < a; ++i)
+        for (int j = 0; j < b; ++j) {
+            double u = 2 * pi * i / a, v = 2 * pi * j / b, r = 0.7 + 0.1 * std::sin(3 * u);
+            t.c.pos.push_back((2 + r * std::cos(v)) * std::cos(u));
+            t.c.pos.push_back((2 + r * std::cos(v)) * std::sin(u));
+            t.c.pos.push_back(r * std::sin(v) + 0.05 * std::cos(2 * u));
+        }
+    for (int i = 0; i < a; ++i)
+        for (int j = 0; j < b; ++j) {
+            int q[4] = {t.at(i, j), t.at(i + 1, j), t.at(i + 1, j + 1), t.at(i, j + 1)};
+            t.c.sizes.push_back(4);
+            t.c.verts.insert(t.c.verts.end(), q, q + 4);
+        }
+    return t;
+}
+
+Case make_cube(const std::string &name) {
+    static const double p[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                   {-1, -1, 1}, {1, -1, 1}, {1.2, 1.1, 0.9}, {-1, 1, 1}};
+    static const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    Case c;
+    c.name = name;
+    c.nv = 8;
+    c.pos.assign(&p[0][0], &p[0][0] + 24);
+    for (int i = 0; i < 6; ++i) { c.sizes.push_back(4); c.verts.insert(c.verts.end(), f[i], f[i] + 4); }
+    return c;
+}
+
+void add_edge(Case &c, int a, int b) { c.creases.push_back(a); c.creases.push_back(b); }
+
+std::vector<Case> synthetic() {
+    std::vector<Case> out;
+    {   // straight lines through a regular grid (boundary to boundary) and
+        // through a crease vertex of valence 3, 5, 6
+        Disk d = make_disk(4, 3, "syn_line_v4");
+        d.spoke(0, 0, 3); d.spoke(2, 0, 3);
+        // sharpness-0 tags on two other edges: smooth
+        d.c.zero_tags.push_back(d.at(1, 0, 0)); d.c.zero_tags.push_back(d.at(1, 1, 0));
+        d.c.zero_tags.push_back(d.at(1, 1, 1)); d.c.zero_tags.push_back(d.at(1, 2, 1));
+        out.push_back(d.c);
+        Disk e = make_disk(3, 3, "syn_crease_v3");   // sides of 1 and 2 faces
+        e.spoke(0, 0, 3); e.spoke(1, 0, 3);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_crease_v5");
+        f.spoke(0, 0, 3); f.spoke(2, 0, 3);
+        out.push_back(f.c);
+        Disk g = make_disk(6, 3, "syn_crease_v6");
+        g.spoke(0, 0, 3); g.spoke(3, 0, 3);
+        out.push_back(g.c);
+    }
+    {   // a crease turning at a regular vertex: one face on one side
+        Disk d = make_disk(4, 3, "syn_turn_v4");
+        d.spoke(0, 0, 3); d.spoke(1, 0, 3);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 3, "syn_turn_v5");
+        e.spoke(0, 0, 3); e.spoke(1, 0, 2);   // the second leg ends inside: a dart
+        out.push_back(e.c);
+    }
+    {   // corners where 3 creases meet (valence 4 and 5)
+        Disk d = make_disk(4, 3, "syn_corner3_v4");
+        d.spoke(0, 0, 3); d.spoke(1, 0, 3); d.spoke(2, 0, 3);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 3, "syn_corner3_v5");
+        e.spoke(0, 0, 2); e.spoke(2, 0, 3); e.spoke(3, 0, 1);
+        out.push_back(e.c);
+    }
+    {   // creases ending inside (darts): at a regular vertex, a single edge,
+        // at extraordinary vertices of valence 3, 5 and 6
+        Disk d = make_disk(4, 3, "syn_dart_ends");
+        d.spoke(0, 0, 2); d.spoke(2, 0, 1);
+        out.push_back(d.c);
+        Disk e = make_disk(4, 3, "syn_single_edge");
+        e.spoke(1, 1, 2);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_dart_v5");      // crease from the EV to the boundary
+        f.spoke(0, 0, 3);
+        out.push_back(f.c);
+        Disk g = make_disk(3, 3, "syn_dart_v3");
+        g.spoke(1, 0, 3);
+        out.push_back(g.c);
+        Disk h = make_disk(6, 3, "syn_dart_v6_inside");  // darts at the EV and inside
+        h.spoke(0, 0, 2);
+        out.push_back(h.c);
+        Disk k = make_disk(5, 3, "syn_single_edge_v5");  // one edge at the EV
+        k.spoke(3, 0, 1);
+        out.push_back(k.c);
+    }
+    {   // sharp vertices: inside a regular grid, at a valence-5 centre, on a
+        // crease, at a crease end
+        Disk d = make_disk(4, 3, "syn_sharp_interior");
+        d.c.corners.push_back(d.at(1, 1, 1));
+        d.c.corners.push_back(d.at(3, 2, 1));
+        out.push_back(d.c);
+        Disk e = make_disk(5, 3, "syn_sharp_v5");
+        e.c.corners.push_back(e.at(0, 0, 0));
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_sharp_on_crease");
+        f.spoke(0, 0, 3); f.spoke(2, 0, 3);
+        f.c.corners.push_back(f.at(0, 1, 0));
+        f.c.corners.push_back(f.at(0, 0, 0));
+        f.c.corners.push_back(f.at(4, 2, 1));
+        out.push_back(f.c);
+        Disk g = make_disk(4, 3, "syn_sharp_dart_end");
+        g.spoke(0, 0, 2);
+        g.c.corners.push_back(g.at(0, 2, 0));
+        out.push_back(g.c);
+    }
+    {   // crease tags on boundary edges (no effect) and a crease into a
+        // boundary vertex (3 sharp edges there)
+        Disk d = make_disk(4, 2, "syn_boundary_tags");
+        add_edge(d.c, d.at(1, 2, 0), d.at(1, 2, 1));
+        add_edge(d.c, d.at(0, 2, 2), d.at(0, 1, 2));
+        d.spoke(3, 0, 2);
+        out.push_back(d.c);
+    }
+    {   // closed: loops on a torus (one meridian; a meridian and a
+        // longitude crossing at a corner of 4 creases), creases on a cube
+        Torus t = make_torus(8, 6, "syn_torus_loop");
+        for (int j = 0; j < 6; ++j) add_edge(t.c, t.at(2, j), t.at(2, j + 1));
+        out.push_back(t.c);
+        Torus u = make_torus(8, 6, "syn_torus_cross");
+        for (int j = 0; j < 6; ++j) add_edge(u.c, u.at(2, j), u.at(2, j + 1));
+        for (int i = 0; i < 8; ++i) add_edge(u.c, u.at(i, 1), u.at(i + 1, 1));
+        out.push_back(u.c);
+        Torus w = make_torus(8, 6, "syn_torus_open_line");   // darts at both ends
+        for (int i = 1; i < 5; ++i) add_edge(w.c, w.at(i, 3), w.at(i + 1, 3));
+        out.push_back(w.c);
+        Case c = make_cube("syn_cube_corner3");
+        add_edge(c, 0, 1); add_edge(c, 0, 3); add_edge(c, 0, 4);
+        out.push_back(c);
+        Case d = make_cube("syn_cube_top_loop");   // crease vertices of valence 3
+        add_edge(d, 4, 5); add_edge(d, 5, 6); add_edge(d, 6, 7); add_edge(d, 7, 4);
+        d.corners.push_back(1);
+        out.push_back(d);
+    }
+    return out;
+}
+
+// ------------------------------------------------------------------ errors
+
+// One bad tag on a 4 x 4 grid must give `want`, naming edge (a, b) or
+// vertex v.
+void expect_error(const char *what, const std::vector<int> &pairs, const std::vector<double> &esh,
+                  const std::vector<int> &sv, const std::vector<double> &vsh, ccs_status want, int a, int b, int v) {
+    Disk d = make_disk(4, 2, "grid");
+    ccs_mesh m;
+    std::memset(&m, 0, sizeof m);
+    m.vertex_count = d.c.nv; m.positions = &d.c.pos[0];
+    m.face_count = (int)d.c.sizes.size(); m.face_sizes = &d.c.sizes[0]; m.face_vertices = &d.c.verts[0];
+    m.crease_count = (int)esh.size();
+    m.crease_vertices = pairs.empty() ? 0 : &pairs[0];
+    m.crease_sharpness = esh.empty() ? 0 : &esh[0];
+    m.sharp_vertex_count = (int)vsh.size();
+    m.sharp_vertices = sv.empty() ? 0 : &sv[0];
+    m.vertex_sharpness = vsh.empty() ? 0 : &vsh[0];
+    ccs_scheme cc = {ccs_rule_catmull_clark, 0};
+    size_t bound = 0;
+    ccs_error err;
+    std::memset(&err, 0, sizeof err);
+    ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
+    std::vector<double> mem(bound / 8 + 1);
+    ccs_surface *s = 0;
+    if (st == ccs_status_ok) st = ccs_surface_build(&m, &cc, &mem[0], bound, &s, &err);
+    bool ok = st == want && err.status == want;
+    if (a >= 0) ok = ok && ((err.edge_v0 == a && err.edge_v1 == b) || (err.edge_v0 == b && err.edge_v1 == a));
+    if (v >= 0) ok = ok && err.vertex == v;
+    if (!ok) ++failures;
+    std::printf("error %-28s %s (edge %d-%d, vertex %d): '%s'%s\n", what, ccs_status_string(st), err.edge_v0,
+                err.edge_v1, err.vertex, err.message, ok ? "" : "  FAIL (expected another status or element)");
+}
+
+void check_errors() {
+    Disk d = make_disk(4, 2, "grid");
+    int a = d.at(0, 0, 0), b = d.at(0, 1, 0), c = d.at(0, 1, 1), e = d.at(1, 1, 0);
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    std::vector<int> none_i;
+    std::vector<double> none_d;
+    std::vector<int> ok_pair;
+    ok_pair.push_back(a); ok_pair.push_back(b);
+    std::vector<int> diag_pair(ok_pair);
+    diag_pair.push_back(a); diag_pair.push_back(c);   // a quad's diagonal
+    std::vector<double> two(2, 10.0);
+    expect_error("crease on no edge", diag_pair, two, none_i, none_d, ccs_status_invalid_crease, a, c, -1);
+    std::vector<int> rep(ok_pair);
+    rep.push_back(b); rep.push_back(a);                // the same edge reversed
+    expect_error("repeated crease", rep, two, none_i, none_d, ccs_status_invalid_crease, a, b, -1);
+    std::vector<int> pair2(ok_pair);
+    pair2.push_back(a); pair2.push_back(e);
+    const double bads[3] = {-1.0, nan, inf};
+    const char *names[3] = {"negative sharpness", "NaN sharpness", "infinite sharpness"};
+    for (int i = 0; i < 3; ++i) {
+        std::vector<double> sh(2, 10.0);
+        sh[1] = bads[i];
+        expect_error(names[i], pair2, sh, none_i, none_d, ccs_status_invalid_crease, a, e, -1);
+    }
+    std::vector<double> semi(2, 10.0);
+    semi[1] = 0.5;
+    expect_error("semi-sharp crease", pair2, semi, none_i, none_d, ccs_status_semi_sharp_not_supported, a, e, -1);
+    std::vector<int> sv(2, c);
+    std::vector<double> vs(2, 10.0);
+    expect_error("repeated sharp vertex", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, c);
+    sv[1] = e;
+    vs[1] = -2.0;
+    expect_error("negative vertex sharpness", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, e);
+    vs[1] = 3.0;
+    expect_error("semi-sharp vertex", none_i, none_d, sv, vs, ccs_status_semi_sharp_not_supported, -1, -1, e);
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    std::setvbuf(stdout, 0, _IOLBF, 0);
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--debug-perturb") == 0) perturb = true;
+        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    }
+    check_errors();
+    int meshes = quick ? 0 : run_files();
+    std::vector<Case> syn = synthetic();
+    for (size_t i = 0; i < syn.size(); ++i)
+        for (int ec = 0; ec < 2; ++ec) run_case(syn[i], ec == 0, 3);
+    std::printf("test_osd_creases: %d meshes + %d synthetic cases, %d runs (both boundary modes), %d points (%d darts): "
+                "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked); OSD Limit at darts off by "
+                "up to %.2e of the diagonal; 1-ring limit at %d smooth vertices within %.2e of Limit, at darts across levels %.2e; %d failures\n",
+                meshes, (int)syn.size(), g_runs, g_points, g_darts, g_worst_p, g_worst_n, g_worst_n_unchecked,
+                g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_next_level, failures);
+    return failures || (!quick && meshes < 10) ? 1 : 0;
+}
