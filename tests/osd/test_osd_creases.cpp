@@ -36,10 +36,18 @@
 //     refined once by OpenSubdiv (PrimvarRefiner::Interpolate on unit
 //     vectors) gives the 1-ring's subdivision matrix S, and S^(2^k) by
 //     repeated squaring is 2^k more levels; k grows until two successive
-//     powers move V by <= 1e-16 x diagonal. The distance of OpenSubdiv's
-//     Limit there from this limit is printed (a finding, not a failure).
-//     The same construction at smooth vertices must reproduce Limit (a
-//     self-check of the matrix);
+//     powers move V by <= 1e-16 x diagonal (each power's rows renormalised
+//     to sum 1, else rounding grows as (1 + eps)^(2^k)); checked again from
+//     the dart's child at level L + 1. The distance of OpenSubdiv's
+//     Limit there from this limit is printed (a finding, not a failure),
+//     and so is the angle of ccsmooth's N there to OpenSubdiv's du x dv
+//     (its dart tangents are the smooth masks too) and to the 1-ring's own
+//     tangent plane (the left eigenvectors of S's two subdominant
+//     eigenvalues, by subspace iteration): only reported, as ccsmooth's N at
+//     a fan vertex is each sector's normal at (2^-40, 2^-40), which at a
+//     dart of valence 6 is still ~1e-5 rad from the limit (checked with
+//     --check-dart-normals). The same construction at smooth vertices must
+//     reproduce Limit and its tangent plane (a self-check of the matrix);
 //   - corners: `t corner` vertices given as corner_vertices and as
 //     sharp_vertices (sharpness 10, 11 or 1e6) give equal P and N, bit for
 //     bit; sharpness-0 crease tags change nothing, bit for bit;
@@ -51,7 +59,8 @@
 //
 // --debug-perturb drops the first crease from ccsmooth's mesh (not from
 // OpenSubdiv's): the test must then fail (test_osd_creases_fails). --quick:
-// synthetic cases only.
+// synthetic cases only. --check-dart-normals: N at darts within 1e-9 rad of
+// the 1-ring's tangent plane.
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyLevel.h>
@@ -81,9 +90,9 @@ namespace {
 
 const double pos_tol = 1e-12, nrm_tol = 1e-9, conv_tol = 1e-16;
 int failures = 0;
-bool perturb = false, quick = false;
+bool perturb = false, quick = false, check_dart_normals = false;
 double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
-       g_worst_next_level = 0;
+       g_worst_next_level = 0, g_worst_selfcheck_n = 0, g_worst_dart_n = 0;
 int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
 
 double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
@@ -166,7 +175,63 @@ struct RingLimit {
     double p[3];
     int squarings;   // limit taken at level L + 2^squarings
     double last_move; // |V| change of the last squaring / diagonal
+    bool normal_ok;
+    double normal[3]; // unit normal of the limit tangent plane
 };
+
+// The limit tangent plane of a 1-ring with subdivision matrix S (m x m,
+// rows summing to 1) and points x: the limit tangents are y.x for the left
+// eigenvectors y of the two subdominant eigenvalues, and any basis of their
+// span gives the same plane. The span is found by subspace iteration with
+// S^T on {y : sum y = 0} (invariant, as S 1 = 1; it excludes the dominant
+// eigenvalue 1). Returns false unless the normal settles (to 1e-14 rad).
+bool ring_normal(const std::vector<double> &S, int m, const std::vector<double> &x, double *normal) {
+    std::vector<double> y[2], z(m);
+    for (int a = 0; a < 2; ++a) {
+        y[a].resize(m);
+        for (int k = 0; k < m; ++k) y[a][k] = std::sin(1.0 + k * (a + 1.3) + a);  // generic start
+    }
+    double prev[3] = {0, 0, 0};
+    int settled = 0;
+    for (int it = 0; it < 5000; ++it) {
+        for (int a = 0; a < 2; ++a) {
+            for (int k = 0; k < m; ++k) {
+                double sum = 0;
+                for (int j = 0; j < m; ++j) sum += S[j * m + k] * y[a][j];
+                z[k] = sum;
+            }
+            double mean = 0;
+            for (int k = 0; k < m; ++k) mean += z[k] / m;
+            for (int k = 0; k < m; ++k) y[a][k] = z[k] - mean;
+        }
+        for (int a = 0; a < 2; ++a) {  // Gram-Schmidt
+            if (a == 1) {
+                double d = 0;
+                for (int k = 0; k < m; ++k) d += y[0][k] * y[1][k];
+                for (int k = 0; k < m; ++k) y[1][k] -= d * y[0][k];
+            }
+            double nn = 0;
+            for (int k = 0; k < m; ++k) nn += y[a][k] * y[a][k];
+            nn = std::sqrt(nn);
+            for (int k = 0; k < m; ++k) y[a][k] /= nn;
+        }
+        double t[2][3] = {{0, 0, 0}, {0, 0, 0}}, n[3];
+        for (int a = 0; a < 2; ++a)
+            for (int k = 0; k < m; ++k)
+                for (int c = 0; c < 3; ++c) t[a][c] += y[a][k] * x[3 * k + c];
+        cross3(t[0], t[1], n);
+        double len = norm3(n);
+        if (!(len > 0)) return false;
+        for (int c = 0; c < 3; ++c) n[c] /= len;
+        settled = line_angle(n, prev) <= 1e-14 ? settled + 1 : 0;
+        std::memcpy(prev, n, sizeof n);
+        if (settled >= 5) {
+            std::memcpy(normal, n, sizeof n);
+            return true;
+        }
+    }
+    return false;
+}
 
 // Limit of vertex v of `lev` (interior, quads around it, the level's
 // positions `pts`) under OpenSubdiv's own rules: S from one refinement of
@@ -176,6 +241,7 @@ RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, 
     r.ok = false;
     r.squarings = 0;
     r.last_move = 0;
+    r.normal_ok = false;
     Far::ConstIndexArray vf = lev.GetVertexFaces(v), ve = lev.GetVertexEdges(v);
     Far::ConstLocalIndexArray vfl = lev.GetVertexFaceLocalIndices(v);
     int n = vf.size();
@@ -237,6 +303,7 @@ RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, 
     std::vector<double> S(m * m), T(m * m);
     for (int j = 0; j < m; ++j)
         for (int k = 0; k < m; ++k) S[j * m + k] = dst[child[j]].w[k];
+    r.normal_ok = ring_normal(S, m, ring.pos, r.normal);
     double prev[3] = {pts[v].p[0], pts[v].p[1], pts[v].p[2]};
     for (int it = 1; it <= 40; ++it) {
         for (int j = 0; j < m; ++j)
@@ -245,6 +312,13 @@ RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, 
                 for (int q = 0; q < m; ++q) s += S[j * m + q] * S[q * m + k];
                 T[j * m + k] = s;
             }
+        // each row of S^k sums to 1 (affine invariance): renormalised, so
+        // that rounding does not grow the eigenvalue 1 as (1 + eps)^(2^k)
+        for (int j = 0; j < m; ++j) {
+            double sum = 0;
+            for (int k = 0; k < m; ++k) sum += T[j * m + k];
+            for (int k = 0; k < m; ++k) T[j * m + k] /= sum;
+        }
         S.swap(T);
         double p[3] = {0, 0, 0};
         for (int k = 0; k < m; ++k)
@@ -434,7 +508,8 @@ void run_case(const Case &c, bool ec, int level) {
         std::printf("%s: evaluate: %s  FAIL\n", c.name.c_str(), err.message); ++failures; delete ref; return;
     }
     int n = (int)smp.size(), bad = 0, darts = 0, selfchecks = 0;
-    double worst_p = 0, worst_n = 0, worst_nu = 0, worst_dart_osd = 0, worst_move = 0;
+    double worst_p = 0, worst_n = 0, worst_nu = 0, worst_dart_osd = 0, worst_move = 0, worst_n_dart = 0,
+           worst_n_dart_ring = 0;
     int max_sq = 0;
     std::vector<int> dart_ids;
     std::vector<RingLimit> dart_limits;
@@ -443,8 +518,10 @@ void run_case(const Case &c, bool ec, int level) {
         Sdc::Crease::Rule rule = ll.GetVertexRule(i);
         const double *want = lp[i].p;
         RingLimit rl;
-        if (rule == Sdc::Crease::RULE_DART || (rule == Sdc::Crease::RULE_SMOOTH && selfchecks < 8 &&
-                                                !ll.IsVertexBoundary(i))) {
+        // self-check at every smooth extraordinary vertex and a few regular ones
+        bool self = rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) &&
+                    (ll.GetVertexFaces(i).size() != 4 || selfchecks < 4);
+        if (rule == Sdc::Crease::RULE_DART || self) {
             rl = ring_limit(ll, refined, i, ec, diag);
             if (!rl.ok) {
                 std::printf("  %s %s: vertex %d (%s): the 1-ring limit did not converge (%.3g after 2^%d levels)  FAIL\n",
@@ -461,12 +538,25 @@ void run_case(const Case &c, bool ec, int level) {
                 want = rl.p;
                 dart_ids.push_back(i);
                 dart_limits.push_back(rl);
+                double da = rl.normal_ok ? line_angle(rl.normal, &e.N[3 * k]) : 10;
+                worst_n_dart_ring = std::max(worst_n_dart_ring, da);
+                if (check_dart_normals && !(da <= nrm_tol)) {
+                    std::printf("  %s %s: dart %d at ptex %d (%.9g, %.9g): normal (%.17g %.17g %.17g), 1-ring's "
+                                "(%.17g %.17g %.17g): %.3g rad%s  FAIL\n", c.name.c_str(), mode, i, smp[k].face,
+                                smp[k].u, smp[k].v, e.N[3 * k], e.N[3 * k + 1], e.N[3 * k + 2], rl.normal[0],
+                                rl.normal[1], rl.normal[2], da, rl.normal_ok ? "" : " (1-ring normal did not settle)");
+                    ++bad;
+                }
             } else {  // self-check: at a smooth vertex the 1-ring limit is Limit's
                 ++selfchecks;
+                double on[3];
+                cross3(ldu[i].p, ldv[i].p, on);
+                double sa = rl.normal_ok ? line_angle(rl.normal, on) : 10;
                 g_worst_selfcheck = std::max(g_worst_selfcheck, dev);
-                if (!(dev <= pos_tol)) {
-                    std::printf("  %s %s: self-check vertex %d: 1-ring limit %.3g from Limit  FAIL\n", c.name.c_str(),
-                                mode, i, dev);
+                g_worst_selfcheck_n = std::max(g_worst_selfcheck_n, sa);
+                if (!(dev <= pos_tol) || !(sa <= nrm_tol)) {
+                    std::printf("  %s %s: self-check vertex %d: 1-ring limit %.3g from Limit, normal %.3g rad from "
+                                "du x dv  FAIL\n", c.name.c_str(), mode, i, dev, sa);
                     ++bad;
                 }
             }
@@ -479,6 +569,7 @@ void run_case(const Case &c, bool ec, int level) {
         worst_p = std::max(worst_p, ep);
         if (exact) worst_n = std::max(worst_n, ang);
         else worst_nu = std::max(worst_nu, ang);
+        if (rule == Sdc::Crease::RULE_DART) worst_n_dart = std::max(worst_n_dart, ang);
         if (!(ep <= pos_tol) || (exact && !(ang <= nrm_tol))) {
             if (bad++ < 6)
                 std::printf("  %s %s: vertex %d [%s, %d faces] at ptex %d (%.9g, %.9g): ccs (%.17g %.17g %.17g) "
@@ -499,10 +590,12 @@ void run_case(const Case &c, bool ec, int level) {
     g_worst_n = std::max(g_worst_n, worst_n);
     g_worst_n_unchecked = std::max(g_worst_n_unchecked, worst_nu);
     g_worst_dart_osd = std::max(g_worst_dart_osd, worst_dart_osd);
-    char dart_note[160] = "";
+    g_worst_dart_n = std::max(g_worst_dart_n, worst_n_dart_ring);
+    char dart_note[320] = "";
     if (darts)
-        std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e",
-                      darts, max_sq, worst_move, worst_dart_osd, next_level);
+        std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e; "
+                      "normal vs 1-ring %.1e rad, vs OSD %.1e rad",
+                      darts, max_sq, worst_move, worst_dart_osd, next_level, worst_n_dart_ring, worst_n_dart);
     std::printf("%-30s %-11s L=%d %6d points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
                 c.name.c_str(), mode, level, n, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
     delete ref;
@@ -861,6 +954,7 @@ int main(int argc, char **argv) {
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--debug-perturb") == 0) perturb = true;
         else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        else if (std::strcmp(argv[i], "--check-dart-normals") == 0) check_dart_normals = true;
     }
     check_errors();
     int meshes = quick ? 0 : run_files();
@@ -868,9 +962,11 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < syn.size(); ++i)
         for (int ec = 0; ec < 2; ++ec) run_case(syn[i], ec == 0, 3);
     std::printf("test_osd_creases: %d meshes + %d synthetic cases, %d runs (both boundary modes), %d points (%d darts): "
-                "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked); OSD Limit at darts off by "
-                "up to %.2e of the diagonal; 1-ring limit at %d smooth vertices within %.2e of Limit, at darts across levels %.2e; %d failures\n",
+                "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked), at darts against the 1-ring "
+                "%.2e rad; OSD Limit at darts off by up to %.2e of the diagonal; 1-ring at %d smooth vertices within "
+                "%.2e of Limit and %.2e rad of its tangents, at darts across levels %.2e; %d failures\n",
                 meshes, (int)syn.size(), g_runs, g_points, g_darts, g_worst_p, g_worst_n, g_worst_n_unchecked,
-                g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_next_level, failures);
+                g_worst_dart_n, g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_selfcheck_n,
+                g_worst_next_level, failures);
     return failures || (!quick && meshes < 10) ? 1 : 0;
 }
