@@ -52,43 +52,95 @@ CCSK_FN void ccsk_fill_regular(const double *pos, int blk4[4][3][3], double *gri
  * leave less than 1e-23 of the ring's size. */
 #define CCSK_DART_STEPS 128
 
-/* A dart's limit point. Sdc (and so OpenSubdiv's Limit) gives a dart the
- * smooth vertex's limit mask, which is not a left eigenvector of the
- * dart's rules (its sharp edge point differs); the limit is that of B
- * under the dart's own rules, so the 1-ring (B, the lines' first points,
- * the sectors' (1,1) points: 2k + 1 points mapped onto themselves) is
- * subdivided until B has converged. Linear in the net; work: 6 (2k + 1). */
-CCSK_FN void ccsk_fan_dart_limit(const double *net, int k, double *L, double *work)
+/* A dart's 1-ring: B, E_0..E_{k-1} (the lines' first points, E_0 on the
+ * sharp edge), F_0..F_{k-1} (the sectors' (1,1) points), 2k + 1 points that
+ * one step maps onto themselves. From a fan net, and one step a -> b. */
+CCSK_FN void ccsk_dart_ring(const double *net, int k, double *a)
 {
-    int R = 2 * k + 1;
-    double *a = work, *b = work + 3 * R;
-    /* Ring order: B, E_0..E_{k-1}, F_0..F_{k-1}. */
     for (int x = 0; x < 3; ++x) a[x] = net[x];
     for (int j = 0; j < k; ++j)
         for (int x = 0; x < 3; ++x) {
             a[3 * (1 + j) + x] = net[3 * ccsk_fan_index(k, j, 1, 0) + x];
             a[3 * (1 + k + j) + x] = net[3 * ccsk_fan_index(k, j, 1, 1) + x];
         }
+}
+
+CCSK_FN void ccsk_dart_ring_step(const double *a, int k, double *b)
+{
     double w = 1.0 / ((double)k * k);
-    for (int step = 0; step < CCSK_DART_STEPS; ++step) {
-        for (int x = 0; x < 3; ++x) {
-            double B = a[x], se = 0.0, sf = 0.0;
-            for (int i = 0; i < k; ++i) {
-                double Ei = a[3 * (1 + i) + x], En = a[3 * (1 + (i + 1) % k) + x], Fi = a[3 * (1 + k + i) + x];
-                b[3 * (1 + k + i) + x] = 0.25 * (B + Ei + En + Fi);
-            }
-            for (int j = 0; j < k; ++j) {
-                double Ej = a[3 * (1 + j) + x];
-                b[3 * (1 + j) + x] = j == 0 ? 0.5 * (B + Ej)
-                                   : 0.25 * (B + Ej + b[3 * (1 + k + j - 1) + x] + b[3 * (1 + k + j) + x]);
-                se += Ej;
-                sf += b[3 * (1 + k + j) + x];
-            }
-            b[x] = (k - 2.0) / k * B + w * se + w * sf;
+    for (int x = 0; x < 3; ++x) {
+        double B = a[x], se = 0.0, sf = 0.0;
+        for (int i = 0; i < k; ++i) {
+            double Ei = a[3 * (1 + i) + x], En = a[3 * (1 + (i + 1) % k) + x], Fi = a[3 * (1 + k + i) + x];
+            b[3 * (1 + k + i) + x] = 0.25 * (B + Ei + En + Fi);
         }
+        for (int j = 0; j < k; ++j) {
+            double Ej = a[3 * (1 + j) + x];
+            b[3 * (1 + j) + x] = j == 0 ? 0.5 * (B + Ej)
+                               : 0.25 * (B + Ej + b[3 * (1 + k + j - 1) + x] + b[3 * (1 + k + j) + x]);
+            se += Ej;
+            sf += b[3 * (1 + k + j) + x];
+        }
+        b[x] = (k - 2.0) / k * B + w * se + w * sf;
+    }
+}
+
+/* A dart's limit point. Sdc (and so OpenSubdiv's Limit) gives a dart the
+ * smooth vertex's limit mask, which is not a left eigenvector of the
+ * dart's rules (its sharp edge point differs); the limit is that of B
+ * under the dart's own rules, so the 1-ring is subdivided until B has
+ * converged. Linear in the net; work: 6 (2k + 1). */
+CCSK_FN void ccsk_fan_dart_limit(const double *net, int k, double *L, double *work)
+{
+    int R = 2 * k + 1;
+    double *a = work, *b = work + 3 * R;
+    ccsk_dart_ring(net, k, a);
+    for (int step = 0; step < CCSK_DART_STEPS; ++step) {
+        ccsk_dart_ring_step(a, k, b);
         double *t = a; a = b; b = t;
     }
     for (int x = 0; x < 3; ++x) L[x] = a[x];
+}
+
+/* Steps for a dart's tangent plane: the ring commutes with the reflection
+ * in the sharp edge, and in each class (symmetric, antisymmetric) the
+ * second eigenvalue must fade against the first; their ratio tends to 1
+ * with k (0.49 and 0.37 at k = 3, 0.98 and 0.99 at k = 32: 2328 and 3032
+ * steps for 1e-17, numpy), which 64 + 4 k^2 covers at every k. */
+CCSK_FN int ccsk_dart_plane_steps(int k) { return 64 + 4 * k * k; }
+
+/* The tangent plane of a dart from its net relative to the limit point:
+ * t_s along the sharp edge (the ring's leading symmetric mode, read at
+ * E_0) and t_a across it (the leading antisymmetric one, read at F_0),
+ * both linear in the net (each step is scaled by a fixed 1/0.6 so that the
+ * iteration stays in range, at most 1e150 at k = 32). Sector normals sampled near the vertex are
+ * not the limit here: su and sv there both lean to the leading mode and
+ * the plane converges only like (lambda_3 / lambda_2)^m. work: 12 (2k+1). */
+CCSK_FN void ccsk_fan_dart_plane(const double *net, int k, double *t_s, double *t_a, double *work)
+{
+    int R = 2 * k + 1, n = ccsk_dart_plane_steps(k);
+    double *ring = work, *s = work + 3 * R, *a = work + 6 * R, *tmp = work + 9 * R;
+    ccsk_dart_ring(net, k, ring);
+    /* Reflection: line j <-> line (k - j) mod k, sector i <-> k - 1 - i. */
+    for (int x = 0; x < 3; ++x) { s[x] = ring[x]; a[x] = 0.0; }
+    for (int j = 0; j < k; ++j)
+        for (int x = 0; x < 3; ++x) {
+            double e = ring[3 * (1 + j) + x], er = ring[3 * (1 + (k - j) % k) + x];
+            double f = ring[3 * (1 + k + j) + x], fr = ring[3 * (1 + k + (k - 1 - j)) + x];
+            s[3 * (1 + j) + x] = 0.5 * (e + er); a[3 * (1 + j) + x] = 0.5 * (e - er);
+            s[3 * (1 + k + j) + x] = 0.5 * (f + fr); a[3 * (1 + k + j) + x] = 0.5 * (f - fr);
+        }
+    for (int pass = 0; pass < 2; ++pass) {
+        double *v = pass ? a : s;
+        for (int step = 0; step < n; ++step) {
+            ccsk_dart_ring_step(v, k, tmp);
+            /* Less B at every point: that changes only the eigenvalue-1
+             * mode (the constant vector), which would otherwise outgrow
+             * the others, rounding of the limit point amplified. */
+            for (int q = 0; q < 3 * R; ++q) v[q] = (tmp[q] - tmp[q % 3]) / 0.6;
+        }
+    }
+    for (int x = 0; x < 3; ++x) { t_s[x] = s[3 + x]; t_a[x] = a[3 * (1 + k) + x]; }
 }
 
 /* A fan record of k faces from its net ids (-1 where no point is): the

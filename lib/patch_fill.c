@@ -34,8 +34,8 @@ int ccs__regular_grid_ids(int blk4[4][3][3], int ids[16])
  * (2^-40, 2^-40), where the relative net still has full precision, and
  * their average. At some boundary vertices the normals of the surface
  * approach their limit only like d^0.1 at distance d, so a closed-form
- * limit would not be what any tessellation shows. work: ccs__fan_work(k)
- * doubles. */
+ * limit would not be what any tessellation shows. A dart's normal is its
+ * exact tangent plane's. work: ccs__fan_work(k) doubles. */
 void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
 {
     ccsk_fill_fan_linear(pos, ids, k, flags, rec, work);
@@ -49,6 +49,18 @@ void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *
         for (int x = 0; x < 3; ++x) nsum[x] += nrm[x];
     }
     ccs__normalize3(nsum);
+    if ((flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART) {
+        /* A dart's surface is tangent-continuous: every sector takes the
+         * exact plane (ccsk_fan_dart_plane), facing as the samples do. */
+        double ts[3], ta[3], n[3];
+        ccsk_fan_dart_plane(rec + CCSK_FAN_NET_AT, k, ts, ta, work + 6 * CCSK_FAN_NET(k));
+        ccs__cross3(ts, ta, n);
+        ccs__normalize3(n);
+        if (n[0] * nsum[0] + n[1] * nsum[1] + n[2] * nsum[2] < 0)
+            for (int x = 0; x < 3; ++x) n[x] = -n[x];
+        for (int i = 0; i < k; ++i) memcpy(rec + CCSK_FAN_NORMALS_AT(k) + 3 * i, n, sizeof n);
+        memcpy(nsum, n, sizeof n);
+    }
     memcpy(rec + 3, nsum, sizeof nsum);
 }
 

@@ -197,6 +197,41 @@ static void ev_matrix(const ccs_table *t, int n, fvec *m)
 /* A fan record's linear part (CCSK_FAN_NORMALS_AT(k) / 3 rows) and its
  * sectors' tangents (2k rows), cols = the net, probed column by column
  * from the core's fill with one unit position at the net point. */
+/* Whether a dart's (t_s, t_a) of ccsk_fan_dart_plane face against the
+ * surface (t_s x t_a opposite Su x Sv): a property of the valence, read on
+ * a planar fan whose sectors turn counterclockwise (normal +z). The CPU
+ * orients its plane by the sampled normals instead; both agree. */
+static int dart_swaps(int k, double *work)
+{
+    int cols = CCSK_FAN_NET(k);
+    double *net = work + 12 * (2 * k + 1), ts[3], ta[3];
+    for (int q = 0; q < 3 * cols; ++q) net[q] = 0.0;
+    for (int i = 0; i < k; ++i)
+        for (int a = 0; a <= 2; ++a)
+            for (int b = 0; b <= 2; ++b) {
+                double c0 = cos(2 * 3.14159265358979323846 * i / k), s0 = sin(2 * 3.14159265358979323846 * i / k);
+                double c1 = cos(2 * 3.14159265358979323846 * (i + 1) / k), s1 = sin(2 * 3.14159265358979323846 * (i + 1) / k);
+                double *p = net + 3 * ccsk_fan_index(k, i, a, b);
+                p[0] = a * c0 + b * c1;
+                p[1] = a * s0 + b * s1;
+            }
+    ccsk_fan_dart_plane(net, k, ts, ta, work);
+    return ts[0] * ta[1] - ts[1] * ta[0] < 0;
+}
+
+/* Tangent rows scaled by a power of two (exact) to unit size: a dart's
+ * plane rows are up to 1e150 (ccsk_fan_dart_plane), beyond float. */
+static void dart_rows_scale(double *rows, int n, int cols)
+{
+    for (int r = 0; r < n; ++r) {
+        double mx = 0.0;
+        for (int c = 0; c < cols; ++c) mx = fmax(mx, fabs(rows[(size_t)r * cols + c]));
+        int e = 0;
+        if (mx > 0) (void)frexp(mx, &e);
+        for (int c = 0; c < cols; ++c) rows[(size_t)r * cols + c] = ldexp(rows[(size_t)r * cols + c], -e);
+    }
+}
+
 static int fan_matrices(kind *kd, fvec *m, dvec *tv)
 {
     int k = kd->n, cols = CCSK_FAN_NET(k), rows = CCSK_FAN_NORMALS_AT(k) / 3;
@@ -205,6 +240,7 @@ static int fan_matrices(kind *kd, fvec *m, dvec *tv)
     int *ids = malloc(sizeof(int) * (size_t)cols);
     if (!pos || !rec || !work || !cm || !ids) { free(pos); free(rec); free(work); free(cm); free(ids); return -1; }
     for (int q = 0; q < cols; ++q) ids[q] = kd->missing[q] ? -1 : q;
+    int dart = (kd->flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART, swap = dart && dart_swaps(k, work);
     for (int q = 0; q < cols; ++q) {
         for (int r = 0; r < rows + 2 * k; ++r) cm[(size_t)r * cols + q] = 0.0;
         if (kd->missing[q]) continue;
@@ -212,6 +248,16 @@ static int fan_matrices(kind *kd, fvec *m, dvec *tv)
         ccsk_fill_fan_linear(pos, ids, k, kd->flags, rec, work);
         pos[3 * q] = 0.0;
         for (int r = 0; r < rows; ++r) cm[(size_t)r * cols + q] = rec[3 * r];
+        if (dart) {
+            /* Every sector: the dart's exact tangent plane (ccs__fill_fan). */
+            double ts[3], ta[3];
+            ccsk_fan_dart_plane(rec + CCSK_FAN_NET_AT, k, ts, ta, work + 6 * cols);
+            for (int i = 0; i < k; ++i) {
+                cm[(size_t)(rows + 2 * i) * cols + q] = swap ? ta[0] : ts[0];
+                cm[(size_t)(rows + 2 * i + 1) * cols + q] = swap ? ts[0] : ta[0];
+            }
+            continue;
+        }
         const double *net = ccsk_fan_net39(rec, k, kd->flags, work);
         for (int i = 0; i < k; ++i) {
             double su[3], sv[3];
@@ -221,6 +267,7 @@ static int fan_matrices(kind *kd, fvec *m, dvec *tv)
             cm[(size_t)(rows + 2 * i + 1) * cols + q] = ldexp(sv[0], 39);
         }
     }
+    if (dart) dart_rows_scale(cm + (size_t)rows * cols, 2 * k, cols);
     kd->rows = rows;
     kd->cols = cols;
     kd->mat = m->n;

@@ -45,15 +45,36 @@ static double d3(const double *a, const double *b)
     return n3(d);
 }
 
-typedef struct stats { int meshes, configs, samples; double eP, eD, eN; } stats;
+typedef struct stats { int meshes, configs, samples, creased; double eP, eD, eN; } stats;
+
+static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_mesh *mesh,
+                    const ccs_scheme *sch, stats *z);
 
 /* One mesh x scheme x boundary mode: three frames. Returns 0 when the CPU
  * does not build it (skipped), 1 when compared. */
 static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_scheme *sch, int boundary,
-               stats *z)
+               int creased, stats *z)
 {
     ccs_mesh cm = {.vertex_count = o->vertex_count, .face_count = o->face_count, .face_sizes = o->face_sizes,
                    .face_vertices = o->face_vertices, .boundary = boundary};
+    /* The file's creases, infinitely sharp (the level-0 copies the cut
+     * makes are filled by the device update's staging). */
+    double *sharp = NULL;
+    if (creased) {
+        sharp = malloc(sizeof(double) * (size_t)(o->crease_count + 1));
+        for (int i = 0; i < o->crease_count; ++i) sharp[i] = 10.0;
+        cm.crease_count = o->crease_count; cm.crease_vertices = o->crease_vertices; cm.crease_sharpness = sharp;
+    }
+    int got = run_mesh(ctx, name, o, &cm, sch, z);
+    free(sharp);
+    if (got && creased) z->creased++;
+    return got;
+}
+
+static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_mesh *mesh,
+                    const ccs_scheme *sch, stats *z)
+{
+    ccs_mesh cm = *mesh;
     ccs_error err;
     size_t sb = ccs_topology_scratch_bytes(&cm), tb, ub;
     void *scr = malloc(sb ? sb : 8);
@@ -181,7 +202,7 @@ int main(void)
     qsort(names, (size_t)nn, sizeof names[0], by_name);
 
     const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
-    stats z = {0, 0, 0, 0, 0, 0};
+    stats z = {0, 0, 0, 0, 0, 0, 0};
     for (int i = 0; i < nn; ++i) {
         char path[2048], msg[256];
         ccs_obj o;
@@ -190,14 +211,30 @@ int main(void)
         int any = 0;
         for (int b = 0; b < 2; ++b)
             for (int r = 0; r < 3; ++r)
-                any |= run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, &z);
+                any |= run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
+                           0, &z);
         z.meshes += any;
         ccs_obj_free(&o);
+    }
+    /* Then the creased files again with their creases (after the others, so
+     * that their random positions stay those of earlier runs). */
+    for (int i = 0; i < nn; ++i) {
+        char path[2048], msg[256];
+        ccs_obj o;
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        if (ccs_obj_load(path, &o, msg, sizeof msg) == 0) {
+            for (int b = 0; b < 2 && o.crease_count; ++b)
+                for (int r = 0; r < 3; ++r)
+                    run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, 1, &z);
+            ccs_obj_free(&o);
+        }
         free(names[i]);
     }
     printf("%d meshes, %d configurations, %d samples: max P error %.3g diag, max Su/Sv error %.3g of tolerance, "
            "max N error %.3g\n", z.meshes, z.configs, z.samples, z.eP, z.eD, z.eN);
     CHECK(z.meshes >= 40);
+    printf("%d configurations with the files' creases, infinitely sharp\n", z.creased);
+    CHECK(z.creased >= 60);
 
     /* A device surface of another device topology is refused. */
     {

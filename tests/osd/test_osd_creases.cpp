@@ -43,10 +43,10 @@
 //     and so is the angle of ccsmooth's N there to OpenSubdiv's du x dv
 //     (its dart tangents are the smooth masks too) and to the 1-ring's own
 //     tangent plane (the left eigenvectors of S's two subdominant
-//     eigenvalues, by subspace iteration): only reported, as ccsmooth's N at
-//     a fan vertex is each sector's normal at (2^-40, 2^-40), which at a
-//     dart of valence 6 is still ~1e-5 rad from the limit (checked with
-//     --check-dart-normals). The same construction at smooth vertices must
+//     eigenvalues, by subspace iteration): ccsmooth's N there must be within
+//     1e-9 rad of the latter (its sector normals at (2^-40, 2^-40) were
+//     ~1e-5 rad off at valence 6 before darts took their exact plane;
+//     --no-check-dart-normals only reports it). The same construction at smooth vertices must
 //     reproduce Limit and its tangent plane (a self-check of the matrix);
 //   - corners: `t corner` vertices given as corner_vertices and as
 //     sharp_vertices (sharpness 10, 11 or 1e6) give equal P and N, bit for
@@ -59,8 +59,7 @@
 //
 // --debug-perturb drops the first crease from ccsmooth's mesh (not from
 // OpenSubdiv's): the test must then fail (test_osd_creases_fails). --quick:
-// synthetic cases only. --check-dart-normals: N at darts within 1e-9 rad of
-// the 1-ring's tangent plane.
+// synthetic cases only. --no-check-dart-normals: N at darts only reported.
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyLevel.h>
@@ -90,7 +89,7 @@ namespace {
 
 const double pos_tol = 1e-12, nrm_tol = 1e-9, conv_tol = 1e-16;
 int failures = 0;
-bool perturb = false, quick = false, check_dart_normals = false;
+bool perturb = false, quick = false, check_dart_normals = true;
 double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
        g_worst_next_level = 0, g_worst_selfcheck_n = 0, g_worst_dart_n = 0;
 int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
@@ -955,6 +954,7 @@ int main(int argc, char **argv) {
         if (std::strcmp(argv[i], "--debug-perturb") == 0) perturb = true;
         else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
         else if (std::strcmp(argv[i], "--check-dart-normals") == 0) check_dart_normals = true;
+        else if (std::strcmp(argv[i], "--no-check-dart-normals") == 0) check_dart_normals = false;
     }
     check_errors();
     int meshes = quick ? 0 : run_files();
