@@ -29,7 +29,8 @@
 // The last line is: ratio_vs_opensubdiv=<ccs rate / osd rate> samples_per_s=<ccs rate>
 // for the ev-dense mesh with the library's default scheme; the line before
 // it set_ratio_vs_opensubdiv=<the smaller of the two meshes' set rate / osd
-// rate> (default scheme).
+// rate> (default scheme). Each also gives fraction_of_memory_bound=<rate /
+// this machine's memory bound for the same samples> (memory_bound_rate).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -78,10 +79,43 @@ static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-struct Result { double ccs_rate, set_rate, osd_rate, osd_eval_only_rate, gap, diag; bool have_osd; };
+struct Result { double ccs_rate, set_rate, osd_rate, osd_eval_only_rate, gap, diag, bound_rate; bool have_osd; };
+
+// This machine's memory bound for these samples: per sample, the 6 lines of
+// a 384-byte block (a regular patch's data, the least a sample reads)
+// picked by its ptex face and quadrant in an array of the surface's size,
+// the blocks 16 samples ahead prefetched as the evaluators do, and its P,
+// Su, Sv (72 bytes) written in the caller's order; no arithmetic. Best of
+// 3 passes.
+static double memory_bound_rate(const std::vector<ccs_sample> &smp, size_t surface_bytes) {
+    size_t nblk = std::max<size_t>(surface_bytes / 384, 1), n = smp.size();
+    std::vector<double> data(48 * nblk, 1.0), out(9 * n);
+    auto block = [&](size_t i) {
+        const ccs_sample &q = smp[i];
+        size_t key = 4 * (size_t)q.face + (q.u >= 0.5) + 2 * (q.v >= 0.5);
+        return (key * 2654435761u) % nblk;
+    };
+    double best = 1e300, sink = 0;
+    for (int rep = 0; rep < 3; ++rep) {
+        auto t0 = std::chrono::steady_clock::now();
+        for (size_t i = 0; i < n; ++i) {
+            if (i + 16 < n) {
+                const double *f = &data[48 * block(i + 16)];
+                for (int l = 0; l < 48; l += 8) __builtin_prefetch(f + l);
+            }
+            const double *b = &data[48 * block(i)];
+            double a = b[0] + b[8] + b[16] + b[24] + b[32] + b[40];
+            for (int k = 0; k < 9; ++k) out[9 * i + k] = a;
+        }
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        sink += out[n / 2];
+    }
+    if (sink == 42.0) std::printf(" ");
+    return n / best;
+}
 
 static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_level, const ccs_scheme *scheme, const char *sname) {
-    Result res = {0, 0, 0, 0, 0, 0, false};
+    Result res = {0, 0, 0, 0, 0, 0, 0, false};
     int nf = (int)m.sizes.size();
     ccs_mesh cm = {};
     cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
@@ -256,6 +290,10 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
     std::printf("  ccsmooth sample set: %.4g samples/s (%.3f x the one-shot call)\n", res.set_rate, res.set_rate / res.ccs_rate);
     std::printf("  OpenSubdiv: not built\n");
 #endif
+    res.bound_rate = memory_bound_rate(smp, ccs_surface_bytes(s));
+    std::printf("  memory bound (6 random lines + 72 bytes written a sample, no arithmetic): %.4g samples/s; "
+                "one-shot at %.3f of it, set at %.3f\n", res.bound_rate, res.ccs_rate / res.bound_rate,
+                res.set_rate / res.bound_rate);
     // the set gives the one-shot call's values, bit for bit
     if (std::memcmp(&sP[0], &P[0], sizeof(double) * 3 * nsamples) != 0) { std::printf("sample set P differs\n"); std::exit(1); }
     std::free(set_mem);
@@ -286,13 +324,17 @@ int main(int argc, char **argv) {
     (void)r1;
     /* Prepared sets (issue 17): the smaller ratio of the two meshes'
      * default-scheme rows. */
+    double set_bound = std::min(r0.set_rate / r0.bound_rate, r2.set_rate / r2.bound_rate);
     if (r2.have_osd)
-        std::printf("set_ratio_vs_opensubdiv=%.4g\n", std::min(r0.set_rate / r0.osd_rate, r2.set_rate / r2.osd_rate));
+        std::printf("set_ratio_vs_opensubdiv=%.4g fraction_of_memory_bound=%.3f\n",
+                    std::min(r0.set_rate / r0.osd_rate, r2.set_rate / r2.osd_rate), set_bound);
     else
-        std::printf("set_ratio_vs_opensubdiv=nan\n");
+        std::printf("set_ratio_vs_opensubdiv=nan fraction_of_memory_bound=%.3f\n", set_bound);
     if (r2.have_osd)
-        std::printf("ratio_vs_opensubdiv=%.4g samples_per_s=%.4g\n", r2.ccs_rate / r2.osd_rate, r2.ccs_rate);
+        std::printf("ratio_vs_opensubdiv=%.4g samples_per_s=%.4g fraction_of_memory_bound=%.3f\n",
+                    r2.ccs_rate / r2.osd_rate, r2.ccs_rate, r2.ccs_rate / r2.bound_rate);
     else
-        std::printf("ratio_vs_opensubdiv=nan samples_per_s=%.4g\n", r2.ccs_rate);
+        std::printf("ratio_vs_opensubdiv=nan samples_per_s=%.4g fraction_of_memory_bound=%.3f\n", r2.ccs_rate,
+                    r2.ccs_rate / r2.bound_rate);
     return 0;
 }
