@@ -231,8 +231,9 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
             return ccs_status_non_manifold_vertex;
         }
         if ((m->vflags[v] & CCS_VF_BOUNDARY) && m->valence[v] > CCS_FAN_CAP) {
-            ccs__set_error(err, ccs_status_valence_too_high, m->face_of[h0], iv, -1, -1,
-                           "boundary vertex %d has %d faces (at most %d)", iv, m->valence[v], CCS_FAN_CAP);
+            ccs__set_error(err, ccs_status_valence_too_high, m->face_of[h0], iv, -1, -1, "%s vertex %d has %d faces (at most %d)",
+                           m->vflags[v] & CCS_VF_DART ? "dart" : m->vflags[v] & CCS_VF_CUT ? "crease" : "boundary", iv,
+                           m->valence[v], CCS_FAN_CAP);
             return ccs_status_valence_too_high;
         }
         if ((m->vflags[v] & (CCS_VF_BOUNDARY | CCS_VF_CUT)) == CCS_VF_BOUNDARY && m->valence[v] == 1 &&
