@@ -35,8 +35,12 @@ static ccs_status mark_edges(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge
     for (int i = 0; i < mesh->crease_count; ++i) {
         int a = mesh->crease_vertices[2 * i], b = mesh->crease_vertices[2 * i + 1];
         double s = mesh->crease_sharpness[i];
-        if (a < 0 || a >= V || b < 0 || b >= V || a == b)
-            return bad(err, ccs_status_invalid_crease, -1, a, b, "crease %d (%d,%d) is not an edge of the mesh", i, 0);
+        if (a < 0 || a >= V || b < 0 || b >= V || a == b) {
+            /* err names only ends that are vertices; the message keeps both. */
+            ccs__set_error(err, ccs_status_invalid_crease, -1, -1, a >= 0 && a < V ? a : -1, b >= 0 && b < V ? b : -1,
+                           "crease %d (%d,%d) is not an edge of the mesh", i, a, b);
+            return ccs_status_invalid_crease;
+        }
         int h = ccs__find_half_edge(m, ef, a, b);
         if (h < 0) h = ccs__find_half_edge(m, ef, b, a);
         if (h < 0)

@@ -391,6 +391,16 @@ static void check_errors(void)
         CHECK_MSG(err.edge_v0 == cases[i].a && err.edge_v1 == cases[i].b, "case %zu: edge (%d,%d)", i, err.edge_v0, err.edge_v1);
         CHECK_MSG(strstr(err.message, "crease 1 ") != NULL, "case %zu: message '%s'", i, err.message);
     }
+    /* An end beyond the mesh: named in the message, -1 in err. */
+    {
+        int cv[2] = {m.nv + 5, gid(1, 1)};
+        double sh[1] = {10};
+        cm.crease_count = 1; cm.crease_vertices = cv; cm.crease_sharpness = sh;
+        CHECK(ccs_surface_build(&cm, &sch, mem, b, &s, &err) == ccs_status_invalid_crease);
+        CHECK_MSG(err.edge_v0 == -1 && err.edge_v1 == gid(1, 1), "edge (%d,%d)", err.edge_v0, err.edge_v1);
+        CHECK(strstr(err.message, "86") != NULL);
+        cm.crease_count = 2;
+    }
     /* The same edge twice, in either direction. */
     int rep[4] = {gid(2, 2), gid(3, 2), gid(3, 2), gid(2, 2)};
     double rs[2] = {10, 0};
