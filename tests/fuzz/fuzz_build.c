@@ -10,7 +10,8 @@
  * mode & 2: position stride 32 bytes (padding) instead of 0 (packed);
  * mode & 4: NULL scheme (library default); mode & 8: edge-only boundary
  * interpolation; mode >> 4: that many corner vertices (u16 - 2 each, after
- * the coordinates). Missing bytes read as 0. */
+ * the coordinates). Then, optionally, creases (fz_read_creases in
+ * fuzz_mesh.h). Missing bytes read as 0. */
 #include "fuzz_mesh.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -20,6 +21,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_reader r = {data, size, 0};
     fz_mesh_input in;
     if (!fz_read_mesh(&r, size, &in)) return 0;
+    fz_read_creases(&r, &in);
     fz_build_and_check(&in.m, in.null_scheme ? NULL : &in.sch, in.tame, in.tame, in.small);
     fz_mesh_input_free(&in);
     return 0;

@@ -23,10 +23,17 @@ static inline void fz_check_error(const ccs_mesh *m, ccs_status st, const ccs_er
     FUZZ_ASSERT(e->message[0] != '\0', "%s without a message", ccs_status_string(st));
     FUZZ_ASSERT(e->face >= -1 && e->face < (m->face_count > 0 ? m->face_count : 0),
                 "err.face %d of %d faces (%s)", e->face, m->face_count, e->message);
+    int nv = m->vertex_count > 0 ? m->vertex_count : 0;
     /* index_out_of_range reports the offending index itself in err.vertex. */
     if (st != ccs_status_index_out_of_range)
-        FUZZ_ASSERT(e->vertex >= -1 && e->vertex < (m->vertex_count > 0 ? m->vertex_count : 0),
-                    "err.vertex %d of %d (%s)", e->vertex, m->vertex_count, e->message);
+        FUZZ_ASSERT(e->vertex >= -1 && e->vertex < nv, "err.vertex %d of %d (%s)", e->vertex, nv, e->message);
+#ifdef CCS_FUZZ_ALLOW_RAW_CREASE_ENDS
+    /* Known, reported: a crease end outside [0,V) is named as given. A long
+     * campaign may build with this; CI and the replay tests never do. */
+    if (st == ccs_status_invalid_crease) return;
+#endif
+    FUZZ_ASSERT(e->edge_v0 >= -1 && e->edge_v0 < nv && e->edge_v1 >= -1 && e->edge_v1 < nv,
+                "err.edge (%d,%d) of %d vertices (%s)", e->edge_v0, e->edge_v1, nv, e->message);
 }
 
 static inline void fz_eval_surface(const ccs_surface *s, int tame)
@@ -138,7 +145,72 @@ typedef struct fz_mesh_input {
     int *sizes, *idx;
     double *pos;
     int corners[15];
+    int crease_v[2 * 255], sharp_v[255];
+    double crease_s[255], sharp_s[255];
 } fz_mesh_input;
+
+/* A sharpness: mostly infinite (10, 12), else the values the validation
+ * must reject or name (0, negative, NaN, Inf, semi-sharp) or raw bytes. */
+static inline double fz_sharpness(fz_reader *r)
+{
+    switch (fz_u8(r) & 15u) {
+    case 3: return 12.0;
+    case 4: return 0.0;
+    case 5: return -1.0;
+    case 6: return NAN;
+    case 7: return INFINITY;
+    case 8: return 2.5;
+    case 9: return 9.999999999999998;  /* just below infinite */
+    case 10: return 1e-300;
+    case 11: return -0.0;
+    case 12: return fz_raw_double(r);
+    case 13: return 1e308;
+    default: return 10.0;
+    }
+}
+
+/* Optional creases after the mesh (absent when the input ends, so older
+ * inputs mean the same): [crease count u8], per crease [a u16] [b u16]
+ * [sharpness selector]; a with bit 15 set picks the edge after face
+ * corner (a & 0x7fff) % corners (b unused), else a - 2, b - 2 as given;
+ * then [sharp vertex count u8], per vertex [v u16 - 2] [selector];
+ * then [method]: bit 7 set gives (method & 3) - 1 (invalid ones included). */
+static inline void fz_read_creases(fz_reader *r, fz_mesh_input *in)
+{
+    ccs_mesh *m = &in->m;
+    if (!fz_left(r)) return;
+    long long total = 0;
+    for (int f = 0; f < m->face_count; ++f) total += m->face_sizes[f];
+    int nc = (int)fz_u8(r);
+    for (int i = 0; i < nc; ++i) {
+        unsigned a = fz_u16(r), b = fz_u16(r);
+        if ((a & 0x8000u) && total > 0) {
+            long long k = (long long)(a & 0x7fffu) % total, at = 0;
+            int f = 0;
+            while (at + m->face_sizes[f] <= k) at += m->face_sizes[f++];
+            long long nx = k + 1 < at + m->face_sizes[f] ? k + 1 : at;
+            in->crease_v[2 * i] = m->face_vertices[k];
+            in->crease_v[2 * i + 1] = m->face_vertices[nx];
+        } else {
+            in->crease_v[2 * i] = (int)a - 2;
+            in->crease_v[2 * i + 1] = (int)b - 2;
+        }
+        in->crease_s[i] = fz_sharpness(r);
+    }
+    int ns = (int)fz_u8(r);
+    for (int i = 0; i < ns; ++i) {
+        in->sharp_v[i] = (int)fz_u16(r) - 2;
+        in->sharp_s[i] = fz_sharpness(r);
+    }
+    unsigned method = fz_u8(r);
+    m->crease_count = nc;
+    m->crease_vertices = in->crease_v;
+    m->crease_sharpness = in->crease_s;
+    m->sharp_vertex_count = ns;
+    m->sharp_vertices = in->sharp_v;
+    m->vertex_sharpness = in->sharp_s;
+    m->crease_method = (method & 0x80u) ? (int)(method & 3u) - 1 : (int)(method & 1u);
+}
 
 static inline void fz_mesh_input_free(fz_mesh_input *in)
 {

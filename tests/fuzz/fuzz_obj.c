@@ -6,7 +6,8 @@
  * catches reads past `length`). Its size picks the error buffer length
  * (256, or 0..60 for one size in 7) so truncated messages are exercised.
  * Invariants: success => counts >= 0, every face size >= 1 and the sizes
- * sum to the index count, every index in range, lines increasing;
+ * sum to the index count, every index in range (crease ends too), lines
+ * increasing;
  * error => *obj all empty, the message starts with "name:" and is
  * terminated inside errlen (a guard after it stays untouched). */
 #include "obj_reader.h"
@@ -19,7 +20,8 @@ static int obj_empty(const ccs_obj *o)
     return o->vertex_count == 0 && !o->positions && o->texcoord_count == 0 && !o->texcoords &&
            o->face_count == 0 && !o->face_sizes && !o->face_vertices && !o->face_texcoords &&
            !o->face_lines && o->corner_count == 0 && !o->corner_vertices && !o->corner_sharpness &&
-           o->hole_count == 0 && !o->hole_faces && !o->vertex_lines;
+           o->hole_count == 0 && !o->hole_faces && !o->vertex_lines && o->crease_count == 0 &&
+           !o->crease_vertices && !o->crease_sharpness && !o->crease_lines;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -65,6 +67,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     for (int i = 0; i < o.corner_count; ++i) (void)o.corner_vertices[i], (void)o.corner_sharpness[i];
     for (int i = 0; i < o.hole_count; ++i) (void)o.hole_faces[i];
+    for (int i = 0; i < o.crease_count; ++i) {
+        FUZZ_ASSERT(o.crease_vertices[2 * i] >= 0 && o.crease_vertices[2 * i] < o.vertex_count &&
+                    o.crease_vertices[2 * i + 1] >= 0 && o.crease_vertices[2 * i + 1] < o.vertex_count,
+                    "crease %d (%d,%d) of %d vertices", i, o.crease_vertices[2 * i], o.crease_vertices[2 * i + 1],
+                    o.vertex_count);
+        FUZZ_ASSERT(isfinite(o.crease_sharpness[i]), "crease %d sharpness %g", i, o.crease_sharpness[i]);
+        if (i) FUZZ_ASSERT(o.crease_lines[i] >= o.crease_lines[i - 1], "crease lines decreasing");
+    }
+    FUZZ_ASSERT(o.crease_method >= -1 && o.crease_method <= 1, "crease method %d", o.crease_method);
     FUZZ_ASSERT(memchr(o.ignored_tags, '\0', sizeof o.ignored_tags) != NULL, "ignored_tags");
 
     if (o.face_count > 0) {
@@ -75,6 +86,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         m.face_count = o.face_count;
         m.face_sizes = o.face_sizes;
         m.face_vertices = o.face_vertices;
+        /* Creases and corners as parsed: semi-sharp, repeated and non-edge
+         * ones reach the library's named errors. */
+        m.crease_count = o.crease_count;
+        m.crease_vertices = o.crease_vertices;
+        m.crease_sharpness = o.crease_sharpness;
+        m.sharp_vertex_count = o.corner_count;
+        m.sharp_vertices = o.corner_vertices;
+        m.vertex_sharpness = o.corner_sharpness;
+        m.crease_method = o.crease_method < 0 ? ccs_crease_uniform : o.crease_method;
         fz_build_and_check(&m, NULL, tame, tame, (unsigned)(size * 37u) & 255u);
     }
     ccs_obj_free(&o);

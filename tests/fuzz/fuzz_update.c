@@ -11,7 +11,10 @@
  * per frame: [kind] [vertex u16] [dx dy dz: int16/256 each], kind & 3:
  * 0 translate every vertex by (dx,dy,dz) scaled by its index parity,
  * 1 move one vertex, 2 NaN in one vertex, 3 Inf in one vertex;
- * kind & 4: float positions (ccs_surface_updatef) for this frame. */
+ * kind & 4: float positions (ccs_surface_updatef) for this frame.
+ * Frame 0 has only [vertex u16]. After the frames, optionally, creases
+ * (fz_read_creases in fuzz_mesh.h; after the frames so older inputs mean
+ * the same). */
 #include "fuzz_mesh.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -47,6 +50,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_reader r = {data, size, 0};
     fz_mesh_input in;
     if (!fz_read_mesh(&r, size, &in)) return 0;
+    fz_reader cr = r;  /* the creases follow the frames, which are read later */
+    unsigned nfr = fz_u8(&cr) & 7u;
+    cr.at += 2 + 9 * (size_t)nfr;
+    fz_read_creases(&cr, &in);
     const ccs_scheme *sch = in.null_scheme ? NULL : &in.sch;
     ccs_mesh *m = &in.m;
     ccs_error e, eb;
