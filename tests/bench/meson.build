@@ -31,6 +31,12 @@ subdir('cl')
 bench_boundary = executable('bench_boundary', 'bench_boundary.c',
   dependencies: ccsmooth_dep,
   build_by_default: true)
+# build/tests/bench/bench_creases [samples]: infinitely sharp crease patches
+# (lines, darts, through extraordinary vertices, corners) against interior
+# ones in one closed mesh; surface bytes per crease.
+bench_creases = executable('bench_creases', 'bench_creases.c',
+  dependencies: ccsmooth_dep,
+  build_by_default: true)
 # build/tests/bench/bench_gather [mb] [bytes] [threads]: the machine's rate
 # of random block reads, the bound the two evaluators' random samples meet.
 bench_gather = executable('bench_gather', 'bench_gather.c',
