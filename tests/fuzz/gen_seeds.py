@@ -148,6 +148,8 @@ def main():
     vs, fs = parse_obj(GRID)
     write('fuzz_build', 'crease_by_corner.bin', enc_build(vs, fs) + enc_creases([(None, 5, 10.0), (None, 6, 10.0), (None, 40, 12.0)]))
     write('fuzz_build', 'crease_nan.bin', enc_build(vs, fs) + enc_creases([(6, 7, float('nan'))]))
+    # Ends beyond the mesh (err must name only ends that are vertices).
+    write('fuzz_build', 'crease_end_beyond.bin', enc_build(vs, fs) + enc_creases([(5000, 1, 10.0), (-2, -2, 10.0)]))
     write('fuzz_build', 'crease_bad_method.bin', enc_build(vs, fs) + enc_creases([(6, 7, 10.0)], method=0x83))
 
     for name, text in hand.items():
