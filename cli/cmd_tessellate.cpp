@@ -109,7 +109,8 @@ const char kHelp[] =
     "bilinear in each control face's vt over each ptex (sub-)face, an n-gon's\n"
     "sub-face k spanning corner k, the two edge midpoints and the average), with\n"
     "v flipped to glTF's top-left origin; vertices are split only at texture\n"
-    "seams.\n"
+    "seams and along crease edges (`t crease`), where each side gets its own\n"
+    "normal.\n"
     "Indices are uint16 when they fit, else uint32.\n"
     "Materials: each usemtl material (from the mtllib files) becomes a primitive\n"
     "with a glTF material: Kd base colour, d or 1-Tr alpha (BLEND below 1), Ke\n"
@@ -187,7 +188,8 @@ bool write_in_memory(TessMesh &tm, const TessOptions &opt, GltfOutput &out, cons
     gm.generator = generator;
     gm.vertex_count = tm.vertex_count();
     gm.attributes.push_back({"POSITION", 3, tm.position.data(), remap});
-    gm.attributes.push_back({"NORMAL", 3, tm.normal.data(), remap});
+    if (tm.vertex_normal.empty()) gm.attributes.push_back({"NORMAL", 3, tm.normal.data(), remap});
+    else gm.attributes.push_back({"NORMAL", 3, tm.vertex_normal.data(), nullptr});  // split along creases
     if (tm.has_texcoord()) gm.attributes.push_back({"TEXCOORD_0", 2, tm.texcoord.data(), nullptr});
     std::vector<float> colour;
     if (opt.curvature) {

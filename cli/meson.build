@@ -36,6 +36,7 @@ if have_cpp and not cli_opt.disabled()
     'cmd_eval.cpp',
     'cmd_info.cpp',
     'cmd_tessellate.cpp',
+    'crease_sides.cpp',
     'curvature.cpp',
     'face_triangulation.cpp',
     'file_paths.cpp',

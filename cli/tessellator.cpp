@@ -7,9 +7,11 @@
 #include <future>
 #include <limits>
 #include <system_error>
+#include <unordered_map>
 
 #include <sys/resource.h>
 
+#include "crease_sides.h"
 #include "curvature.h"
 #include "face_triangulation.h"
 #include "ptex_topology.h"
@@ -60,9 +62,15 @@ public:
     // afterwards at uv_samples (one per output vertex).
     const UvSurface *uv_surface = nullptr;
     std::vector<ccs_sample> uv_samples;
+    // With interior creases: vertices are split by side along them, and
+    // vertex sharp_vertices[k]'s normal evaluated at sharp_samples[k].
+    const CreaseSides *crease_sides = nullptr;
+    std::vector<uint32_t> sharp_vertices;
+    std::vector<ccs_sample> sharp_samples;
 
     void run(const std::vector<InnerRate> &inner);
     bool stream_ok() const { return stream_ok_; }
+    bool too_many_vertices() const { return too_many_; }
 
 private:
     const ccs_obj &obj_;
@@ -102,6 +110,20 @@ private:
     uint64_t curve_key(int c, int i) const;
     uint32_t keyed_vertex(uint32_t point, uint64_t key, double u, double v);
     std::vector<uint64_t> vertex_key_;     // vertex -> its UV-mesh element
+    // Crease sides: a vertex made as above is the first side's; the others'
+    // copies are numbered down from kTop while faces are made (the vertex
+    // count is known only at the end) and renumbered after the rest.
+    static constexpr uint32_t kTop = kNone - 1;
+    struct SideVertex {
+        uint32_t vertex, side, next;
+    };
+    std::vector<SideVertex> side_vertices_;
+    std::unordered_map<uint32_t, uint32_t> side_head_;  // vertex -> first entry
+    std::vector<uint32_t> copy_of_;                     // copy k -> its vertex
+    bool too_many_ = false;
+    uint32_t side_of(int c, int i) const;
+    uint32_t side_vertex(uint32_t x, uint32_t side, double u, double v);
+    void number_copies();
     void process_face(const PtexFace &pf, const int r[4], int nu, int nv, FaceVertices &fv);
 };
 
@@ -245,6 +267,68 @@ uint32_t Builder::keyed_vertex(uint32_t point, uint64_t key, double u, double v)
     return x;
 }
 
+// The crease side of sample i of curve c seen from the current base face:
+// the face along a creased edge, its sector at a split control vertex;
+// kNone where the point is not split.
+uint32_t Builder::side_of(int c, int i) const
+{
+    const Curve &cv = topo_.curves[static_cast<size_t>(c)];
+    if (cv.start_vertex < 0) {
+        if (i != 0) return kNone;
+        const int sc = cv.start_curve;
+        return side_of(sc, topo_.curves[static_cast<size_t>(sc)].rate / 2);
+    }
+    if (i == 0 || i == cv.rate) {
+        const int v = i == 0 ? cv.start_vertex : cv.end_vertex;
+        return crease_sides->vertex_split(v) ? crease_sides->sector(base_, v) : kNone;
+    }
+    return crease_sides->curve_split(c) ? static_cast<uint32_t>(base_) : kNone;
+}
+
+// Vertex x as seen from `side`, whose normal is N at (u, v) of the current
+// ptex face.
+uint32_t Builder::side_vertex(uint32_t x, uint32_t side, double u, double v)
+{
+    auto head = side_head_.emplace(x, static_cast<uint32_t>(side_vertices_.size()));
+    uint32_t y = x;
+    if (!head.second) {
+        for (uint32_t e = head.first->second; e != kNone; e = side_vertices_[e].next)
+            if (side_vertices_[e].side == side) return side_vertices_[e].vertex;
+        y = kTop - static_cast<uint32_t>(copy_of_.size());
+        copy_of_.push_back(x);
+        side_vertices_.push_back({y, side, head.first->second});
+        head.first->second = static_cast<uint32_t>(side_vertices_.size() - 1);
+    } else {
+        side_vertices_.push_back({y, side, kNone});
+    }
+    sharp_vertices.push_back(y);
+    sharp_samples.push_back({face_, u, v});
+    return y;
+}
+
+// Copies become vertices V.. (V the count without them), keeping their
+// vertex's point and texture coordinates.
+void Builder::number_copies()
+{
+    const size_t V = out_.vertex_point.size(), E = copy_of_.size();
+    if (E == 0) return;
+    if (V + E >= kTop - E) {
+        too_many_ = true;
+        return;
+    }
+    auto id = [&](uint32_t x) { return x > kTop - E ? static_cast<uint32_t>(V + (kTop - x)) : x; };
+    for (uint32_t x : copy_of_) {
+        out_.vertex_point.push_back(out_.vertex_point[x]);
+        if (!out_.texcoord.empty()) {
+            out_.texcoord.push_back(out_.texcoord[2 * static_cast<size_t>(x)]);
+            out_.texcoord.push_back(out_.texcoord[2 * static_cast<size_t>(x) + 1]);
+        }
+        if (uv_surface) uv_samples.push_back(uv_samples[x]);
+    }
+    for (uint32_t &i : out_.indices) i = id(i);
+    for (uint32_t &x : sharp_vertices) x = id(x);
+}
+
 void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, FaceVertices &fv)
 {
     UV ctex[4] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
@@ -289,14 +373,19 @@ void Builder::process_face(const PtexFace &pf, const int r[4], int nu, int nv, F
             double u = (k == 0 || k == 2) ? t : (k == 1 ? 1.0 : 0.0);
             double v = (k == 1 || k == 3) ? t : (k == 2 ? 1.0 : 0.0);
             int i = first + step * j;
-            uint32_t p = curve_point(s.curve, i, u, v);
+            uint32_t p = curve_point(s.curve, i, u, v), x;
             if (keyed) {
-                fv.side[k][static_cast<size_t>(j)] = add_local(keyed_vertex(p, curve_key(s.curve, i), u, v), u, v);
-                continue;
+                x = keyed_vertex(p, curve_key(s.curve, i), u, v);
+            } else {
+                UV uv = {u, v};
+                if (opt_.tex == TexMode::obj) uv = curve_tex(s.curve, i);
+                x = vertex(p, uv);
             }
-            UV uv = {u, v};
-            if (opt_.tex == TexMode::obj) uv = curve_tex(s.curve, i);
-            fv.side[k][static_cast<size_t>(j)] = add_local(vertex(p, uv), u, v);
+            if (crease_sides) {
+                const uint32_t side = side_of(s.curve, i);
+                if (side != kNone) x = side_vertex(x, side, u, v);
+            }
+            fv.side[k][static_cast<size_t>(j)] = add_local(x, u, v);
         }
     }
     fv.nu = nu;
@@ -468,6 +557,7 @@ void Builder::run(const std::vector<InnerRate> &inner)
         for (size_t i = 0; i < out_.vertex_point.size(); ++i)
             out_.vertex_point[i] = static_cast<uint32_t>(i);
     }
+    number_copies();
 }
 
 // TEXCOORD_0 of every output vertex from the UV surface at its sample (v
@@ -528,7 +618,9 @@ void merge_equal_texcoords(TessMesh &out)
         const uint32_t p = out.vertex_point[x];
         remap[x] = static_cast<uint32_t>(x);
         for (uint32_t y = first[p]; y != kNone; y = chain[y])
-            if (std::memcmp(&out.texcoord[2 * y], &out.texcoord[2 * x], 2 * sizeof(float)) == 0) {
+            if (std::memcmp(&out.texcoord[2 * y], &out.texcoord[2 * x], 2 * sizeof(float)) == 0 &&
+                (out.vertex_normal.empty() ||
+                 std::memcmp(&out.vertex_normal[3 * y], &out.vertex_normal[3 * x], 3 * sizeof(float)) == 0)) {
                 remap[x] = y;
                 any = true;
                 break;
@@ -547,12 +639,43 @@ void merge_equal_texcoords(TessMesh &out)
         out.vertex_point[kept] = out.vertex_point[x];
         out.texcoord[2 * kept] = out.texcoord[2 * x];
         out.texcoord[2 * kept + 1] = out.texcoord[2 * x + 1];
+        if (!out.vertex_normal.empty())
+            for (size_t c = 0; c < 3; ++c) out.vertex_normal[3 * kept + c] = out.vertex_normal[3 * x + c];
         ++kept;
     }
     for (size_t x = 0; x < V; ++x) id[x] = id[remap[x]];
     out.vertex_point.resize(kept);
     out.texcoord.resize(2 * kept);
+    if (!out.vertex_normal.empty()) out.vertex_normal.resize(3 * kept);
     for (uint32_t &i : out.indices) i = id[i];
+}
+
+// Every vertex's normal: its point's, except for the crease sides' vertices,
+// which take N at their own face's sample.
+bool evaluate_side_normals(const ccs_surface *surface, const std::vector<uint32_t> &vertices,
+                           const std::vector<ccs_sample> &samples, TessMesh &out, std::string &err)
+{
+    const size_t V = out.vertex_point.size(), n = samples.size();
+    out.vertex_normal.resize(3 * V);
+    for (size_t x = 0; x < V; ++x)
+        std::memcpy(&out.vertex_normal[3 * x], &out.normal[3 * static_cast<size_t>(out.vertex_point[x])],
+                    3 * sizeof(float));
+    std::vector<double> P(3 * n), N(3 * n);
+    ccs_outputs o;
+    std::memset(&o, 0, sizeof o);
+    o.P = P.data();
+    o.N = N.data();
+    ccs_error e;
+    std::memset(&e, 0, sizeof e);
+    ccs_status st = ccs_surface_evaluate(surface, samples.data(), n, &o, &e);
+    if (!CCS_SUCCEEDED(st)) {
+        err = std::string("evaluating crease-side normals: ") + ccs_status_string(st);
+        return false;
+    }
+    for (size_t k = 0; k < n; ++k)
+        for (size_t c = 0; c < 3; ++c)
+            out.vertex_normal[3 * static_cast<size_t>(vertices[k]) + c] = static_cast<float>(N[3 * k + c]);
+    return true;
 }
 
 }  // namespace
@@ -683,6 +806,8 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
     PtexTopology topo;
     if (!topo.build(obj, err)) return false;
     out.ptex_faces = static_cast<int>(topo.faces.size());
+    CreaseSides sides;
+    const bool creased = opt.tags && sides.build(obj, topo, opt.tags->crease_vertices);
 
     std::vector<InnerRate> inner;
     if (opt.tolerance > 0) {
@@ -716,10 +841,13 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
     if (uv_build.valid()) uv_build.get();
     out.uv_warning = uv_warning;
     if (uvs.smooth()) b.uv_surface = &uvs;
+    if (creased) b.crease_sides = &sides;
     size_t points = 0, indices = 0;
     b.count(inner, &points, &indices);
+    // Creased meshes are not streamed: their vertices are not the points,
+    // and the side copies are numbered only once every face is made.
     out.streamed = opt.sink && opt.tex == TexMode::none && !opt.curvature && !opt.record_triangle_uv &&
-                   opt.sink->accept(points, indices);
+                   !creased && opt.sink->accept(points, indices);
     SampleRequest req;
     req.curvature = opt.curvature;
     req.threads = opt.threads;
@@ -742,9 +870,15 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
         err = "writing the output failed";
         return false;
     }
+    if (b.too_many_vertices()) {
+        err = "the tessellation has too many vertices along creases for 32-bit indices (lower --level or "
+              "raise --tolerance)";
+        return false;
+    }
     t0 = clock::now();
     c0 = process_cpu_seconds();
     if (!ev.finish(err)) return false;
+    if (creased && !evaluate_side_normals(surface.get(), b.sharp_vertices, b.sharp_samples, out, err)) return false;
     if (b.uv_surface) {
         if (!evaluate_texcoords(uvs, b.uv_samples, opt.threads, out, err)) return false;
         merge_equal_texcoords(out);

@@ -4,6 +4,8 @@
 // both sides (no cracks, no T-junctions). A closed control mesh gives a
 // closed triangle mesh; on an open one the edges along its boundary are the
 // only ones with a single triangle.
+// Along infinitely sharp creases (TessOptions::tags) a point has a vertex
+// per side, with that side's normal.
 #ifndef CCS_CLI_TESSELLATOR_H
 #define CCS_CLI_TESSELLATOR_H
 
@@ -60,7 +62,8 @@ struct TessOptions {
     const TagPlan *tags = nullptr;
     int threads = 0;           // evaluation threads, 0: automatic
     // Streams through this sink when it accepts, which is only asked
-    // without curvature, texture coordinates or record_triangle_uv.
+    // without curvature, texture coordinates, record_triangle_uv or
+    // interior crease edges in tags.
     TessSink *sink = nullptr;
     // Tests: also record each triangle's ptex face and its corners' (u,v)
     // in that face (TessMesh::triangle_face, triangle_uv).
@@ -94,9 +97,15 @@ struct TessMesh {
     std::vector<float> position;       // xyz
     std::vector<float> normal;         // xyz, unit (the library's N)
     std::vector<float> mean_curvature, gaussian_curvature;  // with curvature
-    // One entry per output vertex (a point, split at attribute seams).
+    // One entry per output vertex (a point, split at attribute seams and
+    // by side along creases).
     std::vector<uint32_t> vertex_point;
     std::vector<float> texcoord;       // uv per vertex, when tex != none
+    // Along infinitely sharp creases a point has a vertex per side, each
+    // with its side's normal (N in a face on that side): then this holds
+    // every vertex's normal (xyz); empty without creases, where a vertex's
+    // normal is its point's.
+    std::vector<float> vertex_normal;
     std::vector<uint32_t> indices;     // triangles, counter-clockwise
     std::vector<int> triangle_face;    // with record_triangle_uv
     std::vector<double> triangle_uv;   // 6 per triangle, with record_triangle_uv
@@ -118,6 +127,10 @@ struct TessMesh {
     double seconds_rates = 0, seconds_build = 0, seconds_evaluate = 0;
     double cpu_rates = 0, cpu_build = 0, cpu_evaluate = 0;
     bool has_texcoord() const { return !texcoord.empty(); }
+    const float *normal_of_vertex(size_t x) const
+    {
+        return vertex_normal.empty() ? &normal[3 * static_cast<size_t>(vertex_point[x])] : &vertex_normal[3 * x];
+    }
     size_t vertex_count() const { return vertex_point.size(); }
 
     // The sample point `i` was evaluated at; samples of points first ..

@@ -2,7 +2,7 @@
 // (default vertex cache / fetch order, --no-optimize, --quantize,
 // --compress), every combination on closed and open meshes, in memory and
 // streamed, with materials and nodes, curvature colours, ptex and tiled
-// texture coordinates. Each output is decoded here (EXT_meshopt_compression
+// texture coordinates, vertices split along creases. Each output is decoded here (EXT_meshopt_compression
 // through meshoptimizer's decoders, KHR_mesh_quantization through the
 // node's transform) and checked against the --no-optimize plain output,
 // which test_cli_tessellate checks against the library:
@@ -534,6 +534,13 @@ int main(int argc, char **argv)
     write_file(slab,
                "v -1 -1 -0.1\nv 1 -1 -0.1\nv 1 1 -0.1\nv -1 1 -0.1\nv -1 -1 0.1\nv 1 -1 0.1\nv 1 1 0.1\n"
                "v -1 1 0.1\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 1 4 3 2\nf 3 4 8 7\nf 4 1 5 8\n");
+    // A cube with all 12 edges creased: its vertices split along them, one
+    // normal per side.
+    const std::string sharp = dir / "sharp_cube.obj";
+    write_file(sharp,
+               "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+               "f 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 1 4 3 2\nf 3 4 8 7\nf 4 1 5 8\n"
+               "t crease 24/1/0 0 1 1 2 2 3 3 0 4 5 5 6 6 7 7 4 0 4 1 5 2 6 3 7 10\n");
     const std::string cage = source_path("examples/cage.obj");
     const std::vector<Case> cases = {
         {"cage_l3", cage, {"--level", "3"}, true, {".glb", ".gltf"}},
@@ -547,6 +554,7 @@ int main(int argc, char **argv)
         {"torus_ptex", data_mesh("catmark_torus"), {"--level", "2", "--ptex-uv"}, true, {".glb"}},
         {"tiled_uv", tiled, {"--level", "2"}, true, {".glb"}},
         {"slab", slab, {"--level", "4"}, true, {".glb"}},
+        {"sharp_cube", sharp, {"--level", "3"}, true, {".glb"}},
     };
     std::printf("every case in all 8 combinations of --no-optimize, --quantize, --compress:\n");
     std::map<std::string, std::map<int, Decoded>> all;

@@ -11,6 +11,11 @@
 //      on the open upper half, whose boundary it is); a cube with
 //      all 12 edges creased is the cube itself (flat faces: every point on
 //      the control cube, face centres at the face centroids).
+//   4. Hard edges: vertices split along the creases, one per side (as many
+//      extra vertices as crease points; none at a dart vertex), each side's
+//      normal its own: on the all-sharp cube the face's flat normal at
+//      every vertex of it (to 1e-5), on the equator the mean of that side's
+//      triangles (a few degrees at level 3), which never cross the crease.
 // Usage: test_cli_creases PATH/TO/ccsmooth
 #include <algorithm>
 #include <array>
@@ -257,6 +262,73 @@ void test_errors(const TempDir &dir)
 // half: the upper half alone, whose boundary is the equator: the same curve
 // (an infinitely sharp crease splits the surface into two open ones), a
 // check of this test against the library's boundaries.
+double angle_deg(const double *a, const float *b)
+{
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double lb = std::sqrt(static_cast<double>(b[0]) * b[0] + static_cast<double>(b[1]) * b[1] +
+                                static_cast<double>(b[2]) * b[2]);
+    const double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (la * lb);
+    return std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / 3.14159265358979323846;
+}
+
+// Distinct positions (the points).
+size_t welded_count(const GltfData &g)
+{
+    std::map<std::array<float, 3>, int> weld;
+    const std::vector<float> &pos = g["POSITION"];
+    for (size_t v = 0; v < g.vertex_count; ++v) weld.emplace(std::array<float, 3>{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]}, 0);
+    return weld.size();
+}
+
+// The equator crease (8 crease vertices, 8 << level points at z = 0): a
+// vertex per side there, whose triangles stay on its side and whose normal
+// is theirs.
+void check_equator_sides(const GltfData &g, int level)
+{
+    const std::vector<float> &pos = g["POSITION"], &nrm = g["NORMAL"];
+    const size_t points = welded_count(g), extra = static_cast<size_t>(8 << level);
+    CHECK_MSG(g.vertex_count == points + extra, "equator: %zu vertices, %zu points + %zu expected", g.vertex_count,
+              points, extra);
+    std::vector<double> side(g.vertex_count, 0), mesh(3 * g.vertex_count, 0);
+    long long crossing = 0;
+    for (size_t t = 0; 3 * t < g.indices.size(); ++t) {
+        const uint32_t *tri = &g.indices[3 * t];
+        double z = 0, e[2][3], n[3];
+        for (int k = 0; k < 3; ++k) z += pos[3 * tri[k] + 2];
+        for (int k = 0; k < 2; ++k)
+            for (int x = 0; x < 3; ++x) e[k][x] = pos[3 * tri[k + 1] + x] - pos[3 * tri[0] + x];
+        n[0] = e[0][1] * e[1][2] - e[0][2] * e[1][1];
+        n[1] = e[0][2] * e[1][0] - e[0][0] * e[1][2];
+        n[2] = e[0][0] * e[1][1] - e[0][1] * e[1][0];
+        for (int k = 0; k < 3; ++k) {
+            if (side[tri[k]] * z < 0) ++crossing;
+            side[tri[k]] = z;
+            for (int x = 0; x < 3; ++x) mesh[3 * tri[k] + x] += n[x];
+        }
+    }
+    CHECK_MSG(crossing == 0, "equator: %lld triangle corners on the other side of their vertex's", crossing);
+    size_t on = 0;
+    double worst = 0, least_kink = 180;
+    std::map<std::array<float, 3>, size_t> other;
+    for (size_t v = 0; v < g.vertex_count; ++v) {
+        if (std::fabs(pos[3 * v + 2]) > 1e-6) continue;
+        ++on;
+        worst = std::max(worst, angle_deg(&mesh[3 * v], &nrm[3 * v]));
+        auto it = other.emplace(std::array<float, 3>{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]}, v);
+        if (!it.second) {
+            const double a[3] = {nrm[3 * it.first->second], nrm[3 * it.first->second + 1], nrm[3 * it.first->second + 2]};
+            least_kink = std::min(least_kink, angle_deg(a, &nrm[3 * v]));
+        }
+    }
+    std::printf("  equator crease: %zu vertices at z = 0 for %zu points; normals within %.2f deg of their side's "
+                "triangles, the sides at least %.1f deg apart\n",
+                on, other.size(), worst, least_kink);
+    CHECK_MSG(on == 2 * extra && other.size() == extra, "equator: %zu vertices at %zu points at z = 0", on,
+              other.size());
+    CHECK_MSG(worst < 5.0, "equator: a crease vertex's normal %.2f deg from its side's triangles", worst);
+    CHECK_MSG(least_kink > 10.0, "equator: the sides' normals only %.2f deg apart", least_kink);
+}
+
 void test_equator(const TempDir &dir, bool half)
 {
     const SplitCube c = split_cube(half);
@@ -273,6 +345,7 @@ void test_equator(const TempDir &dir, bool half)
         return;
     }
     if (!half) CHECK_MSG(watertight_defects(g) == 0, "equator: %lld watertightness defects", watertight_defects(g));
+    if (!half) check_equator_sides(g, level);
     double P[8][3];
     for (int k = 0; k < 8; ++k)
         for (int x = 0; x < 3; ++x) P[k][x] = kEquator[k][static_cast<size_t>(x)];
@@ -291,6 +364,77 @@ void test_equator(const TempDir &dir, bool half)
     std::printf("  %s: %zu points at z = 0, farthest %.3g from the B-spline\n", what, on, worst);
     CHECK_MSG(on == static_cast<size_t>(8 << level), "%s: %zu points at z = 0, expected %d", what, on, 8 << level);
     CHECK_MSG(worst < 1e-6, "%s: a point %.3g from the B-spline of the equator", what, worst);
+}
+
+// Every vertex of a triangle on a control face of the all-sharp cube has
+// that face's flat normal, its crease border and corners included: each
+// face is a grid of its own ((2^level + 1)^2 vertices).
+void check_flat_normals(const ccs_obj &o, const GltfData &g, int level)
+{
+    std::vector<std::array<double, 3>> flat;
+    for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f], ++f) {
+        std::array<double, 3> n = {0, 0, 0};  // Newell
+        for (int k = 0; k < o.face_sizes[f]; ++k) {
+            const double *a = &o.positions[3 * o.face_vertices[at + k]];
+            const double *b = &o.positions[3 * o.face_vertices[at + (k + 1) % o.face_sizes[f]]];
+            n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+            n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+            n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        }
+        const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        flat.push_back({n[0] / l, n[1] / l, n[2] / l});
+    }
+    const std::vector<float> &pos = g["POSITION"], &nrm = g["NORMAL"];
+    double worst = 0;
+    std::vector<int> face_of(g.vertex_count, -1);
+    long long shared = 0;
+    for (size_t t = 0; 3 * t < g.indices.size(); ++t) {
+        const uint32_t *tri = &g.indices[3 * t];
+        double c[3] = {0, 0, 0};
+        for (int k = 0; k < 3; ++k)
+            for (int x = 0; x < 3; ++x) c[x] += pos[3 * tri[k] + x] / 3;
+        // The control face whose plane (at distance 1) holds the triangle:
+        // the others' are farther out along their normals.
+        int best = -1;
+        double bd = -1e300;
+        for (size_t f = 0; f < flat.size(); ++f) {
+            const double d = c[0] * flat[f][0] + c[1] * flat[f][1] + c[2] * flat[f][2];
+            if (d > bd) { bd = d; best = static_cast<int>(f); }
+        }
+        for (int k = 0; k < 3; ++k) {
+            if (face_of[tri[k]] >= 0 && face_of[tri[k]] != best) ++shared;
+            face_of[tri[k]] = best;
+            for (int x = 0; x < 3; ++x)
+                worst = std::max(worst, std::fabs(nrm[3 * tri[k] + x] - flat[static_cast<size_t>(best)][static_cast<size_t>(x)]));
+        }
+    }
+    const size_t grid = static_cast<size_t>(((1 << level) + 1) * ((1 << level) + 1));
+    std::printf("  all-sharp cube: %zu vertices (%zu points), normals %.3g from their face's flat normal\n",
+                g.vertex_count, welded_count(g), worst);
+    CHECK_MSG(g.vertex_count == static_cast<size_t>(o.face_count) * grid, "sharp cube: %zu vertices, expected %zu",
+              g.vertex_count, static_cast<size_t>(o.face_count) * grid);
+    CHECK_MSG(shared == 0, "sharp cube: %lld vertices shared between faces", shared);
+    CHECK_MSG(worst < 1e-5, "sharp cube: a normal %.3g from its face's flat normal", worst);
+}
+
+// A lone crease edge between two darts: only its inner points split.
+void test_dart(const TempDir &dir)
+{
+    const SplitCube c = split_cube();
+    const std::string path = dir / "dart.obj";
+    write_file(path, c.obj + "t crease 2/1/0" + c.pair({0, 0, 1}, {1, 0, 1}) + " 10\n");
+    const int level = 3;
+    GltfData g;
+    RunResult r;
+    if (!tessellate(path, dir / "dart.glb", level, g, r)) {
+        CHECK_MSG(false, "dart: exit %d: %s", r.status, r.err.c_str());
+        return;
+    }
+    const size_t points = welded_count(g), extra = static_cast<size_t>((1 << level) - 1);
+    std::printf("  dart edge: %zu vertices for %zu points\n", g.vertex_count, points);
+    CHECK_MSG(g.vertex_count == points + extra, "dart: %zu vertices, %zu points + %zu expected", g.vertex_count,
+              points, extra);
+    CHECK_MSG(watertight_defects(g) == 0, "dart: %lld watertightness defects", watertight_defects(g));
 }
 
 void test_sharp_cube(const TempDir &dir)
@@ -325,6 +469,7 @@ void test_sharp_cube(const TempDir &dir)
         }
         std::printf("  all-sharp cube: points %.3g off the control cube\n", worst);
         CHECK_MSG(worst < 1e-6, "sharp cube: a point %.3g off the control cube", worst);
+        check_flat_normals(o, g, 3);
     } else {
         CHECK_MSG(false, "sharp cube: exit %d: %s", r.status, r.err.c_str());
     }
@@ -359,6 +504,7 @@ int main(int argc, char **argv)
     test_errors(dir);
     test_equator(dir, true);
     test_equator(dir, false);
+    test_dart(dir);
     test_sharp_cube(dir);
     return TEST_RESULT();
 }

@@ -17,8 +17,11 @@
 //     sum to 1), and their vertices lie on the limit boundary curve, the
 //     cubic B-spline of the boundary polygon (phantom end points 2V - W at
 //     corners), computed here from the control points;
-//   - vertices are split only where TEXCOORD_0 differs (normals bit-equal);
-//   - normals are unit and agree with area-weighted normals of the output;
+//   - vertices are split only where TEXCOORD_0 differs (normals bit-equal),
+//     or by normal along `t crease` edges, where each triangle corner's
+//     normal is N in its own face (that side's, to 1e-6);
+//   - normals are unit and agree with area-weighted normals of the output
+//     (along creases, of the triangles on the vertex's side);
 //   - adaptive mode keeps the chord error (the surface's height over each
 //     triangle's plane at its edge midpoints and centroid) below the
 //     tolerance;
@@ -29,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <unordered_map>
 
 #include "ccsmooth.h"
@@ -365,7 +369,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
     for (size_t v = 0; v < V; ++v) {
         size_t p = tm.vertex_point[v];
         if (std::memcmp(&g["POSITION"][3 * v], &tm.position[3 * p], 12) != 0 ||
-            std::memcmp(&g["NORMAL"][3 * v], &tm.normal[3 * p], 12) != 0)
+            std::memcmp(&g["NORMAL"][3 * v], tm.normal_of_vertex(v), 12) != 0)
             ++pos_mismatch;
         if (opt.tex != ccs_cli::TexMode::none && g.has("TEXCOORD_0") &&
             std::memcmp(&g["TEXCOORD_0"][2 * v], &tm.texcoord[2 * v], 8) != 0)
@@ -489,7 +493,16 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
     long long degenerate = 0;
     double volume = 0;
     const std::vector<float> &pos = g["POSITION"];
-    std::vector<double> fd(3 * weld.size(), 0.0);
+    // Mesh normals per side of a crease: summed over the triangles of the
+    // welded vertices with one NORMAL (elsewhere all of a welded vertex's).
+    std::map<std::pair<uint32_t, std::array<uint32_t, 3>>, uint32_t> shading;
+    std::vector<uint32_t> sid(V);
+    for (size_t v = 0; v < V; ++v) {
+        std::array<uint32_t, 3> bits;
+        std::memcpy(bits.data(), &g["NORMAL"][3 * v], 12);
+        sid[v] = shading.emplace(std::make_pair(wid[v], bits), static_cast<uint32_t>(shading.size())).first->second;
+    }
+    std::vector<double> fd(3 * shading.size(), 0.0);
     for (size_t t = 0; t < T; ++t) {
         uint32_t a = wid[g.indices[3 * t]], b = wid[g.indices[3 * t + 1]], c = wid[g.indices[3 * t + 2]];
         if (a == b || b == c || a == c) ++degenerate;
@@ -511,7 +524,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         n[2] = e1[0] * e2[1] - e1[1] * e2[0];
         volume += (p0[0] * n[0] + p0[1] * n[1] + p0[2] * n[2]) / 6;
         for (int k = 0; k < 3; ++k)
-            for (int x = 0; x < 3; ++x) fd[3 * tri[k] + static_cast<size_t>(x)] += n[x];
+            for (int x = 0; x < 3; ++x) fd[3 * sid[g.indices[3 * t + static_cast<size_t>(k)]] + static_cast<size_t>(x)] += n[x];
     }
     long long euler_in, boundary_in;
     double volume_in;
@@ -593,8 +606,41 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                     tag.c_str(), unpaired.size(), boundary_in, ccs_cli::boundary_name(mesh.tags().boundary), worst);
     }
 
-    // 5. Splits only at attribute seams.
+    // 5. Splits only at attribute seams, and along creases (vertices whose
+    // triangles meet a crease side) by normal.
     {
+        const std::vector<std::pair<int, int>> ptex_sides = crease_ptex_sides(mesh.obj(), mesh.tags());
+        std::vector<char> on_side(V, 0);
+        for (size_t t = 0; t < T && !ptex_sides.empty(); ++t)
+            for (size_t c = 0; c < 3; ++c) {
+                const double *uv = &tm.triangle_uv[6 * t + 2 * c];
+                if (on_crease(ptex_sides, {tm.triangle_face[t], uv[0], uv[1]})) on_side[tm.indices[3 * t + c]] = 1;
+            }
+        {
+            std::vector<ccs_sample> cs;
+            std::vector<uint32_t> cv;
+            for (size_t i = 0; i < 3 * T; ++i)
+                if (on_side[tm.indices[i]]) {
+                    cs.push_back({tm.triangle_face[i / 3], tm.triangle_uv[2 * i], tm.triangle_uv[2 * i + 1]});
+                    cv.push_back(tm.indices[i]);
+                }
+            std::vector<double> cp(3 * cs.size()), cn(3 * cs.size());
+            ccs_outputs o;
+            std::memset(&o, 0, sizeof o);
+            o.P = cp.data();
+            o.N = cn.data();
+            ccs_error e;
+            std::memset(&e, 0, sizeof e);
+            CHECK(cs.empty() || CCS_SUCCEEDED(ccs_surface_evaluate(mesh.surface(), cs.data(), cs.size(), &o, &e)));
+            double worst = 0;
+            for (size_t i = 0; i < cv.size(); ++i)
+                for (size_t x = 0; x < 3; ++x) worst = std::max(worst, std::fabs(cn[3 * i + x] - g["NORMAL"][3 * cv[i] + x]));
+            CHECK_MSG(worst < 1e-6, "%s: a crease vertex's normal %.3g from N in its triangle's face", tag.c_str(),
+                      worst);
+            if (!cv.empty())
+                std::printf("  %s: %zu triangle corners on creases, normals within %.2g of N in their face\n",
+                            tag.c_str(), cv.size(), worst);
+        }
         std::vector<std::vector<uint32_t>> group(weld.size());
         for (size_t v = 0; v < V; ++v) group[wid[v]].push_back(static_cast<uint32_t>(v));
         long long bad_split = 0, splits = 0;
@@ -605,25 +651,24 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                     bool same_normal = std::memcmp(&g["NORMAL"][3 * gr[i]], &g["NORMAL"][3 * gr[j]], 12) == 0;
                     bool same_uv = !g.has("TEXCOORD_0") ||
                                    std::memcmp(&g["TEXCOORD_0"][2 * gr[i]], &g["TEXCOORD_0"][2 * gr[j]], 8) == 0;
-                    if (!same_normal || same_uv) ++bad_split;
+                    if (same_normal ? same_uv : !(on_side[gr[i]] && on_side[gr[j]])) ++bad_split;
                 }
         }
-        CHECK_MSG(bad_split == 0, "%s: %lld vertex pairs split without a seam (or with different normals)",
+        CHECK_MSG(bad_split == 0, "%s: %lld vertex pairs split without a seam (or with different normals off creases)",
                   tag.c_str(), bad_split);
-        std::printf("  %s: %zu vertices (%lld seam copies), %zu triangles, euler %lld\n", tag.c_str(), V, splits,
+        std::printf("  %s: %zu vertices (%lld seam and crease copies), %zu triangles, euler %lld\n", tag.c_str(), V, splits,
                     T, euler_out);
     }
 
     // 6. Unit normals that agree with the output's own geometry (except at
     // `t corner` vertices, where the surface has no normal: inside the mesh
     // the tip of a spike, which every sector leaves in one direction; on the
-    // boundary a kink between the sectors; and along creases, where each
-    // point has one side's normal).
+    // boundary a kink between the sectors). Along creases each side's
+    // vertices against that side's triangles.
     {
         const ccs_obj &o = mesh.obj();
         std::vector<const double *> spikes;
         for (int v : mesh.tags().corners) spikes.push_back(&o.positions[3 * static_cast<size_t>(v)]);
-        const std::vector<std::pair<int, int>> ptex_sides = crease_ptex_sides(o, mesh.tags());
         double worst_len = 0, worst_angle = 0, sum_angle = 0;
         for (size_t v = 0; v < V; ++v) {
             const float *n = &g["NORMAL"][3 * v];
@@ -635,8 +680,8 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                 const float *p = &g["POSITION"][3 * v];
                 spike = spike || std::fabs(p[0] - x[0]) + std::fabs(p[1] - x[1]) + std::fabs(p[2] - x[2]) < 1e-6 * diag;
             }
-            if (spike || on_crease(ptex_sides, tm.sample(tm.vertex_point[v]))) continue;
-            const double *f = &fd[3 * wid[v]];
+            if (spike) continue;
+            const double *f = &fd[3 * sid[v]];
             double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
             double c = (f[0] * n[0] + f[1] * n[1] + f[2] * n[2]) / (fl * len);
             double ang = std::acos(std::max(-1.0, std::min(1.0, c))) * 180 / 3.14159265358979323846;

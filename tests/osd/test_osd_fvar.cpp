@@ -208,7 +208,11 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
     opt.level = 3;
     opt.tex = ccs_cli::TexMode::obj;
     opt.uv_interpolation = mode;
-    opt.tags = &tags;
+    // The surface below has no creases: nor may the tessellator's tags
+    // (it would split vertices along them by normal).
+    ccs_cli::TagPlan uncreased = tags;
+    uncreased.crease_vertices.clear();
+    opt.tags = &uncreased;
     opt.record_triangle_uv = true;
     opt.threads = 1;
     // The positions do not matter here: a plain Catmull-Clark surface.
