@@ -636,6 +636,24 @@ CCS_API ccs_status ccs_sample_set_evaluatef(const ccs_surface *surface,
                                             const ccs_outputsf *out,
                                             ccs_error *err);
 
+/* Grouped outputs: entry j of `out` is the sample at position j of the
+ * set, whose caller index ccs_sample_set_order() gives (out_index: count
+ * entries, a permutation of 0..count-1). Writing in the set's order
+ * replaces the scatter back to the caller's order (random writes, the
+ * set's main cost on random samples) by sequential ones, for callers that
+ * can keep their data in that order (a renderer's own vertex buffer,
+ * particles stored as the set holds them). Values: those of
+ * ccs_sample_set_evaluate() at the same samples, bit for bit. */
+CCS_API ccs_status ccs_sample_set_order(const ccs_sample_set *set, size_t *out_index, ccs_error *err);
+CCS_API ccs_status ccs_sample_set_evaluate_grouped(const ccs_surface *surface,
+                                                   const ccs_sample_set *set,
+                                                   const ccs_outputs *out,
+                                                   ccs_error *err);
+CCS_API ccs_status ccs_sample_set_evaluate_groupedf(const ccs_surface *surface,
+                                                    const ccs_sample_set *set,
+                                                    const ccs_outputsf *out,
+                                                    ccs_error *err);
+
 /* Gaussian (K) and mean (H) curvature at `count` samples (either output
  * may be NULL), computed robustly near extraordinary vertices as
  * ccs_patch_curvature() does. At an extraordinary vertex itself (the

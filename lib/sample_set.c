@@ -248,7 +248,7 @@ static void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
 
 /* Both evaluate calls: outputs as doubles (outd) or float strided (outf). */
 static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputs *outd,
-                               const ccs_outputsf *outf, ccs_error *err)
+                               const ccs_outputsf *outf, int grouped, ccs_error *err)
 {
     ccs_status st;
     if ((st = check_surface(s, err)) != ccs_status_ok) return st;
@@ -304,8 +304,8 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
             double o[18], nrm[3];
             unsigned fl = 0;
             int kind = e->cell >> 4;
-            size_t i = (size_t)e->index;
-            if (e + 8 < end || g + 1 < set->group_count) {
+            size_t i = grouped ? (size_t)(e - E) : (size_t)e->index;
+            if (!grouped && (e + 8 < end || g + 1 < set->group_count)) {
                 /* the output lines of a sample 8 ahead (scattered writes) */
                 const ccs_set_entry *f = e + 8 < end ? e + 8 : E + gs[g + 1];
                 size_t fi = (size_t)f->index;
@@ -349,11 +349,35 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
 ccs_status ccs_sample_set_evaluate(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputs *out,
                                    ccs_error *err)
 {
-    return set_evaluate(s, set, out, NULL, err);
+    return set_evaluate(s, set, out, NULL, 0, err);
+}
+
+ccs_status ccs_sample_set_evaluate_grouped(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputs *out,
+                                           ccs_error *err)
+{
+    return set_evaluate(s, set, out, NULL, 1, err);
+}
+
+ccs_status ccs_sample_set_evaluate_groupedf(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputsf *out,
+                                            ccs_error *err)
+{
+    return set_evaluate(s, set, NULL, out, 1, err);
+}
+
+ccs_status ccs_sample_set_order(const ccs_sample_set *set, size_t *out_index, ccs_error *err)
+{
+    if (!set || set->magic != CCS_SET_MAGIC || set->version != CCS_SET_VERSION || (set->count && !out_index)) {
+        ccs__set_error(err, ccs_status_invalid_argument, -1, -1, -1, -1, "NULL or invalid sample set or output");
+        return ccs_status_invalid_argument;
+    }
+    const ccs_set_entry *E = CCS_CAT(set, set->off_entries, ccs_set_entry);
+    for (size_t j = 0; j < set->count; ++j) out_index[j] = (size_t)E[j].index;
+    if (err) ccs__set_error(err, ccs_status_ok, -1, -1, -1, -1, "ok");
+    return ccs_status_ok;
 }
 
 ccs_status ccs_sample_set_evaluatef(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputsf *out,
                                     ccs_error *err)
 {
-    return set_evaluate(s, set, NULL, out, err);
+    return set_evaluate(s, set, NULL, out, 0, err);
 }

@@ -15,7 +15,10 @@
 //     passes alternate (5 each, best kept) so both see the same machine load.
 //   ccsmooth sample set: the same 4M samples as one ccs_sample_set (built
 //     once, its build time printed apart), ccs_sample_set_evaluate into
-//     full output arrays, its passes alternating with the others.
+//     full output arrays, its passes alternating with the others; and
+//     ccs_sample_set_evaluate_grouped (outputs in the set's order).
+//     ccs_surface_evaluate writes P into a full array but Su and Sv into
+//     one 4096-sample buffer reused (in cache), which favours it a little.
 //   OpenSubdiv (when built with it): Far::TopologyRefiner::RefineAdaptive,
 //     Far::PatchTableFactory (default end caps: Gregory basis), stencils for
 //     the refined and local points, Far::PatchMap::FindPatch per sample and
@@ -79,7 +82,7 @@ static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-struct Result { double ccs_rate, set_rate, osd_rate, osd_eval_only_rate, gap, diag, bound_rate; bool have_osd; };
+struct Result { double ccs_rate, set_rate, osd_rate, osd_eval_only_rate, gap, diag, bound_rate, grouped_rate; bool have_osd; };
 
 // This machine's memory bound for these samples: per sample, the 6 lines of
 // a 384-byte block (a regular patch's data, the least a sample reads)
@@ -115,7 +118,7 @@ static double memory_bound_rate(const std::vector<ccs_sample> &smp, size_t surfa
 }
 
 static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_level, const ccs_scheme *scheme, const char *sname) {
-    Result res = {0, 0, 0, 0, 0, 0, 0, false};
+    Result res = {0, 0, 0, 0, 0, 0, 0, 0, false};
     int nf = (int)m.sizes.size();
     ccs_mesh cm = {};
     cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
@@ -184,6 +187,18 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
         if (ccs_sample_set_evaluate(s, set, &out, &err) != ccs_status_ok) { std::printf("set evaluate failed: %s\n", err.message); std::exit(1); }
         return now() - t;
     };
+    // The same set with grouped outputs (the set's order, sequential
+    // writes), into full arrays too.
+    std::vector<double> gP(3 * nsamples), gSu(3 * nsamples), gSv(3 * nsamples);
+    auto grouped_pass = [&]() {
+        double t = now();
+        ccs_outputs out;
+        std::memset(&out, 0, sizeof out);
+        out.P = &gP[0]; out.Su = &gSu[0]; out.Sv = &gSv[0];
+        if (ccs_sample_set_evaluate_grouped(s, set, &out, &err) != ccs_status_ok) { std::printf("grouped evaluate failed: %s\n", err.message); std::exit(1); }
+        return now() - t;
+    };
+    double bestgrp = 1e300;
     const int reps = 5;
     double best = 1e300, bestset = 1e300;
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -231,6 +246,7 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
         for (int rep = 0; rep < reps; ++rep) {
             best = std::min(best, ccs_pass());
             bestset = std::min(bestset, set_pass());
+            bestgrp = std::min(bestgrp, grouped_pass());
             double t = now(), te = 0;
             for (size_t i = 0; i < nsamples; i += B) {
                 size_t n = std::min(B, nsamples - i);
@@ -283,13 +299,28 @@ static Result bench(const char *label, const Mesh &m, size_t nsamples, int osd_l
     }
 #else
     (void)osd_level;
-    for (int rep = 0; rep < reps; ++rep) { best = std::min(best, ccs_pass()); bestset = std::min(bestset, set_pass()); }
+    for (int rep = 0; rep < reps; ++rep) {
+        best = std::min(best, ccs_pass());
+        bestset = std::min(bestset, set_pass());
+        bestgrp = std::min(bestgrp, grouped_pass());
+    }
     res.ccs_rate = nsamples / best;
     res.set_rate = nsamples / bestset;
     std::printf("  ccsmooth: %zu samples (P+Su+Sv) in %.3f s (best of %d): %.4g samples/s\n", nsamples, best, reps, res.ccs_rate);
     std::printf("  ccsmooth sample set: %.4g samples/s (%.3f x the one-shot call)\n", res.set_rate, res.set_rate / res.ccs_rate);
     std::printf("  OpenSubdiv: not built\n");
 #endif
+    res.grouped_rate = nsamples / bestgrp;
+    std::printf("  ccsmooth sample set, grouped outputs: %.4g samples/s (%.3f x the set in the samples' order, %.3f x "
+                "the one-shot call)", res.grouped_rate, res.grouped_rate / res.set_rate, res.grouped_rate / res.ccs_rate);
+    if (res.have_osd) std::printf(", ratio grouped/OpenSubdiv %.3f", res.grouped_rate / res.osd_rate);
+    std::printf("\n");
+    {   // grouped position j holds sample order[j], bit for bit
+        std::vector<size_t> order(nsamples);
+        if (ccs_sample_set_order(set, &order[0], &err) != ccs_status_ok) { std::printf("set order failed\n"); std::exit(1); }
+        for (size_t j = 0; j < nsamples; ++j)
+            if (std::memcmp(&gP[3 * j], &P[3 * order[j]], sizeof(double) * 3) != 0) { std::printf("grouped P differs\n"); std::exit(1); }
+    }
     res.bound_rate = memory_bound_rate(smp, ccs_surface_bytes(s));
     std::printf("  memory bound (6 random lines + 72 bytes written a sample, no arithmetic): %.4g samples/s; "
                 "one-shot at %.3f of it, set at %.3f\n", res.bound_rate, res.ccs_rate / res.bound_rate,

@@ -19,6 +19,9 @@
  *     The float variants (ccs_surface_evaluatef, ccs_sample_set_evaluatef)
  *     on the same surfaces: float (u,v), interleaved and packed float
  *     outputs equal the double evaluation rounded to float, bit for bit.
+ *     Grouped outputs (ccs_sample_set_evaluate_grouped[f]): position j
+ *     equals the direct evaluation of sample order[j], ccs_sample_set_order
+ *     a permutation, in every mask of 1 and in float;
  *  5. one set evaluated from 1..6 threads at once (also run under
  *     ThreadSanitizer: with CCS_TEST_THREADS_ONLY set only this section
  *     runs, tools/ci-hardening.sh). */
@@ -213,6 +216,26 @@ static int compare(const ccs_surface *s, const ccs_sample_set *set, const ccs_sa
         char c2[300];
         snprintf(c2, sizeof c2, "%s mask %#x", ctx, masks[mi]);
         if (!outs_equal(&b, &a, NULL, masks[mi], c2)) ok = 0;
+        /* Grouped: position j holds the sample the set's order names. */
+        outs c;
+        outs_alloc(&c, n);
+        ccs_outputs vc = outs_view(&c, masks[mi]);
+        size_t *perm = (size_t *)malloc(sizeof(size_t) * (n ? n : 1));
+        char *seen = (char *)calloc(n ? n : 1, 1);
+        st = ccs_sample_set_evaluate_grouped(s, set, &vc, &e);
+        CHECK_MSG(st == ccs_status_ok, "%s: grouped evaluate: %s", ctx, e.message);
+        CHECK(ccs_sample_set_order(set, perm, &e) == ccs_status_ok);
+        int is_perm = 1;
+        for (size_t j = 0; j < n; ++j) {
+            if (perm[j] >= n || seen[perm[j]]) is_perm = 0;
+            else seen[perm[j]] = 1;
+        }
+        CHECK_MSG(is_perm, "%s: ccs_sample_set_order is not a permutation", ctx);
+        snprintf(c2, sizeof c2, "%s grouped mask %#x", ctx, masks[mi]);
+        if (is_perm && !outs_equal(&c, &a, perm, masks[mi], c2)) ok = 0;
+        free(perm);
+        free(seen);
+        outs_free(&c);
         outs_free(&a);
         outs_free(&b);
     }
@@ -247,7 +270,9 @@ static int check_float(const ccs_surface *s, const ccs_sample *q, size_t n, cons
     void *smem = NULL;
     ccs_sample_set *set = make_set(s, qd, n, &smem);
     int ok = st == ccs_status_ok && set != NULL;
-    for (int way = 0; way < 2 && ok; ++way) {
+    size_t *perm = (size_t *)malloc(sizeof(size_t) * n1);
+    if (ok) CHECK(ccs_sample_set_order(set, perm, &e) == ccs_status_ok);
+    for (int way = 0; way < 3 && ok; ++way) {
         float *buf = (float *)malloc(FSTRIDE * n1), *packed = (float *)malloc(12 * n1);
         unsigned char *fl = (unsigned char *)malloc(n1);
         memset(buf, 0xA5, FSTRIDE * n1);
@@ -263,17 +288,21 @@ static int check_float(const ccs_surface *s, const ccs_sample *q, size_t n, cons
         if (way == 0) {
             st = ccs_surface_evaluatef(s, qf, n, &of, &e);
             if (st == ccs_status_ok) st = ccs_surface_evaluatef(s, qf, n, &op, &e);
-        } else {
+        } else if (way == 1) {
             st = ccs_sample_set_evaluatef(s, set, &of, &e);
             if (st == ccs_status_ok) st = ccs_sample_set_evaluatef(s, set, &op, &e);
+        } else {
+            st = ccs_sample_set_evaluate_groupedf(s, set, &of, &e);
+            if (st == ccs_status_ok) st = ccs_sample_set_evaluate_groupedf(s, set, &op, &e);
         }
         CHECK_MSG(st == ccs_status_ok, "%s: %s: %s", ctx, way ? "set evaluatef" : "evaluatef", e.message);
         /* output k of ref (P Su Sv Suu Suv Svv N) sits at this float offset */
         static const int at[NOUT] = {0, 6, 9, 12, 15, 18, 3};
         for (size_t i = 0; i < n && st == ccs_status_ok && ok; ++i) {
+            size_t j = way == 2 ? perm[i] : i;  /* grouped: the set's order */
             for (int k = 0; k < NOUT && ok; ++k)
                 for (int x = 0; x < 3; ++x) {
-                    float want = (float)ref.a[k][3 * i + (size_t)x];
+                    float want = (float)ref.a[k][3 * j + (size_t)x];
                     const float *got = (const float *)(const void *)((const char *)buf + i * FSTRIDE) + at[k] + x;
                     if (memcmp(got, &want, sizeof want) != 0) {
                         CHECK_MSG(0, "%s: %s sample %zu output %d[%d]: %.9g, expected %.9g", ctx,
@@ -282,13 +311,13 @@ static int check_float(const ccs_surface *s, const ccs_sample *q, size_t n, cons
                         break;
                     }
                 }
-            float p0[3] = {(float)ref.a[0][3 * i], (float)ref.a[0][3 * i + 1], (float)ref.a[0][3 * i + 2]};
+            float p0[3] = {(float)ref.a[0][3 * j], (float)ref.a[0][3 * j + 1], (float)ref.a[0][3 * j + 2]};
             if (ok && memcmp(packed + 3 * i, p0, sizeof p0) != 0) {
                 CHECK_MSG(0, "%s: packed P of sample %zu differs", ctx, i);
                 ok = 0;
             }
-            if (ok && fl[i] != ref.flags[i]) {
-                CHECK_MSG(0, "%s: flags of sample %zu: %u, expected %u", ctx, i, fl[i], ref.flags[i]);
+            if (ok && fl[i] != ref.flags[j]) {
+                CHECK_MSG(0, "%s: flags of sample %zu: %u, expected %u", ctx, i, fl[i], ref.flags[j]);
                 ok = 0;
             }
         }
@@ -315,6 +344,7 @@ static int check_float(const ccs_surface *s, const ccs_sample *q, size_t n, cons
     if (ok) compared_f += (long long)n;
     outs_free(&ref);
     free(smem);
+    free(perm);
     free(qf);
     free(qd);
     return ok;
