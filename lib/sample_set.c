@@ -246,6 +246,44 @@ static void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
     }
 }
 
+/* Samples of one regular patch evaluated together. */
+#define SET_LANES 8
+
+/* ccsk_bspline16 for P, Su, Sv (no second derivatives) at n <= SET_LANES
+ * samples (s[l], t[l]) of one patch: the same expressions per lane, in the
+ * same order (bit for bit), laid out across lanes so that the compiler
+ * vectorises them with the 48 points broadcast. On x86-64 with GCC it is
+ * also compiled for AVX2 and AVX-512, chosen when the program loads (no
+ * FMA contraction in ISO C mode: the same bits). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    !defined(CCS_NO_TARGET_CLONES) && !defined(__SANITIZE_THREAD__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void regular_lanes(const double *pts, const double *s, const double *t, int n, double o[9][SET_LANES])
+{
+    double Ns[4][SET_LANES], Ds[4][SET_LANES], Nt[4][SET_LANES], Dt[4][SET_LANES];
+    for (int l = 0; l < SET_LANES; ++l) {
+        double a[4], b[4], c[4], d[4];
+        ccsk_basis1(l < n ? s[l] : 0.0, a, b);
+        ccsk_basis1(l < n ? t[l] : 0.0, c, d);
+        for (int k = 0; k < 4; ++k) { Ns[k][l] = a[k]; Ds[k][l] = b[k]; Nt[k][l] = c[k]; Dt[k][l] = d[k]; }
+    }
+    double q0[12][SET_LANES], q1[12][SET_LANES];
+    for (int k = 0; k < 12; ++k) {
+        double p0 = pts[k], p1 = pts[12 + k], p2 = pts[24 + k], p3 = pts[36 + k];
+        for (int l = 0; l < SET_LANES; ++l) {
+            q0[k][l] = Nt[0][l] * p0 + Nt[1][l] * p1 + Nt[2][l] * p2 + Nt[3][l] * p3;
+            q1[k][l] = Dt[0][l] * p0 + Dt[1][l] * p1 + Dt[2][l] * p2 + Dt[3][l] * p3;
+        }
+    }
+    for (int x = 0; x < 3; ++x)
+        for (int l = 0; l < SET_LANES; ++l) {
+            o[x][l] = Ns[0][l] * q0[x][l] + Ns[1][l] * q0[3 + x][l] + Ns[2][l] * q0[6 + x][l] + Ns[3][l] * q0[9 + x][l];
+            o[3 + x][l] = Ds[0][l] * q0[x][l] + Ds[1][l] * q0[3 + x][l] + Ds[2][l] * q0[6 + x][l] + Ds[3][l] * q0[9 + x][l];
+            o[6 + x][l] = Ns[0][l] * q1[x][l] + Ns[1][l] * q1[3 + x][l] + Ns[2][l] * q1[6 + x][l] + Ns[3][l] * q1[9 + x][l];
+        }
+}
+
 /* Both evaluate calls: outputs as doubles (outd) or float strided (outf). */
 static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, const ccs_outputs *outd,
                                const ccs_outputsf *outf, int grouped, ccs_error *err)
@@ -300,6 +338,51 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
         }
         int d = e->depth;
         double side = (double)(1 << d);
+        /* A group whose samples share one 16-point patch: a regular
+         * patch's, or a cell of a stored level net of an EV patch (one
+         * bucket: one level and cell), SET_LANES samples at a time. */
+        int net_cell = pv.valence > 4 && (e->cell >> 4) == SK_NET && (end - 1)->cell == e->cell;
+        if ((pv.valence == 4 || net_cell) && !(want & CCS_WANT_D2)) {
+            double cellpts[48];
+            const double *lp = rp;
+            int m = e->m;
+            if (net_cell) {
+                const double *net45 = pv.data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3);
+                const signed char *idx = CCSK_CELL_POINTS[(e->cell >> 2) & 3][e->cell & 3];
+                for (int k = 0; k < 16; ++k)
+                    for (int x = 0; x < 3; ++x) cellpts[3 * k + x] = net45[3 * idx[k] + x];
+                lp = cellpts;
+            }
+            for (; e < end; e += SET_LANES) {
+                int n = end - e < SET_LANES ? (int)(end - e) : SET_LANES;
+                double ss[SET_LANES], tt[SET_LANES], ol[9][SET_LANES];
+                for (int l = 0; l < n; ++l) { ss[l] = e[l].s; tt[l] = e[l].t; }
+                regular_lanes(lp, ss, tt, n, ol);
+                for (int l = 0; l < n; ++l) {
+                    double o[18], nrm[3];
+                    for (int k = 0; k < 9; ++k) o[k] = ol[k][l];
+                    for (int k = 9; k < 18; ++k) o[k] = 0.0;
+                    ccsk_cross3(o + 3, o + 6, nrm);
+                    if (net_cell) {
+                        /* ccsk_ev_net45's scaling, then the patch's rotation */
+                        double d1 = ccsk_pow2(m + 1);
+                        ccsk_scale_out(o, d1, d1 * d1, want);
+                        if (pv.rot) ccsk_from_patch(pv.rot, o);
+                    }
+                    if (d) ccsk_scale_out(o, side, side * side, want);
+                    if (want & CCS_WANT_N) ccsk_normalize3(nrm);
+                    size_t i = grouped ? (size_t)(e + l - E) : (size_t)e[l].index;
+                    if (!grouped) {
+                        const ccs_set_entry *f = e + l + 8 < end ? e + l + 8 : g + 1 < set->group_count ? E + gs[g + 1] : NULL;
+                        if (f)
+                            for (int w = 0; w < 4; ++w)
+                                if (pw[w]) SET_PREFETCHW(pw[w] + (size_t)f->index * pstride);
+                    }
+                    ccs__sink_put(&sink, i, o, nrm, 0);
+                }
+            }
+            continue;
+        }
         for (; e < end; ++e) {
             double o[18], nrm[3];
             unsigned fl = 0;
