@@ -621,8 +621,9 @@ CCS_API ccs_status ccs_sample_set_build(const ccs_surface *surface,
  * bit for bit. A surface of another patch layout than the set's (ptex and
  * patch counts and a hash of the patch records the surface holds, checked
  * in O(1)) answers ccs_status_invalid_argument and writes nothing. No
- * allocation. Stack (gcc -O2, x86-64): 2.2 KB, plus 48 (6k+3) bytes for a
- * sample within 1/8 of a fan vertex of k faces, as ccs_surface_evaluate(). */
+ * allocation. Stack (gcc -O2, x86-64): 5.3 KB (2.6 KB of it the kernel
+ * that evaluates 8 samples of one patch together), plus 48 (6k+3) bytes
+ * for a sample within 1/8 of a fan vertex of k faces. */
 CCS_API ccs_status ccs_sample_set_evaluate(const ccs_surface *surface,
                                            const ccs_sample_set *set,
                                            const ccs_outputs *out,
