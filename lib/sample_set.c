@@ -246,6 +246,32 @@ static void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
     }
 }
 
+/* The output lines of entry f (the sample 8 ahead: the scattered writes
+ * of the caller's order), when there is one. */
+static void prefetch_outputs(char *const pw[4], size_t pstride, const ccs_set_entry *f)
+{
+    if (!f) return;
+    for (int w = 0; w < 4; ++w)
+        if (pw[w]) SET_PREFETCHW(pw[w] + (size_t)f->index * pstride);
+}
+
+/* A sample's outputs in ptex scaling (depth d), its normal unit, and out. */
+static void finish_sample(const ccs__sink *sink, size_t i, double *o, double *nrm, unsigned fl, int d, double side,
+                          int want)
+{
+    if (!fl) {
+        if (d) ccsk_scale_out(o, side, side * side, want);
+        if (want & CCS_WANT_N) ccsk_normalize3(nrm);
+    }
+    ccs__sink_put(sink, i, o, nrm, fl);
+}
+
+/* An EV patch's stored net of level m (1..CCS_EV_CACHED_LEVELS). */
+static const double *level_net(const ccsk_patchv *pv, int m)
+{
+    return pv->data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3);
+}
+
 /* Samples of one regular patch evaluated together. */
 #define SET_LANES 8
 
@@ -338,6 +364,7 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
         }
         int d = e->depth;
         double side = (double)(1 << d);
+        const ccs_set_entry *next = g + 1 < set->group_count ? E + gs[g + 1] : NULL;
         /* A group whose samples share one 16-point patch: a regular
          * patch's, or a cell of a stored level net of an EV patch (one
          * bucket: one level and cell), SET_LANES samples at a time. */
@@ -347,7 +374,7 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
             const double *lp = rp;
             int m = e->m;
             if (net_cell) {
-                const double *net45 = pv.data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3);
+                const double *net45 = level_net(&pv, m);
                 const signed char *idx = CCSK_CELL_POINTS[(e->cell >> 2) & 3][e->cell & 3];
                 for (int k = 0; k < 16; ++k)
                     for (int x = 0; x < 3; ++x) cellpts[3 * k + x] = net45[3 * idx[k] + x];
@@ -369,16 +396,9 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
                         ccsk_scale_out(o, d1, d1 * d1, want);
                         if (pv.rot) ccsk_from_patch(pv.rot, o);
                     }
-                    if (d) ccsk_scale_out(o, side, side * side, want);
-                    if (want & CCS_WANT_N) ccsk_normalize3(nrm);
-                    size_t i = grouped ? (size_t)(e + l - E) : (size_t)e[l].index;
-                    if (!grouped) {
-                        const ccs_set_entry *f = e + l + 8 < end ? e + l + 8 : g + 1 < set->group_count ? E + gs[g + 1] : NULL;
-                        if (f)
-                            for (int w = 0; w < 4; ++w)
-                                if (pw[w]) SET_PREFETCHW(pw[w] + (size_t)f->index * pstride);
-                    }
-                    ccs__sink_put(&sink, i, o, nrm, 0);
+                    if (!grouped) prefetch_outputs(pw, pstride, e + l + 8 < end ? e + l + 8 : next);
+                    finish_sample(&sink, grouped ? (size_t)(e + l - E) : (size_t)e[l].index, o, nrm, 0, d, side,
+                                  want);
                 }
             }
             continue;
@@ -388,13 +408,7 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
             unsigned fl = 0;
             int kind = e->cell >> 4;
             size_t i = grouped ? (size_t)(e - E) : (size_t)e->index;
-            if (!grouped && (e + 8 < end || g + 1 < set->group_count)) {
-                /* the output lines of a sample 8 ahead (scattered writes) */
-                const ccs_set_entry *f = e + 8 < end ? e + 8 : E + gs[g + 1];
-                size_t fi = (size_t)f->index;
-                for (int w = 0; w < 4; ++w)
-                    if (pw[w]) SET_PREFETCHW(pw[w] + fi * pstride);
-            }
+            if (!grouped) prefetch_outputs(pw, pstride, e + 8 < end ? e + 8 : next);
             /* ccsk_eval_patch with its location hoisted into the set. */
             if (kind == SK_REGULAR) {
                 ccsk_bspline16(rp, e->s, e->t, want, o);
@@ -412,18 +426,13 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
                 } else {
                     int m = e->m, cu = e->cell & 3, cv = (e->cell >> 2) & 3;
                     if (kind == SK_NET)
-                        ccsk_ev_net45(pv.data + (m == 1 ? CCS_EV_NET1 : m == 2 ? CCS_EV_NET2 : CCS_EV_NET3), m, cu,
-                                      cv, e->s, e->t, want, o, nrm);
+                        ccsk_ev_net45(level_net(&pv, m), m, cu, cv, e->s, e->t, want, o, nrm);
                     else
                         ccsk_ev_deep(tv.K, tv.L, tv.lambda, tv.phi, pv.coef, m, cu, cv, e->s, e->t, want, o, nrm);
                 }
                 if (pv.rot) ccsk_from_patch(pv.rot, o);
             }
-            if (!fl) {
-                if (d) ccsk_scale_out(o, side, side * side, want);
-                if (want & CCS_WANT_N) ccsk_normalize3(nrm);
-            }
-            ccs__sink_put(&sink, i, o, nrm, fl);
+            finish_sample(&sink, i, o, nrm, fl, d, side, want);
         }
     }
     return ccs_status_ok;

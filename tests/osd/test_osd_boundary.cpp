@@ -206,15 +206,7 @@ int main(int argc, char **argv) {
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) { pos_tol = 1e-17; nrm_tol = 1e-18; }
     std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
     check_rejections(dir);
-    std::vector<std::string> names;
-    if (DIR *d = opendir(dir.c_str())) {
-        while (dirent *e = readdir(d)) {
-            std::string n = e->d_name;
-            if (n.size() > 4 && n.compare(n.size() - 4, 4, ".obj") == 0) names.push_back(n.substr(0, n.size() - 4));
-        }
-        closedir(d);
-    }
-    std::sort(names.begin(), names.end());
+    std::vector<std::string> names = ccs_osd::obj_names(dir);
     int tested = 0, failed_meshes = 0;
     for (size_t i = 0; i < names.size(); ++i) {
         MeshIn mi;
