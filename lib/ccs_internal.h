@@ -215,7 +215,8 @@ void *ccs__back(ccs_arena *a, size_t bytes);
  * square), cell (ci, cj), and the cell corner r of its first loop vertex. */
 typedef struct ccs_ptexinfo {
     int ptex;          /* -1: a level-0 non-quad (not a ptex face itself) */
-    unsigned char depth, r, ci, cj;
+    unsigned char depth, r;
+    unsigned short ci, cj;
 } ccs_ptexinfo;
 
 typedef struct ccs_hemesh {
@@ -233,6 +234,14 @@ typedef struct ccs_hemesh {
     ccs_ptexinfo *pinfo; /* F */
     int dups;            /* level 0 cut at creases: vertices V - dups .. V-1 */
     const int *dup_src;  /* repeat the positions of these input vertices */
+    /* Semi-sharp values still to decay (mesh_sharp.c), NULL when none:
+     * per half-edge (0 on smooth and boundary edges) and per vertex. */
+    float *hsharp, *vsharp;
+    const int *mate;     /* mate_count: the other copy of a vertex that one
+                            crease cuts in two, else -1 (level-0 numbers,
+                            which vertex points keep) */
+    int mate_count, chaikin;
+    int semi_levels;     /* steps until every semi-sharp value is 0 */
 } ccs_hemesh;
 
 /* Vertex flags. twin[h] is -1 on a boundary half-edge. */
@@ -281,6 +290,8 @@ typedef struct ccs_crease_scratch {
     unsigned char *v_sharp;  /* vertex_count */
     int *vert;               /* H: the split mesh's origins */
     int *dup_src;            /* 2 crease_count */
+    float *hsharp, *vsharp;  /* H, vertex_count + 2 crease_count */
+    int *mate;               /* vertex_count + 2 crease_count */
 } ccs_crease_scratch;
 ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_finder *ef, ccs_crease_scratch *cs,
                             ccs_error *err);
@@ -295,9 +306,33 @@ int ccs__edge_ids(const ccs_hemesh *in, int *edge_of);
 /* The positions of one step: Q (V + E + F points: vertex points, edge
  * points, face points) from P, with in's connectivity (pos unused). */
 void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, const double *P, double *Q);
-/* Bytes of scratch ccs__refine takes for the refined counts. */
+/* Bytes of scratch ccs__refine takes for the refined counts (sharp: with
+ * semi-sharp values to carry). */
 unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
-                                     unsigned long long H);
+                                     unsigned long long H, int sharp);
+/* The same positions with the semi-sharp rules of in (when in->hsharp):
+ * child_h, child_v the next level's values (NULL: none left). */
+void ccs__refine_positions_sharp(const ccs_hemesh *in, const float *child_h, const float *child_v,
+                                 const int *edge_of, int E, const double *P, double *Q);
+
+/* ---- semi-sharp rules (mesh_sharp.c) ------------------------------------ */
+
+/* Levels one step needs at most (every semi-sharp value decays by at
+ * least 1 a step, and they are below 10). */
+#define CCS_MAX_LEVELS 10
+/* The next level's values (4 in->H half-edges, out_V vertices) from in's;
+ * returns whether any is positive. */
+int ccs__sharp_children(const ccs_hemesh *in, float *hsharp, float *vsharp, int out_V);
+/* Vertex-point mask of v under the semi-sharp rules into w: w[0] on V,
+ * w[1+j] on the far end of fan edge j (j = 0..n; n: an open fan's incoming
+ * boundary edge, prev of its last face's), w[2+n+j] on the new face point
+ * of fan face j, the fan counterclockwise from out_he. Returns n, or -1
+ * where the plain rules apply. w: 2 CCS_VALENCE_HARD_CAP + 2 doubles;
+ * ends (n + 1) and faces (n): the vertices and faces the weights are on. */
+int ccs__sharp_vertex_mask(const ccs_hemesh *m, const float *child_h, const float *child_v, int v, double *w,
+                           int *ends, int *faces);
+/* Edge-point weight of half-edge h: P = w (A + B)/2 + (1 - w) smooth. */
+double ccs__sharp_edge_weight(const ccs_hemesh *m, const float *child_h, int h);
 
 /* ---- patch control points (patch_gather.c) and patch data (patch_fill.c) */
 

@@ -54,10 +54,11 @@ static ccs_status mark_edges(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge
         int t = m->twin[h];
         he[h] |= HE_SEEN;
         if (t >= 0) he[t] |= HE_SEEN;
-        if (s > 0 && s < CCS_SHARPNESS_INFINITE)
-            return bad(err, ccs_status_semi_sharp_not_supported, -1, a, b,
-                       "crease %d (%d,%d) has sharpness %g: semi-sharp creases (0 < s < 10) are not supported yet", i, s);
-        if (s < CCS_SHARPNESS_INFINITE || t < 0) continue;  /* smooth, or a boundary edge (sharp anyway) */
+        if (t < 0 || !(s > 0)) continue;  /* a boundary edge (sharp anyway), or smooth */
+        if (s < CCS_SHARPNESS_INFINITE && (float)s < 10.0f) {
+            m->hsharp[h] = m->hsharp[t] = (float)s;  /* semi-sharp: decays in the first steps */
+            continue;
+        }
         he[h] |= HE_SHARP;
         he[t] |= HE_SHARP;
         if ((vs[a] & VS_COUNT) < VS_COUNT) ++vs[a];
@@ -90,13 +91,9 @@ static ccs_status mark_vertices(const ccs_mesh *mesh, ccs_hemesh *m, unsigned ch
             return ccs_status_invalid_crease;
         }
         vs[v] |= VS_SEEN;
-        if (s > 0 && s < CCS_SHARPNESS_INFINITE) {
-            ccs__set_error(err, ccs_status_semi_sharp_not_supported, -1, v, -1, -1,
-                           "sharp vertex %d (vertex %d) has sharpness %g: semi-sharp vertices (0 < s < 10) are not supported yet",
-                           i, v, s);
-            return ccs_status_semi_sharp_not_supported;
-        }
-        if (s >= CCS_SHARPNESS_INFINITE) {
+        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s < 10.0f) {
+            m->vsharp[v] = (float)s;
+        } else if (s > 0) {
             if (m->valence[v] > CCS_FAN_CAP) {
                 ccs__set_error(err, ccs_status_valence_too_high, -1, v, -1, -1,
                                "sharp vertex %d has %d faces (at most %d)", v, m->valence[v], CCS_FAN_CAP);
@@ -108,6 +105,36 @@ static ccs_status mark_vertices(const ccs_mesh *mesh, ccs_hemesh *m, unsigned ch
     return ccs_status_ok;
 }
 
+/* What the semi-sharp rules (mesh_sharp.c) need of the cut mesh: the
+ * copies' vertex sharpness, the mates of vertices one crease cuts in two,
+ * and how many steps the largest value takes to decay; none of it when no
+ * semi-sharp value is left. */
+static void semi_sharp(const ccs_mesh *mesh, ccs_hemesh *m, ccs_crease_scratch *cs)
+{
+    int V = mesh->vertex_count, D = m->dups;
+    float top = 0.0f;
+    for (int d = 0; d < D; ++d) m->vsharp[V + d] = m->vsharp[cs->dup_src[d]];
+    for (int h = 0; h < m->H; ++h) if (m->hsharp[h] > top) top = m->hsharp[h];
+    for (int v = 0; v < V + D; ++v) if (m->vsharp[v] > top) top = m->vsharp[v];
+    m->chaikin = mesh->crease_method == ccs_crease_chaikin;
+    m->semi_levels = 0;
+    while ((float)m->semi_levels < top) ++m->semi_levels;
+    if (!m->semi_levels) { m->hsharp = m->vsharp = NULL; return; }
+    /* A vertex with one copy (and no corner: then it has two sharp edges,
+     * the crease through it) and that copy are mates. */
+    int *mate = cs->mate;
+    for (int v = 0; v < V + D; ++v) mate[v] = -1;
+    for (int d = 0; d < D; ++d) {
+        int o = cs->dup_src[d];
+        mate[o] = mate[o] == -1 ? V + d : -2;
+    }
+    for (int v = 0; v < V; ++v)
+        if (mate[v] == -2 || (m->vflags[v] & CCS_VF_CORNER)) mate[v] = -1;
+    for (int d = 0; d < D; ++d) mate[V + d] = mate[cs->dup_src[d]] == V + d ? cs->dup_src[d] : -1;
+    m->mate = mate;
+    m->mate_count = V + D;
+}
+
 ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_finder *ef, ccs_crease_scratch *cs,
                             ccs_error *err)
 {
@@ -116,6 +143,10 @@ ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_
     int *vert = cs->vert;
     memset(he, 0, (size_t)H);
     memset(vs, 0, (size_t)V);
+    m->hsharp = cs->hsharp;
+    m->vsharp = cs->vsharp;
+    for (int h = 0; h < H; ++h) m->hsharp[h] = 0.0f;
+    for (int v = 0; v < V + 2 * mesh->crease_count; ++v) m->vsharp[v] = 0.0f;
     ccs_status st;
     if ((st = mark_edges(mesh, m, ef, he, vs, err)) != ccs_status_ok) return st;
     if ((st = mark_vertices(mesh, m, vs, err)) != ccs_status_ok) return st;
@@ -183,6 +214,7 @@ ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_
                            "vertex %d has valence %d: valences below 3 are not supported", iv, m->valence[v]);
             return ccs_status_invalid_valence;
         }
+    semi_sharp(mesh, m, cs);
     if (m->pos)
         for (int d = 0; d < D; ++d) memcpy(m->pos + 3 * (size_t)(V + d), m->pos + 3 * (size_t)cs->dup_src[d], sizeof(double) * 3);
     return ccs_status_ok;

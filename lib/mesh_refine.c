@@ -15,12 +15,12 @@
 /* The arena allocations of ccs__refine below, each rounded to 8 (in 64
  * bits: on a 32-bit target the figure may exceed size_t). */
 unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E, unsigned long long F,
-                                     unsigned long long H)
+                                     unsigned long long H, int sharp)
 {
     unsigned long long V1 = V + E + F, F1 = H, H1 = 4 * H;
-    /* edge ids, pos, vert, face_start, face_of, twin, valence, out_he, vflags, pinfo */
+    /* edge ids, pos, vert, face_start, face_of, twin, valence, out_he, vflags, pinfo; hsharp, vsharp */
     return A8(4 * H) + A8(8 * 3 * V1) + A8(4 * H1) + A8(4 * (F1 + 1)) + 2 * A8(4 * H1) + 2 * A8(4 * V1) + A8(V1)
-         + A8(sizeof(ccs_ptexinfo) * F1);
+         + A8(sizeof(ccs_ptexinfo) * F1) + (sharp ? A8(4 * H1) + A8(4 * V1) : 0);
 }
 
 int ccs__edge_ids(const ccs_hemesh *in, int *edge_of)
@@ -89,6 +89,40 @@ void ccs__refine_positions(const ccs_hemesh *in, const int *edge_of, int E, cons
 
 }
 
+void ccs__refine_positions_sharp(const ccs_hemesh *in, const float *child_h, const float *child_v,
+                                 const int *edge_of, int E, const double *P, double *Q)
+{
+    ccs__refine_positions(in, edge_of, E, P, Q);
+    if (!in->hsharp) return;
+    const double *FP = Q + 3 * (size_t)(in->V + E);
+    /* Semi-sharp edges: the sharp midpoint blended in. */
+    for (int h = 0; h < in->H; ++h) {
+        int t = in->twin[h];
+        if (t < h || !(in->hsharp[h] > 0.0f)) continue;
+        double w = ccs__sharp_edge_weight(in, child_h, h);
+        const double *pa = P + 3 * (size_t)in->vert[h], *pb = P + 3 * (size_t)ccs__dest(in, h);
+        const double *fa = FP + 3 * (size_t)in->face_of[h], *fb = FP + 3 * (size_t)in->face_of[t];
+        double *e = Q + 3 * ((size_t)in->V + (size_t)edge_of[h]);
+        for (int x = 0; x < 3; ++x)
+            e[x] = w * (0.5 * (pa[x] + pb[x])) + (1.0 - w) * (0.25 * (pa[x] + pb[x] + fa[x] + fb[x]));
+    }
+    double w[2 * CCS_VALENCE_HARD_CAP + 2];
+    int ends[CCS_VALENCE_HARD_CAP + 1], faces[CCS_VALENCE_HARD_CAP];
+    for (int v = 0; v < in->V; ++v) {
+        int n = ccs__sharp_vertex_mask(in, child_h, child_v, v, w, ends, faces);
+        if (n < 0) continue;
+        double q[3];
+        for (int x = 0; x < 3; ++x) q[x] = w[0] * P[3 * (size_t)v + x];
+        for (int j = 0; j <= n; ++j)
+            if (w[1 + j] != 0.0)
+                for (int x = 0; x < 3; ++x) q[x] += w[1 + j] * P[3 * (size_t)ends[j] + x];
+        for (int j = 0; j < n; ++j)
+            if (w[2 + n + j] != 0.0)
+                for (int x = 0; x < 3; ++x) q[x] += w[2 + n + j] * FP[3 * (size_t)faces[j] + x];
+        for (int x = 0; x < 3; ++x) Q[3 * (size_t)v + x] = q[x];
+    }
+}
+
 ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a, ccs_hemesh *out)
 {
     int V = in->V, F = in->F, H = in->H;
@@ -98,6 +132,13 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     int V1 = V + E + F, F1 = H, H1 = 4 * H;
     out->V = V1; out->F = F1; out->H = H1;
     out->dups = 0; out->dup_src = NULL;
+    out->hsharp = out->vsharp = NULL;
+    out->mate = in->mate; out->mate_count = in->mate_count; out->chaikin = in->chaikin;
+    out->semi_levels = in->semi_levels > 0 ? in->semi_levels - 1 : 0;
+    if (in->hsharp) {
+        out->hsharp = ccs__back(a, sizeof(float) * (size_t)H1);
+        out->vsharp = ccs__back(a, sizeof(float) * (size_t)V1);
+    }
     out->pos = in->pos ? ccs__back(a, sizeof(double) * 3 * (size_t)V1) : NULL;
     int *vert = ccs__back(a, sizeof(int) * (size_t)H1);
     out->face_start = ccs__back(a, sizeof(int) * ((size_t)F1 + 1));
@@ -109,7 +150,8 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     out->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F1);
     if (a->failed) return ccs_status_workspace_too_small;
     out->vert = vert;
-    if (in->pos) ccs__refine_positions(in, edge_of, E, in->pos, out->pos);
+    if (in->hsharp && !ccs__sharp_children(in, out->hsharp, out->vsharp, V1)) out->hsharp = out->vsharp = NULL;
+    if (in->pos) ccs__refine_positions_sharp(in, out->hsharp, out->vsharp, edge_of, E, in->pos, out->pos);
 
     for (int v = 0; v < V1; ++v) { out->valence[v] = 0; out->out_he[v] = -1; out->vflags[v] = 0; }
     for (int v = 0; v < V; ++v) out->vflags[v] = in->vflags[v];
@@ -158,8 +200,8 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
                 c.ptex = pi.ptex;
                 c.depth = (unsigned char)(pi.depth + 1);
                 c.r = (unsigned char)q;
-                c.ci = (unsigned char)(2 * pi.ci + (q == 1 || q == 2));
-                c.cj = (unsigned char)(2 * pi.cj + (q == 2 || q == 3));
+                c.ci = (unsigned short)(2 * pi.ci + (q == 1 || q == 2));
+                c.cj = (unsigned short)(2 * pi.cj + (q == 2 || q == 3));
             }
             out->pinfo[cf] = c;
         }

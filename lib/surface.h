@@ -50,7 +50,7 @@ static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
 
 /* Counts and flags read from the face sizes only (surface_build.c);
  * positions must be given when need_positions is set. */
-typedef struct ccs_counts { size_t V, F, H, P, maxface, C; int all_quads, sharp; } ccs_counts;
+typedef struct ccs_counts { size_t V, F, H, P, maxface, C; int all_quads, sharp, semi_levels; } ccs_counts;
 ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c);
 
 /* ---- the static part of a surface (surface_layout.c) -------------------- */
@@ -70,6 +70,14 @@ int ccs__interior_quad(const ccs_hemesh *m, int g);
 int ccs__patch_kind(const ccs_hemesh *m, int g, int *corner);
 /* Plain steps before every quad forms a patch (0..2). */
 int ccs__isolation_level(const ccs_hemesh *m0);
+/* Steps before patches: the isolation level, or more while semi-sharp
+ * values decay (docs/creases.md). */
+int ccs__level_count(const ccs_hemesh *m0);
+/* Whether L steps keep the indices in int (named error if not). */
+ccs_status ccs__check_level_count(const ccs_hemesh *m0, int L, ccs_error *err);
+/* The steps the mesh's largest semi-sharp value takes to decay, read from
+ * its arrays alone (for the memory bounds). */
+int ccs__semi_levels_of(const ccs_mesh *mesh);
 /* Bytes of a run-time table of valence n inside a surface. */
 size_t ccs__table_total(int n);
 /* Index of the patch record of level-L face g. */

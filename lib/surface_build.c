@@ -31,6 +31,7 @@ ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c
     c->V = (size_t)m->vertex_count; c->F = (size_t)m->face_count;
     c->C = (size_t)m->crease_count;
     c->sharp = m->crease_count > 0 || m->sharp_vertex_count > 0;
+    c->semi_levels = ccs__semi_levels_of(m);
     c->H = c->P = c->maxface = 0;
     c->all_quads = 1;
     for (int f = 0; f < m->face_count; ++f) {
@@ -58,13 +59,14 @@ static int has_static(const ccs_scheme *scheme, int n)
 /* In 64 bits: on a 32-bit target the figure may exceed size_t. */
 static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *scheme)
 {
-    int L = c->all_quads ? 1 : 2;
+    int L = c->all_quads ? 1 : 2, S = c->semi_levels;
+    if (S > L) L = S;
     unsigned long long V = c->V, F = c->F, H = c->H, sum = 0;
     sum += ccs__level0_bytes(V, F, H, c->C, c->sharp);
     V += 2 * c->C;  /* the copies made at creases */
     for (int l = 0; l < L; ++l) {
         /* At most H edges (all of them on the boundary). */
-        sum += ccs__refine_bytes(V, H, F, H);
+        sum += ccs__refine_bytes(V, H, F, H, l < S);
         V = V + H + F; F = H; H = 4 * H;
     }
     /* Largest possible valence: a vertex or a face centre. */
@@ -136,7 +138,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
                               mesh->crease_count > 0 || mesh->sharp_vertex_count > 0);
     for (int l = 0; l < L; ++l) {
         unsigned long long E = (H + B) / 2;
-        back += ccs__refine_bytes(V, E, F, H);
+        back += ccs__refine_bytes(V, E, F, H, l < m0->semi_levels && m0->hsharp);
         V = V + E + F; F = H; H = 4 * H; B = 2 * B;
     }
     front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
@@ -188,10 +190,11 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     int *base_ptex;
     if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
 
-    ccs_hemesh lv[3];
+    ccs_hemesh lv[CCS_MAX_LEVELS + 1];
     if ((st = ccs__mesh_level0(mesh, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
     if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
-    int L = ccs__isolation_level(&lv[0]);
+    int L = ccs__level_count(&lv[0]);
+    if ((st = ccs__check_level_count(&lv[0], L, err)) != ccs_status_ok) return st;
     unsigned long long need64 = exact_bytes(mesh, &lv[0], L, scheme);
     if (need64 > (unsigned long long)SIZE_MAX) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,

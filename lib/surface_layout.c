@@ -6,6 +6,7 @@
 #include "surface.h"
 #include "eval_kernels.h"
 
+#include <limits.h>
 #include <string.h>
 
 #define ALIGN8(x) (((x) + 7u) & ~(size_t)7u)
@@ -97,6 +98,39 @@ int ccs__isolation_level(const ccs_hemesh *m)
         if (ccs__patch_kind(m, g, &q) == PK_NOT_ISOLATED) return 1;
     }
     return 0;
+}
+
+int ccs__level_count(const ccs_hemesh *m0)
+{
+    int L = ccs__isolation_level(m0);
+    return m0->semi_levels > L ? m0->semi_levels : L;
+}
+
+ccs_status ccs__check_level_count(const ccs_hemesh *m0, int L, ccs_error *err)
+{
+    /* Half-edges grow 4x a step and vertices stay below them. */
+    if (L > 2 && ((unsigned long long)m0->H << (2 * L)) > (unsigned long long)INT_MAX / 2) {
+        ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
+                       "semi-sharp values need %d refinement steps, too many for this mesh's %d half-edges", L, m0->H);
+        return ccs_status_mesh_too_large;
+    }
+    return ccs_status_ok;
+}
+
+int ccs__semi_levels_of(const ccs_mesh *mesh)
+{
+    float top = 0.0f;
+    for (int i = 0; i < mesh->crease_count; ++i) {
+        double s = mesh->crease_sharpness[i];
+        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s > top) top = (float)s;
+    }
+    for (int i = 0; i < mesh->sharp_vertex_count; ++i) {
+        double s = mesh->vertex_sharpness[i];
+        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s > top) top = (float)s;
+    }
+    int L = 0;
+    while (L < CCS_MAX_LEVELS && (float)L < top) ++L;
+    return L;
 }
 
 int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g)

@@ -90,8 +90,11 @@ static ccs_status begin(const ccs_topology *t, const void *positions, size_t str
         ccs_hemesh m;
         const int *edge_of;
         ccs__topology_level(t, l, &m, &edge_of);
-        ccs__refine_positions(&m, edge_of, t->lv[l].E, (const double *)((char *)memory + t->off_pos[l]),
-                              (double *)((char *)memory + t->off_pos[l + 1]));
+        const ccs_tlevel *next = l + 1 < t->levels ? &t->lv[l + 1] : NULL;
+        const float *ch = next && next->hsharp ? CCS_CAT(t, next->hsharp, float) : NULL;
+        const float *cv = next && next->hsharp ? CCS_CAT(t, next->vsharp, float) : NULL;
+        ccs__refine_positions_sharp(&m, ch, cv, edge_of, t->lv[l].E, (const double *)((char *)memory + t->off_pos[l]),
+                                    (double *)((char *)memory + t->off_pos[l + 1]));
     }
     *out = s;
     return ccs_status_ok;

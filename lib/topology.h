@@ -19,12 +19,13 @@
 #include <string.h>
 
 #define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
-#define CCS_TOPOLOGY_VERSION 3
+#define CCS_TOPOLOGY_VERSION 4
 
 /* Connectivity of one level (arrays as in ccs_hemesh, offsets in bytes). */
 typedef struct ccs_tlevel {
     int V, F, H, E;
     size_t vert, face_start, face_of, twin, valence, out_he, vflags, edge_of;
+    size_t hsharp, vsharp;  /* semi-sharp values still to decay; 0: none */
 } ccs_tlevel;
 
 /* Job kinds: a boundary regular patch (36 ids: its corner blocks, phantoms
@@ -45,11 +46,11 @@ struct ccs_topology {
     size_t bytes;
     unsigned long long id;        /* stamps its surfaces (never 0) */
     int vertex_count, levels, ptex_count, pad;
-    ccs_tlevel lv[2];             /* levels 0..levels-1 */
+    ccs_tlevel lv[CCS_MAX_LEVELS]; /* levels 0..levels-1 */
     size_t off_template, static_bytes;
     size_t surface_bytes;         /* the surface proper: ccs_surface_bytes() */
     size_t update_bytes;          /* plus the level positions after it */
-    size_t off_pos[3];            /* level l positions, from the surface start
+    size_t off_pos[CCS_MAX_LEVELS + 1]; /* level l positions, from the surface start
                                      (the last level's: its data array) */
     size_t job_count, off_jobs, off_ids;     /* ccs_job[], int[] */
     /* Level-0 vertices vertex_count .. vertex_count + dup_count - 1 are
@@ -57,6 +58,10 @@ struct ccs_topology {
      * input vertices (int[dup_count]). */
     int dup_count, pad2;
     size_t off_dups;
+    /* Semi-sharp rules: the mates of level-0 vertices (mate_count ints at
+     * off_mate) and the crease method. */
+    int mate_count, chaikin;
+    size_t off_mate;
     /* Per EV valence used: its table transposed (ccs__ev_transpose), so
      * that an update fills EV patches row-vectorised; 0: unused. */
     size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
@@ -76,6 +81,13 @@ static inline void ccs__topology_level(const ccs_topology *t, int l, ccs_hemesh 
     m->valence = (int *)CCS_CAT(t, tl->valence, int);
     m->out_he = (int *)CCS_CAT(t, tl->out_he, int);
     m->vflags = (unsigned char *)CCS_CAT(t, tl->vflags, unsigned char);
+    if (tl->hsharp) {
+        m->hsharp = (float *)CCS_CAT(t, tl->hsharp, float);
+        m->vsharp = (float *)CCS_CAT(t, tl->vsharp, float);
+        m->mate = t->mate_count ? CCS_CAT(t, t->off_mate, int) : NULL;
+        m->mate_count = t->mate_count;
+        m->chaikin = t->chaikin;
+    }
     *edge_of = CCS_CAT(t, tl->edge_of, int);
 }
 

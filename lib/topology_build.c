@@ -15,7 +15,7 @@
 /* What a topology is made of, laid out by an arena: the template at its
  * front, the level meshes and the layout's scratch at its back. */
 typedef struct prepared {
-    ccs_hemesh lv[3];
+    ccs_hemesh lv[CCS_MAX_LEVELS + 1];
     int L;
     ccs_surface *s;
     ccs_layout lo;
@@ -34,7 +34,8 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     ccs_hemesh *lv = p->lv;
     if ((st = ccs__mesh_level0(&m0, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
     if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
-    int L = ccs__isolation_level(&lv[0]);
+    int L = ccs__level_count(&lv[0]);
+    if ((st = ccs__check_level_count(&lv[0], L, err)) != ccs_status_ok) return st;
     for (int l = 0; l < L; ++l)
         if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
     if ((st = ccs__surface_layout(mesh, scheme, &lv[L], L, base_ptex, dry, 1, a, s, &p->lo, err)) != ccs_status_ok)
@@ -108,7 +109,7 @@ static void emit(const prepared *p, ccs_job *jobs, int *ids, emitted *c)
 static unsigned long long level_bytes(const ccs_hemesh *m)
 {
     unsigned long long V = (unsigned long long)m->V, F = (unsigned long long)m->F, H = (unsigned long long)m->H;
-    return 4 * A8(4 * H) + A8(4 * (F + 1)) + 2 * A8(4 * V) + A8(V);
+    return 4 * A8(4 * H) + A8(4 * (F + 1)) + 2 * A8(4 * V) + A8(V) + (m->hsharp ? A8(4 * H) + A8(4 * V) : 0);
 }
 
 typedef struct sizes {
@@ -121,6 +122,7 @@ static void measure_sizes(const prepared *p, sizes *z)
     emit(p, NULL, NULL, &z->e);
     unsigned long long t = A8(sizeof(ccs_topology)) + p->s->off_data;
     for (int l = 0; l < p->L; ++l) t += level_bytes(&p->lv[l]);
+    if (p->lv[0].hsharp) t += A8(sizeof(int) * (unsigned)p->lv[0].mate_count);
     t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N) + A8(sizeof(int) * (unsigned)p->lv[0].dups);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (z->e.used[n]) t += A8(sizeof(double) * ccs__ev_transpose_doubles(n));
@@ -165,10 +167,11 @@ size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh)
     if (ccs__read_counts(mesh, 0, &c) != ccs_status_ok) return 0;
     /* Levels as the build counts them: at most H edges; one step for
      * all-quad meshes, two otherwise. */
-    int L = c.all_quads ? 1 : 2;
-    unsigned long long V = c.V, F = c.F, H = c.H, P = c.P, back = ccs__level0_bytes(V, F, H, c.C, c.sharp);
+    int S = ccs__semi_levels_of(mesh), L = c.all_quads ? 1 : 2;
+    if (S > L) L = S;
+    unsigned long long V = c.V + 2 * c.C, F = c.F, H = c.H, P = c.P, back = ccs__level0_bytes(c.V, F, H, c.C, c.sharp);
     for (int l = 0; l < L; ++l) {
-        back += ccs__refine_bytes(V, H, F, H);
+        back += ccs__refine_bytes(V, H, F, H, l < S);
         V = V + H + F; F = H; H = 4 * H;
     }
     back += A8(8 * V) + A8(F) + 64;
@@ -272,6 +275,15 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
         tl->out_he = put(&a, t, m->out_he, sizeof(int) * (size_t)m->V);
         tl->vflags = put(&a, t, m->vflags, (size_t)m->V);
         tl->edge_of = put(&a, t, edge_of, sizeof(int) * (size_t)m->H);
+        if (m->hsharp) {
+            tl->hsharp = put(&a, t, m->hsharp, sizeof(float) * (size_t)m->H);
+            tl->vsharp = put(&a, t, m->vsharp, sizeof(float) * (size_t)m->V);
+        }
+    }
+    if (p.lv[0].hsharp) {
+        t->mate_count = p.lv[0].mate_count;
+        t->chaikin = p.lv[0].chaikin;
+        t->off_mate = put(&a, t, p.lv[0].mate, sizeof(int) * (size_t)p.lv[0].mate_count);
     }
     t->job_count = z.e.J;
     t->off_jobs = put(&a, t, NULL, sizeof(ccs_job) * z.e.J);

@@ -85,10 +85,14 @@ static void face_point(csr *c, const ccs_hemesh *m, int f, double w)
     for (int k = 0; k < n; ++k) row_add(c, m->vert[s + k], w / n);
 }
 
-/* One isolation step (the rules of ccs__refine_positions): vertex v of
- * the next level at 3 v, edge e at 3 (V + e), face f at 3 (V + E + f). */
-static void refine_rows(csr *c, const ccs_hemesh *m, const int *edge_of, int E)
+/* One isolation step (the rules of ccs__refine_positions_sharp): vertex v
+ * of the next level at 3 v, edge e at 3 (V + e), face f at 3 (V + E + f);
+ * child_h, child_v: the next level's semi-sharp values (NULL: none). */
+static void refine_rows(csr *c, const ccs_hemesh *m, const float *child_h, const float *child_v, const int *edge_of,
+                        int E)
 {
+    double mw[2 * CCS_VALENCE_HARD_CAP + 2];
+    int ends[CCS_VALENCE_HARD_CAP + 1], faces[CCS_VALENCE_HARD_CAP];
     int V = m->V, F = m->F, H = m->H;
     for (int f = 0; f < F; ++f) {
         row_begin(c, 3ll * (V + E + f));
@@ -98,16 +102,25 @@ static void refine_rows(csr *c, const ccs_hemesh *m, const int *edge_of, int E)
     for (int h = 0; h < H; ++h) {
         int t = m->twin[h];
         if (t >= 0 && t < h) continue;
+        /* Semi-sharp: w of the midpoint, 1 - w of the smooth point. */
+        double w = t < 0 ? 1.0 : ccs__sharp_edge_weight(m, child_h, h), end = 0.5 * w + 0.25 * (1.0 - w);
         row_begin(c, 3ll * (V + edge_of[h]));
-        row_add(c, m->vert[h], t < 0 ? 0.5 : 0.25);
-        row_add(c, ccs__dest(m, h), t < 0 ? 0.5 : 0.25);
-        if (t >= 0) { face_point(c, m, m->face_of[h], 0.25); face_point(c, m, m->face_of[t], 0.25); }
+        row_add(c, m->vert[h], end);
+        row_add(c, ccs__dest(m, h), end);
+        if (t >= 0 && w != 1.0) {
+            face_point(c, m, m->face_of[h], 0.25 * (1.0 - w));
+            face_point(c, m, m->face_of[t], 0.25 * (1.0 - w));
+        }
         row_end(c);
     }
     for (int v = 0; v < V; ++v) {
         row_begin(c, 3ll * v);
-        int n = m->valence[v];
-        if (m->vflags[v] & CCS_VF_CORNER) {
+        int n = m->valence[v], k = ccs__sharp_vertex_mask(m, child_h, child_v, v, mw, ends, faces);
+        if (k >= 0) {
+            row_add(c, v, mw[0]);
+            for (int j = 0; j <= k; ++j) if (mw[1 + j] != 0.0) row_add(c, ends[j], mw[1 + j]);
+            for (int j = 0; j < k; ++j) if (mw[2 + k + j] != 0.0) face_point(c, m, faces[j], mw[2 + k + j]);
+        } else if (m->vflags[v] & CCS_VF_CORNER) {
             row_add(c, v, 1.0);
         } else if ((m->vflags[v] & CCS_VF_BOUNDARY) && !ccs__smooth_dart(m->vflags[v])) {
             int h0 = m->out_he[v], h = h0;
@@ -298,12 +311,12 @@ typedef struct dcsr { cl_mem out, start, col, w; unsigned rows; } dcsr;
 
 struct ccs_cl_topology {
     ccs_cl_context *c;
-    int vertex_count, levels, level_v[3];
+    int vertex_count, levels, level_v[CCS_MAX_LEVELS];
     int v0, *dups;                /* level-0 count, and the input vertex each
                                      copy made at creases repeats */
     unsigned char *tmpl;          /* the surface's static part (host copy) */
-    cl_mem pos[2];                /* positions of levels 0 .. levels-1 */
-    dcsr lev[2], extra;
+    cl_mem pos[CCS_MAX_LEVELS];   /* positions of levels 0 .. levels-1 */
+    dcsr lev[CCS_MAX_LEVELS], extra;
     cl_mem ids, mat, gjobs, rings, fans, tan;
     int nkinds;
     kind *kinds;
@@ -343,10 +356,13 @@ static void put_csr(ccs_cl_topology *t, const csr *c, dcsr *d, ccs_cl_error *err
 void ccs_cl_topology_release(ccs_cl_topology *t)
 {
     if (!t) return;
-    cl_mem all[] = {t->pos[0], t->pos[1], t->lev[0].out, t->lev[0].start, t->lev[0].col, t->lev[0].w,
-                    t->lev[1].out, t->lev[1].start, t->lev[1].col, t->lev[1].w, t->extra.out, t->extra.start,
-                    t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings, t->fans, t->tan};
+    cl_mem all[] = {t->extra.out, t->extra.start, t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings,
+                    t->fans, t->tan};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
+    for (int l = 0; l < CCS_MAX_LEVELS; ++l) {
+        cl_mem lv[] = {t->pos[l], t->lev[l].out, t->lev[l].start, t->lev[l].col, t->lev[l].w};
+        for (size_t i = 0; i < sizeof lv / sizeof lv[0]; ++i) if (lv[i]) clReleaseMemObject(lv[i]);
+    }
     for (int i = 0; i < t->nkinds; ++i) free(t->kinds[i].jobs.v);
     free(t->kinds); free(t->tmpl); free(t->stage); free(t->dups);
     free(t);
@@ -384,7 +400,7 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     if (ndata > (size_t)INT32_MAX / 2)
         return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
     ccs_cl_topology *t = calloc(1, sizeof *t);
-    csr lev[2], extra;
+    csr lev[CCS_MAX_LEVELS], extra;
     fvec mat;
     dvec tanv;
     ivec gjobs, rings, fans;
@@ -410,7 +426,10 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         const int *edge_of;
         ccs__topology_level(topo, l, &m, &edge_of);
         t->level_v[l] = m.V;
-        refine_rows(&lev[l], &m, edge_of, topo->lv[l].E);
+        const ccs_tlevel *next = l + 1 < topo->levels ? &topo->lv[l + 1] : NULL;
+        const float *ch = next && next->hsharp ? CCS_CAT(topo, next->hsharp, float) : NULL;
+        const float *cv = next && next->hsharp ? CCS_CAT(topo, next->vsharp, float) : NULL;
+        refine_rows(&lev[l], &m, ch, cv, edge_of, topo->lv[l].E);
     }
     /* Pieces. */
     const ccs_job *jobs = CCS_CAT(topo, topo->off_jobs, ccs_job);
@@ -466,7 +485,9 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         if (tan > (size_t)INT32_MAX) fans.bad = 1;
         else fans.v[4 * f + 2] = (int)tan;
     }
-    if (csr_bad(&lev[0]) || csr_bad(&lev[1]) || csr_bad(&extra) || mat.bad || tanv.bad || gjobs.bad || rings.bad ||
+    int lev_bad = 0;
+    for (int l = 0; l < CCS_MAX_LEVELS; ++l) lev_bad |= csr_bad(&lev[l]);
+    if (lev_bad || csr_bad(&extra) || mat.bad || tanv.bad || gjobs.bad || rings.bad ||
         fans.bad) {
         st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory or 32-bit overflow (device update)");
         goto done;
@@ -496,7 +517,8 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     t->nrings = (unsigned)(rings.n / 2);
     t->nfans = (unsigned)(fans.n / 4);
 done:
-    csr_free(&lev[0]); csr_free(&lev[1]); csr_free(&extra);
+    for (int l = 0; l < CCS_MAX_LEVELS; ++l) csr_free(&lev[l]);
+    csr_free(&extra);
     free(mat.v); free(tanv.v); free(gjobs.v); free(rings.v); free(fans.v);
     if (st != ccs_cl_status_ok) { ccs_cl_topology_release(t); return st; }
     *out = t;

@@ -16,8 +16,8 @@
  *     ccs_surface_evaluate bit for bit, and ccs_surface_evaluate_grid
  *     equals it to rounding (1e-13 of the size);
  *   - crease errors: not an edge, repeated edge or vertex, negative or NaN
- *     sharpness (invalid_crease, naming the edge), semi-sharp values
- *     (semi_sharp_not_supported), NULL arrays (invalid_argument).
+ *     sharpness (invalid_crease, naming the edge), NULL arrays
+ *     (invalid_argument); a semi-sharp vertex builds.
  * OpenSubdiv is the oracle in tests/osd/test_osd_creases.cpp. */
 #include "unit_util.h"
 
@@ -379,8 +379,6 @@ static void check_errors(void)
         {gid(2, 2), gid(3, 2), -1, ccs_status_invalid_crease},
         {gid(2, 2), gid(3, 2), NAN, ccs_status_invalid_crease},
         {gid(2, 2), gid(3, 2), INFINITY, ccs_status_invalid_crease},
-        {gid(2, 2), gid(3, 2), 2.5, ccs_status_semi_sharp_not_supported},
-        {gid(2, 2), gid(3, 2), 9.99, ccs_status_semi_sharp_not_supported},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
         int cv[4] = {gid(5, 5), gid(6, 5), cases[i].a, cases[i].b};
@@ -418,9 +416,15 @@ static void check_errors(void)
     cm.crease_count = 0;
     cm.sharp_vertex_count = 2; cm.sharp_vertices = sv; cm.vertex_sharpness = ss;
     CHECK(ccs_surface_build(&cm, &sch, mem, b, &s, &err) == ccs_status_invalid_crease);
+    /* A semi-sharp vertex is valid (its surface: tests/oracle/test_crease_oracle.c). */
     ss[1] = 0.5; sv[1] = gid(4, 4);
-    CHECK(ccs_surface_build(&cm, &sch, mem, b, &s, &err) == ccs_status_semi_sharp_not_supported);
-    CHECK(err.vertex == gid(4, 4));
+    {
+        size_t b2 = 0;
+        CHECK(ccs_surface_memory_bound(&cm, &sch, &b2) == ccs_status_ok);
+        void *mem2 = malloc(b2);
+        CHECK(ccs_surface_build(&cm, &sch, mem2, b2, &s, &err) == ccs_status_ok);
+        free(mem2);
+    }
     sv[1] = m.nv;
     CHECK(ccs_surface_build(&cm, &sch, mem, b, &s, &err) == ccs_status_index_out_of_range);
     /* NULL arrays and an unknown method. */
