@@ -18,18 +18,28 @@ static float decrement(float s) { return s > 1.0f ? s - 1.0f : 0.0f; }
 
 static int mate_of(const ccs_hemesh *m, int v) { return m->mate && v < m->mate_count ? m->mate[v] : -1; }
 
-/* Semi-sharp values at v's vertex in fan order: s[i], and the half-edge
- * leaving v (-1: one of the mate's). Of two copies the lower-numbered one's
- * fan comes first, so that both sum the same floats in the same order and
- * stay bit-identical. */
+/* Semi-sharp values at v's vertex in OpenSubdiv's order (float sums of
+ * three or more depend on it): s[i], and the half-edge leaving v (-1: one
+ * of the mate's). A boundary vertex starts at its boundary edge (out_he);
+ * a vertex that is interior before the cut (a dart, or two mates, whose
+ * fans joined are its cycle of edges) at the edge leaving it in its
+ * lowest-numbered face, at every level (child faces keep their parents'
+ * order). Both mates thus sum the same floats in the same order. */
 static int group_semis(const ccs_hemesh *m, int v, float *s, int *he)
 {
-    int k = 0, mate = mate_of(m, v), u[2] = {v, mate};
-    if (mate >= 0 && mate < v) { u[0] = mate; u[1] = v; }
+    int hs[SEMI_CAP], cnt = 0, mate = mate_of(m, v), u[2] = {v, mate};
     for (int pass = 0; pass < 2 && u[pass] >= 0; ++pass) {
         int h = m->out_he[u[pass]], n = m->valence[u[pass]];
-        for (int j = 0; j < n && h >= 0; ++j, h = m->twin[ccs__prev(m, h)])
-            if (m->hsharp[h] > 0.0f) { s[k] = m->hsharp[h]; he[k] = u[pass] == v ? h : -1; ++k; }
+        for (int j = 0; j < n && h >= 0; ++j, h = m->twin[ccs__prev(m, h)]) hs[cnt++] = h;
+    }
+    int start = 0;
+    if (!(m->vflags[v] & CCS_VF_BOUNDARY) || ccs__smooth_dart(m->vflags[v]) || mate >= 0)
+        for (int i = 1; i < cnt; ++i)
+            if (m->face_of[hs[i]] < m->face_of[hs[start]]) start = i;
+    int k = 0;
+    for (int i = 0; i < cnt; ++i) {
+        int h = hs[(start + i) % cnt];
+        if (m->hsharp[h] > 0.0f) { s[k] = m->hsharp[h]; he[k] = m->vert[h] == v ? h : -1; ++k; }
     }
     return k;
 }

@@ -11,7 +11,8 @@
  * crease or extraordinary vertex); through ccs_surface_evaluate and through
  * a prepared sample set. Prints ns per sample, the ratios to interior (the
  * issue's goal: <= 3x) and the surface bytes with and without each kind of
- * crease; the last line is machine-readable.
+ * crease; then semi-sharp loops (bench_semi); the last line is
+ * machine-readable.
  * Run: build/tests/bench/bench_creases [samples] */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "ccsmooth.h"
@@ -123,6 +124,72 @@ static void bench_pair(const ccs_surface *s, const int *const faces[2], int nfac
     }
 }
 
+/* Semi-sharp creases: the whole mesh is refined ceil(s) steps first
+ * (docs/creases.md), so they are measured on a smaller torus (S x S quads)
+ * with one crease loop of sharpness s: samples on the loop's faces against
+ * faces 3 rings away, in the same surface, and the interior against the
+ * same mesh without the crease; surface and topology bytes. */
+#define S 16
+#define SEMI_RUNS 3
+static const double semi_s[SEMI_RUNS] = {1.0, 2.5, 5.0};
+
+static int sid(int i, int j) { return ((i + S) % S) * S + (j + S) % S; }
+
+static void bench_semi(size_t n, double ratio[SEMI_RUNS][2])
+{
+    static double pos[3 * S * S];
+    static int sv[4 * S * S], ssz[S * S], loop[2 * S], line_f[2 * S], far_f[S * S];
+    int nline = 0, nfar = 0;
+    for (int i = 0; i < S; ++i)
+        for (int j = 0; j < S; ++j) {
+            double a = 6.283185307179586 * i / S, b = 6.283185307179586 * j / S, *p = pos + 3 * sid(i, j);
+            p[0] = (4 + cos(b)) * cos(a); p[1] = (4 + cos(b)) * sin(a); p[2] = sin(b);
+            int *q = sv + 4 * sid(i, j);
+            q[0] = sid(i, j); q[1] = sid(i + 1, j); q[2] = sid(i + 1, j + 1); q[3] = sid(i, j + 1);
+            ssz[sid(i, j)] = 4;
+            if (j == 3 || j == 4) line_f[nline++] = sid(i, j);  /* faces with a corner on j = 4 */
+            if (j >= 8) far_f[nfar++] = sid(i, j);  /* 4 rings or more from it */
+        }
+    for (int i = 0; i < S; ++i) { loop[2 * i] = sid(i, 4); loop[2 * i + 1] = sid(i + 1, 4); }
+    ccs_mesh m = {.vertex_count = S * S, .positions = pos, .face_count = S * S, .face_sizes = ssz, .face_vertices = sv};
+    void *mem0;
+    ccs_surface *s0 = build(&m, &mem0);
+    ccs_sample *q = malloc(sizeof *q * 2 * n);
+    double *out = malloc(sizeof(double) * 9 * n);
+    double t0[2][2];
+    const int *plain_faces[2] = {far_f, far_f};
+    bench_pair(s0, plain_faces, nfar, n, q, out, t0);
+    printf("semi-sharp: torus %dx%d quads, one crease loop of sharpness s (%d faces touch it), default scheme\n", S, S,
+           nline);
+    printf("  s    steps  surface bytes  topology bytes  ns/sample loop  interior  (ratio)   set: loop  interior  (ratio)"
+           "  interior vs no crease\n");
+    printf("  none  %d     %10zu                     %7.1f   %7.1f             %7.1f   %7.1f\n",
+           ccs_surface_isolation_level(s0), ccs_surface_bytes(s0), 1e9 * t0[0][0], 1e9 * t0[0][0], 1e9 * t0[0][1],
+           1e9 * t0[0][1]);
+    for (int r = 0; r < SEMI_RUNS; ++r) {
+        double sh[S];
+        for (int i = 0; i < S; ++i) sh[i] = semi_s[r];
+        ccs_mesh ms = m;
+        ms.crease_count = S; ms.crease_vertices = loop; ms.crease_sharpness = sh;
+        void *mem;
+        ccs_surface *s = build(&ms, &mem);
+        size_t tb = 0, sb = 0, scratch = ccs_topology_scratch_bytes(&ms);
+        void *sc = malloc(scratch);
+        if (ccs_topology_measure(&ms, NULL, sc, scratch, &tb, &sb, NULL) != ccs_status_ok) tb = 0;
+        free(sc);
+        const int *faces[2] = {far_f, line_f};
+        double t[2][2];
+        bench_pair(s, faces, nline, n, q, out, t);
+        ratio[r][0] = t[1][0] / t[0][0];
+        ratio[r][1] = t[1][1] / t[0][1];
+        printf("  %-4g  %d     %10zu  %14zu  %7.1f        %7.1f  (%5.2fx)   %7.1f    %7.1f  (%5.2fx)  %5.2fx / %5.2fx\n",
+               semi_s[r], ccs_surface_isolation_level(s), ccs_surface_bytes(s), tb, 1e9 * t[1][0], 1e9 * t[0][0],
+               ratio[r][0], 1e9 * t[1][1], 1e9 * t[0][1], ratio[r][1], t[0][0] / t0[0][0], t[0][1] / t0[0][1]);
+        free(mem);
+    }
+    free(mem0); free(q); free(out);
+}
+
 int main(int argc, char **argv)
 {
     size_t n = argc > 1 ? (size_t)atof(argv[1]) : 1000000;
@@ -221,16 +288,6 @@ int main(int argc, char **argv)
         kbytes[k] = ccs_surface_bytes(build(&mk, &mm));
         free(mm);
     }
-    /* Semi-sharp values: the library answers a named status, nothing to time. */
-    ccs_mesh semi = m;
-    double half = 2.5;
-    semi.crease_count = 1; semi.crease_vertices = cv[LINE]; semi.crease_sharpness = &half;
-    size_t b;
-    ccs_surface *ss;
-    ccs_status st_semi = ccs_surface_memory_bound(&semi, NULL, &b);
-    void *msemi = malloc(b);
-    if (st_semi == ccs_status_ok) st_semi = ccs_surface_build(&semi, NULL, msemi, b, &ss, NULL);
-    free(msemi);
     m.crease_count = na; m.crease_vertices = all_v; m.crease_sharpness = sharp;
     ccs_surface *s = build(&m, &mem);
     size_t bytes = ccs_surface_bytes(s);
@@ -281,11 +338,13 @@ int main(int argc, char **argv)
                (double)d / features[k], nc[k]);
     }
     printf("the line crease moves its faces' edges by up to %.3g (tube radius 1)\n", moved);
-    printf("semi-sharp creases (0 < s < 10): not supported by the library yet (build answers %s); not measured\n",
-           ccs_status_string(st_semi));
-    for (int w = 0; w < 2; ++w)
-        for (int k = 0; k < KINDS; ++k)
-            printf("%s%s=%.3f%s", w ? "set_" : "", kind_name[k], t[k][w] / ti[k][w], w && k == KINDS - 1 ? "\n" : " ");
+    double semi_ratio[SEMI_RUNS][2];
+    bench_semi(n, semi_ratio);
+    for (int w = 0; w < 2; ++w) {
+        for (int k = 0; k < KINDS; ++k) printf("%s%s=%.3f ", w ? "set_" : "", kind_name[k], t[k][w] / ti[k][w]);
+        for (int r = 0; r < SEMI_RUNS; ++r)
+            printf("%ssemi%g=%.3f%s", w ? "set_" : "", semi_s[r], semi_ratio[r][w], w && r == SEMI_RUNS - 1 ? "\n" : " ");
+    }
     free(mem0); free(mem); free(q); free(out);
     return 0;
 }

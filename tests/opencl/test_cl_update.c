@@ -45,7 +45,7 @@ static double d3(const double *a, const double *b)
     return n3(d);
 }
 
-typedef struct stats { int meshes, configs, samples, creased; double eP, eD, eN; } stats;
+typedef struct stats { int meshes, configs, samples, creased, semi; double eP, eD, eN; } stats;
 
 static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_mesh *mesh,
                     const ccs_scheme *sch, stats *z);
@@ -57,17 +57,29 @@ static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const cc
 {
     ccs_mesh cm = {.vertex_count = o->vertex_count, .face_count = o->face_count, .face_sizes = o->face_sizes,
                    .face_vertices = o->face_vertices, .boundary = boundary};
-    /* The file's creases, infinitely sharp (the level-0 copies the cut
-     * makes are filled by the device update's staging). */
+    /* The file's creases: infinitely sharp (creased 1: the level-0 copies
+     * the cut makes are filled by the device update's staging), or as
+     * written (creased 2: semi-sharp values refine the mesh first, the
+     * device following the CPU's rules row by row). */
     double *sharp = NULL;
     if (creased) {
         sharp = malloc(sizeof(double) * (size_t)(o->crease_count + 1));
-        for (int i = 0; i < o->crease_count; ++i) sharp[i] = 10.0;
+        for (int i = 0; i < o->crease_count; ++i)
+            sharp[i] = creased == 1 ? 10.0 : o->crease_sharpness[i] > 0 ? o->crease_sharpness[i] : 0.0;
         cm.crease_count = o->crease_count; cm.crease_vertices = o->crease_vertices; cm.crease_sharpness = sharp;
+    }
+    double *vsharp = NULL;
+    if (creased == 2) {
+        cm.crease_method = o->crease_method == 1 ? ccs_crease_chaikin : ccs_crease_uniform;
+        vsharp = malloc(sizeof(double) * (size_t)(o->corner_count + 1));
+        for (int i = 0; i < o->corner_count; ++i) vsharp[i] = o->corner_sharpness[i] > 0 ? o->corner_sharpness[i] : 0.0;
+        cm.sharp_vertex_count = o->corner_count; cm.sharp_vertices = o->corner_vertices; cm.vertex_sharpness = vsharp;
     }
     int got = run_mesh(ctx, name, o, &cm, sch, z);
     free(sharp);
-    if (got && creased) z->creased++;
+    free(vsharp);
+    if (got && creased == 1) z->creased++;
+    if (got && creased == 2) z->semi++;
     return got;
 }
 
@@ -117,6 +129,11 @@ static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, con
         ccs_cl_outputs dout = {ccs_cl_f64, dev, dev + 3 * n, dev + 6 * n, NULL, NULL, NULL, dev + 9 * n, df};
         CHECK_MSG(ccs_cl_evaluate(ds, q, n, &dout, NULL, &ce) == ccs_cl_status_ok, "%s: evaluate: %s", name, ce.message);
         double s1 = 1e-5 * diag * pow(4.0, L + 1);
+        /* Normals at extraordinary and fan points come from the level-L
+         * points nearest them, which the device holds in float: their
+         * spacing halves with every level (semi-sharp values refine up to
+         * 10), so the angle's rounding grows as 2^L. */
+        double tN = 1e-3 * (L > 2 ? ldexp(1.0, L - 2) : 1.0);
         int bad = 0;
         for (size_t i = 0; i < n && bad < 3; ++i) {
             double eP = d3(dev + 3 * i, ref + 3 * i) / diag;
@@ -127,11 +144,11 @@ static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, con
             if (eU / tU > z->eD) z->eD = eU / tU;
             if (eV / tV > z->eD) z->eD = eV / tV;
             if (eN > z->eN) z->eN = eN;
-            if (!(eP <= 1e-5 && eU <= tU && eV <= tV && eN <= 1e-3 && rf[i] == df[i])) {
+            if (!(eP <= 1e-5 && eU <= tU && eV <= tV && eN <= tN && rf[i] == df[i])) {
                 ++bad;
                 CHECK_MSG(0, "%s frame %d sample %zu (face %d, %.17g, %.17g): P err %.3g diag, Su %.3g (tol %.3g), "
-                          "Sv %.3g (tol %.3g), N %.3g, flags %d/%d", name, frame, i, q[i].face, q[i].u, q[i].v, eP, eU,
-                          tU, eV, tV, eN, rf[i], df[i]);
+                          "Sv %.3g (tol %.3g), N %.3g (tol %.3g), flags %d/%d", name, frame, i, q[i].face, q[i].u, q[i].v,
+                          eP, eU, tU, eV, tV, eN, tN, rf[i], df[i]);
             }
         }
         z->samples += (int)n;
@@ -202,7 +219,7 @@ int main(void)
     qsort(names, (size_t)nn, sizeof names[0], by_name);
 
     const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
-    stats z = {0, 0, 0, 0, 0, 0, 0};
+    stats z = {0, 0, 0, 0, 0, 0, 0, 0};
     for (int i = 0; i < nn; ++i) {
         char path[2048], msg[256];
         ccs_obj o;
@@ -223,9 +240,14 @@ int main(void)
         ccs_obj o;
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
         if (ccs_obj_load(path, &o, msg, sizeof msg) == 0) {
-            for (int b = 0; b < 2 && o.crease_count; ++b)
-                for (int r = 0; r < 3; ++r)
-                    run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, 1, &z);
+            int semi = 0;
+            for (int c = 0; c < o.crease_count; ++c) semi |= o.crease_sharpness[c] > 0 && o.crease_sharpness[c] < 10;
+            for (int c = 0; c < o.corner_count; ++c) semi |= o.corner_sharpness[c] > 0 && o.corner_sharpness[c] < 10;
+            for (int pass = 1; pass <= 1 + semi; ++pass)
+                for (int b = 0; b < 2 && o.crease_count; ++b)
+                    for (int r = 0; r < 3; ++r)
+                        run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
+                            pass, &z);
             ccs_obj_free(&o);
         }
         free(names[i]);
@@ -235,6 +257,8 @@ int main(void)
     CHECK(z.meshes >= 40);
     printf("%d configurations with the files' creases, infinitely sharp\n", z.creased);
     CHECK(z.creased >= 60);
+    printf("%d configurations with the files' semi-sharp creases as written\n", z.semi);
+    CHECK(z.semi >= 30);
 
     /* A device surface of another device topology is refused. */
     {
