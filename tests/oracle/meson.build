@@ -43,3 +43,13 @@ test('boundary_oracle',
     link_with: oracle_lib,
     dependencies: test_dep),
   suite: 'oracle', timeout: 120)
+
+# Semi-sharp creases (issue 18): the library against bf_crease.c, the
+# crease oracle (no OpenSubdiv needed).
+test('crease_oracle',
+  executable('test_crease_oracle', 'test_crease_oracle.c',
+    c_args: test_c_args,
+    include_directories: test_inc,
+    link_with: oracle_lib,
+    dependencies: test_dep),
+  suite: 'oracle', timeout: 300)
