@@ -28,7 +28,13 @@
  * dart's own rules (docs/creases.md); they are counted.
  * Also, per configuration:
  *   (b) along every edge between two ptex faces (33 points), both sides
- *       within 1e-12 of the diagonal;
+ *       within 1e-12 of the diagonal; and the patches on every side of a
+ *       level-(L-2) grid line of a ptex face (the library's patch edges
+ *       once it has refined ceil(s) steps, and coarser): each vertex on
+ *       one (but the vertex points of input vertices and of non-quads'
+ *       face points) is also evaluated 2^-44 away diagonally in each
+ *       direction (inside the ptex face), which must still be within 1e-12
+ *       of the oracle's limit there (the offset moves P by about 1e-14);
  *   (a) a topology and ccs_surface_update (with the same, then moved
  *       positions, in place) equal ccs_surface_build of those positions
  *       bit for bit (P, Su, Sv);
@@ -389,6 +395,8 @@ typedef struct level {
     double *uv;   /* per face: (u, v) of its 4 corners (level >= 1) */
     int *origin;  /* per vertex: the level-0 vertex it is the vertex point
                      of (through every level), else -1 */
+    unsigned char *irr; /* per vertex: the vertex point (through every level)
+                     of a level-0 vertex or of a non-quad's face point */
 } level;
 
 static void level_free(level *l)
@@ -397,6 +405,7 @@ static void level_free(level *l)
     free(l->ptex);
     free(l->uv);
     free(l->origin);
+    free(l->irr);
 }
 
 /* Level l + 1's ptex coordinates from level l (bc_refine: the child at
@@ -411,8 +420,13 @@ static void child_coords(const level *p, const int *first, level *c)
     c->ptex = (int *)malloc(sizeof(int) * (size_t)c->m.nf);
     c->uv = (double *)malloc(sizeof(double) * 8 * (size_t)c->m.nf);
     c->origin = (int *)malloc(sizeof(int) * (size_t)nv);
+    c->irr = (unsigned char *)calloc((size_t)nv, 1);
     for (i = 0; i < nv; ++i) c->origin[i] = -1;
-    for (i = 0; i < m->nv; ++i) c->origin[m->nf + m->ne + i] = p->origin[i];
+    for (i = 0; i < m->nv; ++i) {
+        c->origin[m->nf + m->ne + i] = p->origin[i];
+        c->irr[m->nf + m->ne + i] = p->irr[i];
+    }
+    for (f = 0; f < m->nf && first; ++f) c->irr[f] = m->fofs[f + 1] - m->fofs[f] != 4;
     for (f = 0; f < m->nf; ++f) {
         int n = m->fofs[f + 1] - m->fofs[f], k;
         for (k = 0; k < n; ++k) {
@@ -460,8 +474,8 @@ typedef struct pt {
 } pt;
 
 static int g_configs = 0, g_failed = 0, g_negs = 0;
-static long g_points = 0, g_seam_points = 0, g_darts = 0;
-static double g_worst = 0, g_worst_seam = 0, g_worst_neg_min = 1e300;
+static long g_points = 0, g_seam_points = 0, g_side_points = 0, g_darts = 0;
+static double g_worst = 0, g_worst_seam = 0, g_worst_side = 0, g_worst_neg_min = 1e300;
 static char g_worst_where[200] = "";
 
 static double diag_of(const tcase *c)
@@ -481,8 +495,8 @@ static void run_config(const tcase *c, int method, int mode)
 {
     const char *mname = method == BC_CREASE_CHAIKIN ? "chaikin" : "uniform";
     const char *bname = mode == BC_EDGE_ONLY ? "edge-only" : "edge+corner";
-    double size = diag_of(c), smax = 0, worst = 0, seam = 0, negw = -1;
-    int L, l, i, j, fails = 0, ndart = 0, nseam = 0, upd_ok = -1, first[MAXF], nptex = 0;
+    double size = diag_of(c), smax = 0, worst = 0, seam = 0, negw = -1, side = 0;
+    int L, l, i, j, fails = 0, ndart = 0, nseam = 0, nside = 0, upd_ok = -1, first[MAXF], nptex = 0;
     int wi = -1;
     level *lv;
     libmesh lm;
@@ -534,7 +548,11 @@ static void run_config(const tcase *c, int method, int mode)
     }
     CHECK_MSG(probs == 0, "%s: oracle finds problems 0x%x (%s)", c->name, probs, emsg);
     lv[0].origin = (int *)malloc(sizeof(int) * (size_t)c->nv);
-    for (i = 0; i < c->nv; ++i) lv[0].origin[i] = i;
+    lv[0].irr = (unsigned char *)malloc((size_t)c->nv);
+    for (i = 0; i < c->nv; ++i) {
+        lv[0].origin[i] = i;
+        lv[0].irr[i] = 1;
+    }
     for (l = 0; l < L; ++l) {
         if (bc_refine(&lv[l].m, &lv[l + 1].m)) {
             CHECK_MSG(0, "%s: oracle refinement failed", c->name);
@@ -598,6 +616,42 @@ static void run_config(const tcase *c, int method, int mode)
         ++fails;
     }
 
+    /* (b) the patches on each side of the level-(L-2) grid lines */
+    {
+        double g = ldexp(1.0, L - 2), e = ldexp(1.0, -44), *Pn;
+        ccs_sample *ns = (ccs_sample *)malloc(sizeof(ccs_sample) * 4 * (size_t)np);
+        int *nv = (int *)malloc(sizeof(int) * 4 * (size_t)np), nn = 0, q, bad = 0;
+        for (i = 0; i < np; ++i) {
+            double gu = smp[i].u * g, gv = smp[i].v * g;
+            /* not at irregular points: there P moves like the offset to a
+             * power below 1 (the subdominant eigenvalue) */
+            if ((gu != floor(gu) && gv != floor(gv)) || lv[L].irr[pts[i].v]) continue;
+            for (q = 0; q < 4; ++q) {
+                double u = smp[i].u + (q & 1 ? e : -e), v = smp[i].v + (q & 2 ? e : -e);
+                if (u < 0 || u > 1 || v < 0 || v > 1) continue;
+                ns[nn].face = smp[i].face;
+                ns[nn].u = u;
+                ns[nn].v = v;
+                nv[nn++] = pts[i].v;
+            }
+        }
+        Pn = (double *)malloc(sizeof(double) * 3 * (size_t)(nn ? nn : 1));
+        if (nn && lib_eval(surf, ns, (size_t)nn, Pn, NULL, NULL))
+            for (i = 0; i < nn; ++i) {
+                double d = vdist(Pn + 3 * i, lim + 3 * nv[i]) / size;
+                if (d > side) side = d;
+                if (d > TOL && bad++ < 4)
+                    fprintf(stderr, "  %s %s %s: beside a patch edge: ptex %d (%.17g, %.17g): P (%.15g %.15g "
+                            "%.15g), oracle at 2^-44 (%.15g %.15g %.15g), rel err %.2e\n", c->name, mname,
+                            bname, ns[i].face, ns[i].u, ns[i].v, Pn[3 * i], Pn[3 * i + 1], Pn[3 * i + 2],
+                            lim[3 * nv[i]], lim[3 * nv[i] + 1], lim[3 * nv[i] + 2], d);
+            }
+        nside = nn;
+        free(ns);
+        free(nv);
+        free(Pn);
+    }
+
     /* (b) both sides of every edge between two ptex faces (level 1) */
     {
         const bc_mesh *m = &lv[1].m;
@@ -605,21 +659,21 @@ static void run_config(const tcase *c, int method, int mode)
         double P2[198];
         int e, seam_bad = 0;
         for (e = 0; e < m->ne; ++e) {
-            int f0 = m->ef[2 * e], f1 = m->ef[2 * e + 1], side, q;
+            int f0 = m->ef[2 * e], f1 = m->ef[2 * e + 1], sd, q;
             double ua[2][2], ub[2][2];
             if (m->enf[e] != 2 || lv[1].ptex[f0] == lv[1].ptex[f1]) continue;
-            for (side = 0; side < 2; ++side) {
-                int f = side ? f1 : f0, k;
+            for (sd = 0; sd < 2; ++sd) {
+                int f = sd ? f1 : f0, k;
                 for (k = 0; k < 4; ++k) {
-                    if (m->fv[4 * f + k] == m->ev[2 * e]) memcpy(ua[side], lv[1].uv + 8 * f + 2 * k, 16);
-                    if (m->fv[4 * f + k] == m->ev[2 * e + 1]) memcpy(ub[side], lv[1].uv + 8 * f + 2 * k, 16);
+                    if (m->fv[4 * f + k] == m->ev[2 * e]) memcpy(ua[sd], lv[1].uv + 8 * f + 2 * k, 16);
+                    if (m->fv[4 * f + k] == m->ev[2 * e + 1]) memcpy(ub[sd], lv[1].uv + 8 * f + 2 * k, 16);
                 }
                 for (q = 0; q <= 32; ++q) {
                     double t = q / 32.0;
-                    ccs_sample *s = s2 + 33 * side + q;
+                    ccs_sample *s = s2 + 33 * sd + q;
                     s->face = lv[1].ptex[f];
-                    s->u = ua[side][0] + t * (ub[side][0] - ua[side][0]);
-                    s->v = ua[side][1] + t * (ub[side][1] - ua[side][1]);
+                    s->u = ua[sd][0] + t * (ub[sd][0] - ua[sd][0]);
+                    s->v = ua[sd][1] + t * (ub[sd][1] - ua[sd][1]);
                 }
             }
             if (!lib_eval(surf, s2, 66, P2, NULL, NULL)) break;
@@ -718,23 +772,27 @@ static void run_config(const tcase *c, int method, int mode)
 
     CHECK_MSG(worst <= TOL, "%s %s %s: worst %.2e of the diagonal", c->name, mname, bname, worst);
     CHECK_MSG(seam <= TOL, "%s %s %s: ptex edges differ by %.2e of the diagonal", c->name, mname, bname, seam);
-    if (worst > TOL || seam > TOL || !upd_ok || (c->neg && !(negw > NEG_MIN))) ++g_failed;
+    CHECK_MSG(side <= TOL, "%s %s %s: beside patch edges %.2e of the diagonal", c->name, mname, bname, side);
+    if (worst > TOL || seam > TOL || side > TOL || !upd_ok || (c->neg && !(negw > NEG_MIN))) ++g_failed;
     if (worst > g_worst) {
         g_worst = worst;
         snprintf(g_worst_where, sizeof g_worst_where, "%s %s %s, ptex %d (%g, %g)", c->name, mname, bname,
                  smp[wi].face, smp[wi].u, smp[wi].v);
     }
     if (seam > g_worst_seam) g_worst_seam = seam;
+    if (side > g_worst_side) g_worst_side = side;
+    g_side_points += nside;
     g_points += np;
     g_seam_points += nseam;
     g_darts += ndart;
     printf("%-26s %-7s %-11s L=%d  %7d points  P %.1e", c->name, mname, bname, L, np, worst);
     if (wi >= 0)
         printf(" (%s)", rule_name(bc_vertex_rule(&lv[L].m, pts[wi].v)));
-    printf(" | darts %d | ptex edges %.1e | update %s", ndart, seam, upd_ok ? "bitwise" : "DIFFERS");
+    printf(" | beside patch edges %.1e | darts %d | ptex edges %.1e | update %s", side, ndart, seam,
+           upd_ok ? "bitwise" : "DIFFERS");
     if (c->neg) printf(" | s+0.25: %.1e", negw);
     printf(" | %.2fs%s\n", (double)(clock() - t0) / CLOCKS_PER_SEC,
-           worst > TOL || seam > TOL || !upd_ok ? "  FAIL" : "");
+           worst > TOL || seam > TOL || side > TOL || !upd_ok ? "  FAIL" : "");
     for (l = 0; l <= L; ++l) level_free(&lv[l]);
     free(lv);
     free(lim);
@@ -765,10 +823,10 @@ int main(int argc, char **argv)
             for (mode = 0; mode < 2; ++mode) run_config(&g_cases[i], method, mode);
     }
     printf("test_crease_oracle: %d configurations (%d failed), %ld points, worst |P_lib - P_oracle| %.2e "
-           "of the diagonal (%s); %ld dart vertices left out; ptex edges: %ld points, worst %.2e; negative "
-           "controls: %d, smallest disagreement %.2e; %.1f s\n",
+           "of the diagonal (%s); %ld dart vertices left out; beside patch edges: %ld points, worst %.2e; "
+           "ptex edges: %ld points, worst %.2e; negative controls: %d, smallest disagreement %.2e; %.1f s\n",
            g_configs, g_failed, g_points, g_worst, g_worst_where[0] ? g_worst_where : "-", g_darts,
-           g_seam_points, g_worst_seam, g_negs, g_negs ? g_worst_neg_min : 0.0,
+           g_side_points, g_worst_side, g_seam_points, g_worst_seam, g_negs, g_negs ? g_worst_neg_min : 0.0,
            (double)(clock() - t0) / CLOCKS_PER_SEC);
     return TEST_RESULT();
 }
