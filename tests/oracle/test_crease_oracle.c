@@ -13,8 +13,13 @@
  * infinitely sharp crease at its dart end, semi-sharp edges and vertices on
  * and at the boundary (a tag on a boundary edge, a semi-sharp one-face
  * corner), semi-sharp spokes and rings at valence-3 and valence-5 vertices,
- * triangles and pentagons next to semi-sharp edges. Each under both crease
- * methods and both boundary modes.
+ * triangles and pentagons next to semi-sharp edges, and non-dyadic values
+ * (3+ at a vertex, also on both sides of an infinitely sharp line through
+ * it) under several vertex and face numberings: their float sums round
+ * differently in another order, and Sdc's order is that of the vertex's
+ * edges (float_sums_v5 against its shuffles: 2.8e-10 of the diagonal,
+ * float_sums_inf_line under Chaikin 5.2e-10, in the oracle itself). Each
+ * under both crease methods and both boundary modes.
  *
  * Per configuration the oracle refines L = ceil(max semi-sharp s) + 2
  * levels (at least 2): none is semi-sharp there, so bc_limit gives the
@@ -189,7 +194,57 @@ static void replace_two(tcase *c, int fa, int fb, int n0, const int *v0, int n1,
     c->ni = ni;
 }
 
-static tcase g_cases[40];
+/* The case renumbered: vertices (reversed when seed is 0, else a
+ * deterministic shuffle), and for seed > 0 also the face order and each
+ * face's first corner. Sums of 3+ non-dyadic sharpness values at a vertex
+ * (Chaikin's mean, the fractional weight) round differently in another
+ * order, and Sdc sums in its own order of a vertex's edges
+ * (docs/creases.md), which these numberings move around. */
+static void renumber(tcase *d, const tcase *c, const char *name, unsigned seed)
+{
+    int perm[MAXV], forder[MAXF], start[MAXF + 1], v, f, j, x;
+    unsigned st = seed;
+    *d = *c;
+    snprintf(d->name, sizeof d->name, "%s", name);
+    for (v = 0; v < c->nv; ++v) perm[v] = seed ? v : c->nv - 1 - v;
+    for (v = c->nv - 1; v > 0 && seed; --v) {
+        int r, t;
+        st = st * 1103515245u + 12345u;
+        r = (int)((st >> 8) % (unsigned)(v + 1));
+        t = perm[v];
+        perm[v] = perm[r];
+        perm[r] = t;
+    }
+    for (v = 0; v < c->nv; ++v)
+        for (x = 0; x < 3; ++x) d->pos[3 * perm[v] + x] = c->pos[3 * v + x];
+    start[0] = 0;
+    for (f = 0; f < c->nf; ++f) {
+        start[f + 1] = start[f] + c->sizes[f];
+        forder[f] = f;
+    }
+    for (f = c->nf - 1; f > 0 && seed; --f) {
+        int r, t;
+        st = st * 1103515245u + 12345u;
+        r = (int)((st >> 8) % (unsigned)(f + 1));
+        t = forder[f];
+        forder[f] = forder[r];
+        forder[r] = t;
+    }
+    d->ni = 0;
+    for (j = 0; j < c->nf; ++j) {
+        int g = forder[j], n = c->sizes[g], rot = 0, k;
+        if (seed) {
+            st = st * 1103515245u + 12345u;
+            rot = (int)((st >> 8) % (unsigned)n);
+        }
+        d->sizes[j] = n;
+        for (k = 0; k < n; ++k) d->verts[d->ni++] = perm[c->verts[start[g] + (k + rot) % n]];
+    }
+    for (j = 0; j < 2 * c->nc; ++j) d->cv[j] = perm[c->cv[j]];
+    for (j = 0; j < c->ns; ++j) d->sv[j] = perm[c->sv[j]];
+}
+
+static tcase g_cases[48];
 
 static int make_cases(void)
 {
@@ -316,6 +371,42 @@ static int make_cases(void)
     c = make_disk(&g_cases[n++], 4, 3, "chaikin_three_and_vertex");
     for (j = 0; j < 3; ++j) spoke(c, j, 0, 2, j == 0 ? 0.5f : j == 1 ? 3.75f : 2.25f);
     vsharp(c, 0, 1.5f);
+    /* float sums in Sdc's order: non-dyadic values, 3+ at a vertex, under
+     * several numberings; also split by an infinitely sharp line (the
+     * library's two copies of the vertex must sum like Sdc's one) */
+    c = make_disk(&g_cases[n++], 5, 2, "float_sums_v5");
+    spoke(c, 0, 0, 2, 0.3f);
+    spoke(c, 1, 0, 2, 2.2f);
+    spoke(c, 2, 0, 1, 0.7f);
+    spoke(c, 3, 0, 2, 0.6f);
+    spoke(c, 4, 0, 1, 1.1f);
+    renumber(&g_cases[n], c, "float_sums_v5_rev", 0);
+    ++n;
+    renumber(&g_cases[n], c, "float_sums_v5_shuf1", 1);
+    ++n;
+    renumber(&g_cases[n], c, "float_sums_v5_shuf2", 2);
+    ++n;
+    c = make_disk(&g_cases[n++], 6, 2, "float_blend_v6");  /* 4 decaying values and the vertex's */
+    spoke(c, 0, 0, 1, 0.3f);
+    spoke(c, 1, 0, 1, 0.7f);
+    spoke(c, 2, 0, 1, 0.6f);
+    spoke(c, 4, 0, 1, 0.9f);
+    vsharp(c, 0, 0.35f);
+    renumber(&g_cases[n], c, "float_blend_v6_shuf3", 3);
+    ++n;
+    c = make_disk(&g_cases[n++], 6, 2, "float_sums_inf_line");
+    spoke(c, 0, 0, 2, 10.0f);
+    spoke(c, 3, 0, 2, 10.0f);
+    spoke(c, 1, 0, 2, 0.3f);   /* float sums of these 4 differ by rotation */
+    spoke(c, 2, 0, 1, 2.2f);
+    spoke(c, 4, 0, 2, 1.1f);
+    spoke(c, 5, 0, 1, 1.3f);
+    renumber(&g_cases[n], c, "float_sums_inf_line_rev", 0);
+    ++n;
+    renumber(&g_cases[n], c, "float_sums_inf_line_shuf4", 4);
+    ++n;
+    renumber(&g_cases[n], c, "float_sums_inf_line_shuf5", 5);
+    ++n;
     return n;
 }
 
