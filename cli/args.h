@@ -28,11 +28,12 @@
 
 // What the commands make of an OBJ's OpenSubdiv tags, shared likewise.
 #define CCS_CLI_TAGS_HELP                                                       \
-    "OpenSubdiv tags: 't interpolateboundary', 't corner' and 't crease' (edges\n" \
-    "by vertex pairs; a later tag on an edge replaces an earlier one) are\n"     \
-    "honoured, corners and creases infinitely sharp: semi-sharp values (below\n" \
-    "10) are taken as infinite, with a warning. Other tags are named in a\n"     \
-    "warning and ignored.\n"
+    "OpenSubdiv tags: 't interpolateboundary', 't corner' (vertex sharpness),\n" \
+    "'t crease' (edge sharpness, edges by vertex pairs) and 't creasemethod'\n" \
+    "(normal or chaikin) are honoured as OpenSubdiv reads them: a later tag on\n" \
+    "a vertex or edge replaces an earlier one, negative sharpness is 0\n"       \
+    "(smooth), 10 or more infinitely sharp, values in between semi-sharp,\n"   \
+    "evaluated exactly. Other tags are named in a warning and ignored.\n"
 
 namespace ccs_cli {
 

@@ -22,9 +22,11 @@ const char kHelp[] =
     "Prints vertex and face counts, faces by size, the valence histogram,\n"
     "extraordinary vertices, the boundary (edges, vertices, boundary vertices of\n"
     "other than two faces, corners, the boundary interpolation and where it came\n"
-    "from), the creases (`t crease` edges, all infinitely sharp: semi-sharp ones\n"
-    "are rounded up; darts and crease vertices), non-manifold problems and\n"
-    "whether ccsmooth supports the mesh (the answer of ccs_surface_build).\n"
+    "from), the creases (`t crease` edges, infinitely sharp and semi-sharp, the\n"
+    "largest semi-sharp value; darts and crease vertices), the sharp vertices\n"
+    "(`t corner`, likewise), the crease method, non-manifold problems, whether\n"
+    "ccsmooth supports the mesh (the answer of ccs_surface_build) and, if so,\n"
+    "the isolation level the build chose.\n"
     "Exit status: 0 supported, 1 not supported or unreadable, 2 bad arguments.\n"
     "\n"
     "Options:\n"
@@ -44,6 +46,15 @@ struct Dsu {
     }
     void unite(int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); }
 };
+
+// ", largest sharpness S" for semi-sharp values, nothing without them.
+std::string largest(double s)
+{
+    if (!(s > 0)) return "";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (largest sharpness %g)", s);
+    return buf;
+}
 
 std::string histogram(const std::map<int, long long> &h)
 {
@@ -216,24 +227,32 @@ int run_info(int argc, char **argv)
             const size_t x = static_cast<size_t>(v);
             if (sharp[x] > 0 && !mb.on_boundary[x]) ++by_rule[std::min(sharp[x], 3) - 1];
         }
-        std::printf("crease edges (infinitely sharp): %zu, of them semi-sharp in the file: %d\n",
-                    tags.crease_sharpness.size(), tags.crease_semi_sharp);
+        const size_t crease_edges = tags.crease_sharpness.size();
+        std::printf("crease edges: %zu: %zu infinitely sharp, %d semi-sharp%s\n", crease_edges,
+                    crease_edges - static_cast<size_t>(tags.crease_semi_sharp), tags.crease_semi_sharp,
+                    largest(tags.crease_semi_sharp_max).c_str());
         std::printf("crease tags: %d pairs: %d repeated (the later holds), %d sharpness 0 (smooth), %d not an "
                     "edge (ignored)\n",
                     tags.crease_pairs, tags.crease_repeated, tags.crease_smooth, tags.crease_not_edges);
         std::printf("interior crease vertices: %lld: darts (one crease edge) %lld, creases (two) %lld, corners "
                     "(three or more) %lld\n",
                     by_rule[0] + by_rule[1] + by_rule[2], by_rule[0], by_rule[1], by_rule[2]);
-        std::printf("crease method: %s (%s)\n", tags.crease_method == ccs_crease_chaikin ? "chaikin" : "uniform",
-                    tags.crease_method_source.c_str());
+        std::printf("sharp vertices (t corner): %zu: %zu infinitely sharp (corners), %d semi-sharp%s\n",
+                    tags.corners.size() + tags.sharp_vertices.size(), tags.corners.size(), tags.semi_sharp,
+                    largest(tags.semi_sharp_max).c_str());
+        std::printf("corner tags: %d vertex entries: %d repeated (the later holds), %d sharpness 0 (smooth)\n",
+                    o.corner_count, tags.corner_repeated, tags.smooth);
+        std::printf("crease method: %s (%s%s)\n", tags.crease_method == ccs_crease_chaikin ? "chaikin" : "uniform",
+                    tags.crease_method_source.c_str(),
+                    tags.crease_method != ccs_crease_chaikin || tags.crease_semi_sharp || tags.semi_sharp
+                        ? ""
+                        : "; no semi-sharp value: no effect");
     }
     std::printf("non-manifold edges (more than two faces): %lld\n", nonmanifold_edges);
     std::printf("edges used twice in one direction (inconsistent orientation): %lld\n", flipped);
     std::printf("non-manifold vertices (faces form more than one fan): %lld\n", nonmanifold_vertices);
     std::printf("faces repeating a vertex: %lld\n", repeated);
     if (!tags.ignored.empty()) std::printf("tags not honoured: %s\n", tags.ignored.c_str());
-    if (tags.semi_sharp)
-        std::printf("semi-sharp corner tags (taken as infinitely sharp): %d\n", tags.semi_sharp);
     std::printf("scheme: %s\n", scheme.describe().c_str());
 
     ccs_status st;

@@ -29,12 +29,6 @@ std::string corner_count_phrase(int n)
     return std::to_string(n) + (n == 1 ? " corner tag vertex has" : " corner tag vertices have");
 }
 
-// "1 crease tag edge has" / "3 crease tag edges have".
-std::string crease_count_phrase(int n)
-{
-    return std::to_string(n) + (n == 1 ? " crease tag edge has" : " crease tag edges have");
-}
-
 uint64_t edge_key(int a, int b)
 {
     const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
@@ -42,12 +36,12 @@ uint64_t edge_key(int a, int b)
 }
 
 // `t crease` as OpenSubdiv reads it (Far's TopologyDescriptor and the
-// regression harness), then rounded to what the library evaluates.
+// regression harness).
 void plan_creases(const ccs_obj &obj, const std::string &path, TagPlan &p)
 {
     p.crease_method = obj.crease_method == 1 ? ccs_crease_chaikin : ccs_crease_uniform;
-    const std::string method_at = path + ":" + std::to_string(obj.crease_method_line);
-    p.crease_method_source = obj.crease_method >= 0 ? "t creasemethod at " + method_at : "default";
+    p.crease_method_source =
+        obj.crease_method >= 0 ? "t creasemethod at " + path + ":" + std::to_string(obj.crease_method_line) : "default";
     if (obj.crease_count == 0) return;
 
     // Edge -> its entry (-1: not an edge of the mesh).
@@ -88,18 +82,17 @@ void plan_creases(const ccs_obj &obj, const std::string &path, TagPlan &p)
         p.warnings += w + "\n";
     }
 
-    // Sharpness 0 is smooth: dropped. Semi-sharp: raised to infinite, as
-    // semi-sharp corners are.
+    // Sharpness 0 is smooth: dropped. The rest go to the library as in the
+    // file: semi-sharp (0 < s < 10) or infinitely sharp.
     size_t kept = 0;
-    int first_semi_line = 0;
     for (size_t e = 0; e < sharp.size(); ++e) {
         if (!(sharp[e] > 0)) {
             ++p.crease_smooth;
             continue;
         }
         if (sharp[e] < CCS_SHARPNESS_INFINITE) {
-            if (p.crease_semi_sharp++ == 0 || p.crease_lines[e] < first_semi_line) first_semi_line = p.crease_lines[e];
-            sharp[e] = CCS_SHARPNESS_INFINITE;
+            ++p.crease_semi_sharp;
+            p.crease_semi_sharp_max = std::max(p.crease_semi_sharp_max, sharp[e]);
         }
         p.crease_vertices[2 * kept] = p.crease_vertices[2 * e];
         p.crease_vertices[2 * kept + 1] = p.crease_vertices[2 * e + 1];
@@ -110,13 +103,43 @@ void plan_creases(const ccs_obj &obj, const std::string &path, TagPlan &p)
     p.crease_lines.resize(kept);
     sharp.resize(kept);
     p.crease_sharpness = sharp;
-    if (p.crease_semi_sharp) {
-        std::string w = path + ":" + std::to_string(first_semi_line) + ": warning: " +
-                        crease_count_phrase(p.crease_semi_sharp) +
-                        " sharpness below 10: taken as infinitely sharp (semi-sharp creases are not supported yet";
-        if (p.crease_method == ccs_crease_chaikin) w += "; t creasemethod chaikin at " + method_at + " has no effect";
-        p.warnings += w + ")\n";
+}
+
+// `t corner` as OpenSubdiv reads it: each tag sets its vertices' sharpness
+// (a later tag replaces an earlier one), negative read as 0; 0 is smooth
+// (no effect), 10 or more infinitely sharp (a corner), in between
+// semi-sharp.
+void plan_corners(const ccs_obj &obj, const std::string &path, TagPlan &p)
+{
+    std::unordered_map<int, size_t> entry;  // vertex -> its entry
+    std::vector<int> vertex;
+    std::vector<double> sharp;
+    for (int i = 0; i < obj.corner_count; ++i) {
+        const int v = obj.corner_vertices[i];
+        const double s = std::max(0.0, obj.corner_sharpness ? obj.corner_sharpness[i] : CCS_SHARPNESS_INFINITE);
+        auto it = entry.emplace(v, vertex.size());
+        if (!it.second) {
+            ++p.corner_repeated;
+            sharp[it.first->second] = s;
+            continue;
+        }
+        vertex.push_back(v);
+        sharp.push_back(s);
     }
+    for (size_t k = 0; k < vertex.size(); ++k) {
+        if (!(sharp[k] > 0)) {
+            ++p.smooth;
+        } else if (sharp[k] >= CCS_SHARPNESS_INFINITE) {
+            p.corners.push_back(vertex[k]);
+        } else {
+            p.sharp_vertices.push_back(vertex[k]);
+            p.vertex_sharpness.push_back(sharp[k]);
+            p.semi_sharp_max = std::max(p.semi_sharp_max, sharp[k]);
+        }
+    }
+    p.semi_sharp = static_cast<int>(p.sharp_vertices.size());
+    if (p.smooth)
+        p.warnings += path + ": warning: " + corner_count_phrase(p.smooth) + " sharpness 0: ignored (smooth)\n";
 }
 
 }  // namespace
@@ -150,27 +173,7 @@ TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryCho
         p.boundary_source = "default";
     }
 
-    // Corners: OpenSubdiv takes sharpness >= 10 as infinite; semi-sharp ones
-    // (0 < s < 10) are rounded up, sharpness 0 is smooth (no corner).
-    for (int i = 0; i < obj.corner_count; ++i) {
-        double s = obj.corner_sharpness ? obj.corner_sharpness[i] : 10.0;
-        if (!(s > 0)) {
-            ++p.smooth;
-            continue;
-        }
-        if (s < 10) ++p.semi_sharp;
-        p.corners.push_back(obj.corner_vertices[i]);
-    }
-    if (p.semi_sharp || p.smooth) {
-        std::string w = path + ": warning: ";
-        if (p.semi_sharp)
-            w += corner_count_phrase(p.semi_sharp) + " sharpness below 10: taken as infinitely sharp "
-                 "(semi-sharp corners are not supported)";
-        if (p.semi_sharp && p.smooth) w += "; ";
-        if (p.smooth) w += corner_count_phrase(p.smooth) + " sharpness 0: ignored (smooth)";
-        p.warnings += w + "\n";
-    }
-
+    plan_corners(obj, path, p);
     plan_creases(obj, path, p);
 
     // Everything else the reader met and nothing honours.
@@ -180,6 +183,18 @@ TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryCho
     if (!ignored.empty())
         p.warnings += path + ": warning: tags ignored (not supported yet): " + ignored + "\n";
     return p;
+}
+
+std::vector<int> infinite_crease_vertices(const TagPlan &p)
+{
+    std::vector<int> out;
+    const size_t n = std::min(p.crease_vertices.size() / 2, p.crease_sharpness.size());
+    for (size_t i = 0; i < n; ++i)
+        if (p.crease_sharpness[i] >= CCS_SHARPNESS_INFINITE) {
+            out.push_back(p.crease_vertices[2 * i]);
+            out.push_back(p.crease_vertices[2 * i + 1]);
+        }
+    return out;
 }
 
 }  // namespace ccs_cli

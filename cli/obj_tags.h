@@ -1,8 +1,9 @@
 // How the tool honours an OBJ's OpenSubdiv tags: the boundary interpolation
 // (--boundary, else `t interpolateboundary`, else edge-and-corner), the
-// corner vertices (`t corner`) and crease edges (`t crease`, both taken as
-// infinitely sharp: the library does not evaluate semi-sharp values yet),
-// and a warning line for each thing it does not honour.
+// vertex sharpness (`t corner`) and edge sharpness (`t crease`), passed on
+// to the library as in the file (OpenSubdiv's reading: negative is 0,
+// 10 or more infinitely sharp, in between semi-sharp), the creasing method
+// (`t creasemethod`), and a warning line for each thing it does not honour.
 #ifndef CCS_CLI_OBJ_TAGS_H
 #define CCS_CLI_OBJ_TAGS_H
 
@@ -31,18 +32,25 @@ struct TagPlan {
     // reason"): an open mesh, `t interpolateboundary` 0 (none) or an unknown
     // value, and no --boundary.
     std::string error;
-    std::vector<int> corners;  // `t corner` vertices of sharpness > 0
-    int semi_sharp = 0;        // of them below 10 (OpenSubdiv's infinity)
-    int smooth = 0;            // corner tags of sharpness <= 0 (no effect)
+    // Vertex sharpness, in OpenSubdiv's reading of `t corner`: one value
+    // per vertex (a later tag replaces an earlier one), negative read as 0.
+    std::vector<int> corners;  // sharpness >= 10: infinitely sharp (corner_vertices)
+    std::vector<int> sharp_vertices;       // 0 < sharpness < 10: semi-sharp,
+    std::vector<double> vertex_sharpness;  // as in the file (sharp_vertices)
+    int semi_sharp = 0;        // = sharp_vertices.size()
+    double semi_sharp_max = 0; // the largest of them (0: none)
+    int smooth = 0;            // corner tag vertices left at sharpness <= 0 (no effect)
+    int corner_repeated = 0;   // corner tags replaced by a later tag of their vertex
     // Creases for the library, in OpenSubdiv's reading of the tags: pairs
     // that are edges of the mesh, one entry per edge (a later tag replaces
-    // an earlier one), sharpness > 0 (negative reads as 0); semi-sharp ones
-    // (0 < s < 10) raised to CCS_SHARPNESS_INFINITE.
+    // an earlier one), sharpness > 0 (negative reads as 0), as in the file:
+    // semi-sharp (0 < s < 10) or infinitely sharp (s >= 10).
     std::vector<int> crease_vertices;      // 2 per crease
-    std::vector<double> crease_sharpness;  // >= CCS_SHARPNESS_INFINITE
+    std::vector<double> crease_sharpness;  // > 0
     std::vector<int> crease_lines;         // the tag that set each
     int crease_pairs = 0;       // pairs in the file's crease tags
-    int crease_semi_sharp = 0;  // crease edges below 10 in the file
+    int crease_semi_sharp = 0;  // crease edges below 10
+    double crease_semi_sharp_max = 0;  // the largest of them (0: none)
     int crease_repeated = 0;    // pairs replaced by a later tag
     int crease_smooth = 0;      // edges left at sharpness 0: dropped
     int crease_not_edges = 0;   // pairs that are no edge: ignored
@@ -56,6 +64,11 @@ struct TagPlan {
 // `open`: the mesh has boundary edges (on a closed one the boundary tag has
 // no effect and is not checked).
 TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryChoice &flag, bool open);
+
+// The infinitely sharp creases' vertex pairs (sharpness >= 10): where the
+// surface is only C0 and the tessellator splits vertices by side. A
+// semi-sharp crease is smooth in the limit (tangent continuous).
+std::vector<int> infinite_crease_vertices(const TagPlan &p);
 
 }  // namespace ccs_cli
 

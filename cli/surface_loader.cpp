@@ -101,6 +101,9 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
     mesh.crease_count = static_cast<int>(tags_.crease_sharpness.size());
     mesh.crease_vertices = tags_.crease_vertices.empty() ? nullptr : tags_.crease_vertices.data();
     mesh.crease_sharpness = tags_.crease_sharpness.empty() ? nullptr : tags_.crease_sharpness.data();
+    mesh.sharp_vertex_count = static_cast<int>(tags_.sharp_vertices.size());
+    mesh.sharp_vertices = tags_.sharp_vertices.empty() ? nullptr : tags_.sharp_vertices.data();
+    mesh.vertex_sharpness = tags_.vertex_sharpness.empty() ? nullptr : tags_.vertex_sharpness.data();
     mesh.crease_method = tags_.crease_method;
 
     ccs_error e;

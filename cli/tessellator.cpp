@@ -807,7 +807,9 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
     if (!topo.build(obj, err)) return false;
     out.ptex_faces = static_cast<int>(topo.faces.size());
     CreaseSides sides;
-    const bool creased = opt.tags && sides.build(obj, topo, opt.tags->crease_vertices);
+    // Only infinitely sharp creases make the surface C0 (semi-sharp ones
+    // are smooth in the limit).
+    const bool creased = opt.tags && sides.build(obj, topo, infinite_crease_vertices(*opt.tags));
 
     std::vector<InnerRate> inner;
     if (opt.tolerance > 0) {
