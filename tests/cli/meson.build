@@ -42,8 +42,10 @@ if build_cli
     test('cli_curvature', test_cli_curvature, args: [ccsmooth_exe],
       suite: 'cli', timeout: 300)
 
-    # t crease through the tool: tag semantics, info, errors, and the
-    # tessellated crease on the B-spline of its polygon.
+    # t crease through the tool: tag semantics, info, errors, the
+    # tessellated crease on the B-spline of its polygon, and semi-sharp
+    # creases and vertices; the second run also validates the semi-sharp
+    # outputs (77, skipped, without node or gltf-validator).
     test_cli_creases = executable('test_cli_creases', 'test_cli_creases.cpp',
       cpp_args: test_c_args,
       include_directories: cli_test_inc,
@@ -51,6 +53,8 @@ if build_cli
       dependencies: [cli_core_dep] + test_dep,
       override_options: ['cpp_std=c++17'])
     test('cli_creases', test_cli_creases, args: [ccsmooth_exe], suite: 'cli', timeout: 300)
+    test('cli_creases_validator', test_cli_creases, args: [ccsmooth_exe, files('validate_gltf.js')],
+      suite: 'cli', timeout: 600, is_parallel: false)
 
     # Adaptive tessellation: error against the exact surface and size
     # against uniform levels (mesh_distance.h, tess_error.h); the benchmark

@@ -2,8 +2,9 @@
 //   1. Tag semantics, as OpenSubdiv reads them, seen through `info` and the
 //      warnings: a later tag on an edge wins, negative sharpness is 0,
 //      sharpness 0 is dropped, a pair that is no edge is ignored with a
-//      file:line warning, semi-sharp values are taken as infinite with one
-//      warning; darts, crease and corner vertices counted.
+//      file:line warning, semi-sharp values reach the library as they are,
+//      with no warning, counted with the largest; darts, crease and corner
+//      vertices counted; `t creasemethod`.
 //   2. Reader errors reach the user as file:line: reason.
 //   3. Tessellation: a 2x2-split cube with its equator creased (s = 10): the
 //      glTF is watertight and its points on the equator lie on the uniform
@@ -16,7 +17,15 @@
 //      normal its own: on the all-sharp cube the face's flat normal at
 //      every vertex of it (to 1e-5), on the equator the mean of that side's
 //      triangles (a few degrees at level 3), which never cross the crease.
-// Usage: test_cli_creases PATH/TO/ccsmooth
+//   5. Semi-sharp creases and vertices (0 < s < 10) are evaluated: the
+//      equator at sharpness 2 tessellates to a watertight mesh with no
+//      vertex split (the limit is smooth there), whose equator lies
+//      strictly between the smooth one (s = 0) and the crease's (s = 10);
+//      `eval` tells s = 2 from s = 10 and s = 0, and chaikin from uniform
+//      where it matters; a semi-sharp cube corner likewise. With a second
+//      argument (validate_gltf.js) these outputs also pass the Khronos glTF
+//      validator with no error or warning (77: skipped without node or it).
+// Usage: test_cli_creases PATH/TO/ccsmooth [PATH/TO/validate_gltf.js]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,6 +44,7 @@ using namespace clitest;
 namespace {
 
 std::string g_tool;
+std::vector<std::string> g_outputs;  // for the validator
 
 // The cube [-1,1]^3 with each face split into 2x2 quads (26 vertices, all
 // of valence 4 but the 8 cube corners), counter-clockwise from outside; the
@@ -206,7 +216,7 @@ void test_tags(const TempDir &dir)
     RunResult r = run({g_tool, "info", path});
     CHECK_MSG(r.status == 0, "info tags: exit %d: %s", r.status, r.err.c_str());
     const char *lines[] = {
-        "crease edges (infinitely sharp): 10, of them semi-sharp in the file: 1\n",
+        "crease edges: 10: 9 infinitely sharp, 1 semi-sharp (largest sharpness 3)\n",
         "crease tags: 16 pairs: 2 repeated (the later holds), 2 sharpness 0 (smooth), 2 not an edge (ignored)\n",
         "interior crease vertices: 10: darts (one crease edge) 1, creases (two) 8, corners (three or more) 1\n",
         "crease method: uniform (default)\n", "supported: yes\n"};
@@ -214,27 +224,28 @@ void test_tags(const TempDir &dir)
     const std::string not_edge = at(6) + ": warning: crease tag pair (" + std::to_string(c.at(0, 0, 1)) + ", " +
                                  std::to_string(c.at(1, 1, 1)) +
                                  ") is not an edge of the mesh: ignored (and 1 more such pairs)\n";
-    const std::string semi = at(2) + ": warning: 1 crease tag edge has sharpness below 10: taken as infinitely "
-                                     "sharp (semi-sharp creases are not supported yet)\n";
     for (const char *cmd : {"info", "eval"}) {
         RunResult w = run({g_tool, cmd, path}, "0 0.5 0.5\n");
         size_t warnings = 0;
         for (size_t i = w.err.find("warning:"); i != std::string::npos; i = w.err.find("warning:", i + 1)) ++warnings;
-        CHECK_MSG(w.status == 0 && contains(w.err, not_edge) && contains(w.err, semi) && warnings == 2,
-                  "%s warnings:\n%s\nexpected:\n%s%s", cmd, w.err.c_str(), not_edge.c_str(), semi.c_str());
+        CHECK_MSG(w.status == 0 && contains(w.err, not_edge) && warnings == 1 && !contains(w.err, "semi-sharp"),
+                  "%s warnings:\n%s\nexpected:\n%s", cmd, w.err.c_str(), not_edge.c_str());
     }
-    // The chaikin note joins the semi-sharp warning; without semi-sharp
-    // values the method needs no word.
+    // `t creasemethod` is passed on, with no warning; info notes that it
+    // changes nothing without semi-sharp values.
     write_file(dir / "chaikin.obj", c.obj + tags + "t creasemethod 0/0/1 chaikin\n");
     r = run({g_tool, "info", dir / "chaikin.obj"});
-    CHECK_MSG(contains(r.err, "(semi-sharp creases are not supported yet; t creasemethod chaikin at " +
-                                  (dir / "chaikin.obj") + ":" + std::to_string(base + 9) + " has no effect)\n") &&
+    CHECK_MSG(r.status == 0 && !contains(r.err, "chaikin") &&
                   contains(r.out, "crease method: chaikin (t creasemethod at " + (dir / "chaikin.obj") + ":" +
                                       std::to_string(base + 9) + ")\n"),
               "chaikin: %s%s", r.err.c_str(), r.out.c_str());
     write_file(dir / "chaikin10.obj", c.obj + "t crease 16/1/0" + loop + " 10\nt creasemethod 0/0/1 chaikin\n");
     r = run({g_tool, "info", dir / "chaikin10.obj"});
-    CHECK_MSG(r.status == 0 && r.err.empty(), "chaikin, s = 10: %s", r.err.c_str());
+    CHECK_MSG(r.status == 0 && r.err.empty() &&
+                  contains(r.out, "crease method: chaikin (t creasemethod at " + (dir / "chaikin10.obj") + ":" +
+                                      std::to_string(base + 2) + "; no semi-sharp value: no effect)\n") &&
+                  contains(r.out, "crease edges: 8: 8 infinitely sharp, 0 semi-sharp\n"),
+              "chaikin, s = 10: %s%s", r.err.c_str(), r.out.c_str());
 }
 
 void test_errors(const TempDir &dir)
@@ -493,6 +504,200 @@ void test_sharp_cube(const TempDir &dir)
     ccs_obj_free(&o);
 }
 
+// Mean distance from the z axis of the distinct points at z = 0 (the
+// equator: the surface is symmetric in z), and their number.
+double equator_radius(const GltfData &g, size_t *count)
+{
+    std::map<std::array<float, 3>, int> distinct;
+    const std::vector<float> &pos = g["POSITION"];
+    double sum = 0;
+    for (size_t v = 0; v < g.vertex_count; ++v) {
+        if (std::fabs(pos[3 * v + 2]) > 1e-6) continue;
+        if (!distinct.emplace(std::array<float, 3>{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]}, 0).second) continue;
+        sum += std::hypot(static_cast<double>(pos[3 * v]), static_cast<double>(pos[3 * v + 1]));
+    }
+    *count = distinct.size();
+    return distinct.empty() ? 0 : sum / static_cast<double>(distinct.size());
+}
+
+// `eval` of path at samples ("face u v" lines): the positions, 3 a sample;
+// empty on failure (reported).
+std::vector<double> eval_points(const std::string &path, const std::string &samples)
+{
+    RunResult r = run({g_tool, "eval", path}, samples);
+    std::vector<double> out;
+    std::istringstream in(r.out);
+    double x[9];
+    while (in >> x[0] >> x[1] >> x[2] >> x[3] >> x[4] >> x[5] >> x[6] >> x[7] >> x[8]) out.insert(out.end(), x, x + 3);
+    CHECK_MSG(r.status == 0 && !out.empty(), "eval %s: exit %d: %s", path.c_str(), r.status, r.err.c_str());
+    if (r.status != 0) out.clear();
+    return out;
+}
+
+double max_difference(const std::vector<double> &a, const std::vector<double> &b)
+{
+    if (a.empty() || a.size() != b.size()) return -1;
+    double d = 0;
+    for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+    return d;
+}
+
+// Semi-sharp values reach the library (issue 18): an equator of sharpness 2
+// is neither the smooth surface nor the crease, and smooth in the limit (no
+// vertex split); chaikin differs from uniform where neighbouring edges'
+// sharpness differs; a semi-sharp vertex lies between smooth and corner.
+void test_semi_sharp(const TempDir &dir)
+{
+    const SplitCube c = split_cube();
+    std::string loop;
+    for (int k = 0; k < 8; ++k) loop += c.pair(kEquator[k], kEquator[(k + 1) % 8]);
+    const int level = 3;
+    const size_t expect = static_cast<size_t>(8 << level);
+    double radius[3] = {0, 0, 0};  // s = 0, 2, 10
+    const char *sharpness[3] = {"0", "2", "10"};
+    for (int k = 0; k < 3; ++k) {
+        const std::string path = dir / ("semi" + std::string(sharpness[k]) + ".obj");
+        write_file(path, c.obj + "t crease 16/1/0" + loop + " " + sharpness[k] + "\n");
+        const std::string glb = dir / ("semi" + std::string(sharpness[k]) + ".glb");
+        GltfData g;
+        RunResult r;
+        if (!tessellate(path, glb, level, g, r)) {
+            CHECK_MSG(false, "equator s = %s: exit %d: %s", sharpness[k], r.status, r.err.c_str());
+            return;
+        }
+        CHECK_MSG(!contains(r.err, "warning"), "equator s = %s: %s", sharpness[k], r.err.c_str());
+        CHECK_MSG(watertight_defects(g) == 0, "equator s = %s: %lld watertightness defects", sharpness[k],
+                  watertight_defects(g));
+        size_t on = 0;
+        radius[k] = equator_radius(g, &on);
+        CHECK_MSG(on == expect, "equator s = %s: %zu points at z = 0, expected %zu", sharpness[k], on, expect);
+        if (k < 2)  // smooth in the limit: one vertex per point
+            CHECK_MSG(g.vertex_count == welded_count(g), "equator s = %s: %zu vertices for %zu points", sharpness[k],
+                      g.vertex_count, welded_count(g));
+        if (k == 1) {
+            g_outputs.push_back(glb);
+            const std::string gltf = dir / "semi2_curv.gltf";
+            r = run({g_tool, "tessellate", path, "-o", gltf, "--level", "2", "--curvature", "--quiet"});
+            CHECK_MSG(r.status == 0, "equator s = 2 --curvature: exit %d: %s", r.status, r.err.c_str());
+            if (r.status == 0) g_outputs.push_back(gltf);
+            const std::string tol = dir / "semi2_tol.glb";
+            r = run({g_tool, "tessellate", path, "-o", tol, "--tolerance", "0.002", "--quiet"});
+            CHECK_MSG(r.status == 0, "equator s = 2 --tolerance: exit %d: %s", r.status, r.err.c_str());
+            if (r.status == 0) {
+                GltfData t;
+                std::string err;
+                CHECK_MSG(load_gltf(tol, t, err) && watertight_defects(t) == 0, "equator s = 2 --tolerance: %s",
+                          err.c_str());
+                g_outputs.push_back(tol);
+            }
+            r = run({g_tool, "info", path});
+            CHECK_MSG(r.status == 0 && contains(r.out, "crease edges: 8: 0 infinitely sharp, 8 semi-sharp (largest "
+                                                       "sharpness 2)\n"),
+                      "info equator s = 2: exit %d: %s%s", r.status, r.err.c_str(), r.out.c_str());
+        }
+    }
+    std::printf("  equator: mean radius at z = 0: %.6f smooth, %.6f at sharpness 2, %.6f at 10\n", radius[0],
+                radius[1], radius[2]);
+    CHECK_MSG(radius[0] + 1e-3 < radius[1] && radius[1] + 1e-3 < radius[2],
+              "equator at sharpness 2 (radius %.6f) not between smooth (%.6f) and sharp (%.6f)", radius[1], radius[0],
+              radius[2]);
+
+    // eval: every ptex face's centre and corners.
+    std::string samples;
+    for (int f = 0; f < 24; ++f)
+        for (const char *uv : {"0.5 0.5", "0 0", "1 0", "1 1", "0 1", "0.25 0"})
+            samples += std::to_string(f) + " " + uv + "\n";
+    const std::vector<double> p0 = eval_points(dir / "semi0.obj", samples),
+                              p2 = eval_points(dir / "semi2.obj", samples),
+                              p10 = eval_points(dir / "semi10.obj", samples);
+    const double d0 = max_difference(p2, p0), d10 = max_difference(p2, p10);
+    std::printf("  equator: eval at sharpness 2 differs from 0 by %.3g, from 10 by %.3g\n", d0, d10);
+    CHECK_MSG(d0 > 1e-3 && d10 > 1e-3, "eval: sharpness 2 vs 0: %.3g, vs 10: %.3g", d0, d10);
+
+    // Chaikin: the equator's edges alternately 1 and 3.
+    std::string mixed;
+    for (int k = 0; k < 8; ++k) mixed += "t crease 2/1/0" + c.pair(kEquator[k], kEquator[(k + 1) % 8]) + (k % 2 ? " 3\n" : " 1\n");
+    write_file(dir / "mixed.obj", c.obj + mixed);
+    write_file(dir / "mixed_chaikin.obj", c.obj + mixed + "t creasemethod 0/0/1 chaikin\n");
+    write_file(dir / "semi2_chaikin.obj", c.obj + "t crease 16/1/0" + loop + " 2\nt creasemethod 0/0/1 chaikin\n");
+    const double dc = max_difference(eval_points(dir / "mixed.obj", samples), eval_points(dir / "mixed_chaikin.obj", samples));
+    const double dsame = max_difference(p2, eval_points(dir / "semi2_chaikin.obj", samples));
+    std::printf("  chaikin against uniform: %.3g with sharpness 1 and 3 alternating, %.3g with 2 everywhere\n", dc,
+                dsame);
+    CHECK_MSG(dc > 1e-6, "chaikin gives the uniform surface (%.3g) with unequal sharpness", dc);
+    CHECK_MSG(dsame >= 0 && dsame < 1e-12, "chaikin differs from uniform (%.3g) with equal sharpness", dsame);
+
+    // A semi-sharp vertex: the cube corner (1, 1, 1) (at (0.5, 0.5, 1)).
+    const int v = c.at(1, 1, 1);
+    std::istringstream faces(c.obj);
+    std::string line;
+    int face = -1, corner = -1;
+    for (int f = 0; std::getline(faces, line) && face < 0;) {
+        if (line.compare(0, 2, "f ") != 0) continue;
+        std::istringstream fl(line.substr(2));
+        int id;
+        for (int k = 0; fl >> id; ++k)
+            if (id - 1 == v) { face = f; corner = k; }
+        ++f;
+    }
+    CHECK(face >= 0);
+    const char *corner_uv[4] = {"0 0", "1 0", "1 1", "0 1"};
+    const std::string at = std::to_string(face) + " " + corner_uv[corner >= 0 ? corner : 0] + "\n";
+    double off[3] = {0, 0, 0};
+    const char *vs[3] = {"0", "1.5", "10"};
+    for (int k = 0; k < 3; ++k) {
+        const std::string path = dir / ("vertex" + std::string(vs[k]) + ".obj");
+        write_file(path, c.obj + "t corner 1/1/0 " + std::to_string(v) + " " + vs[k] + "\n");
+        const std::vector<double> p = eval_points(path, at);
+        if (p.size() != 3) return;
+        off[k] = std::fabs(p[0] - 0.5) + std::fabs(p[1] - 0.5) + std::fabs(p[2] - 1);
+        if (k == 1) {
+            const std::string glb = dir / "vertex1.5.glb";
+            GltfData g;
+            RunResult r;
+            if (tessellate(path, glb, level, g, r)) {
+                CHECK_MSG(watertight_defects(g) == 0, "vertex s = 1.5: %lld watertightness defects",
+                          watertight_defects(g));
+                g_outputs.push_back(glb);
+            } else {
+                CHECK_MSG(false, "vertex s = 1.5: exit %d: %s", r.status, r.err.c_str());
+            }
+            r = run({g_tool, "info", path});
+            CHECK_MSG(r.status == 0 && contains(r.out, "sharp vertices (t corner): 1: 0 infinitely sharp (corners), 1 "
+                                                       "semi-sharp (largest sharpness 1.5)\n"),
+                      "info vertex s = 1.5: exit %d: %s%s", r.status, r.err.c_str(), r.out.c_str());
+        }
+    }
+    std::printf("  cube corner: limit point %.3g from the control point at sharpness 1.5, %.3g at 0, %.2g at 10\n",
+                off[1], off[0], off[2]);
+    CHECK_MSG(off[2] < 1e-14 && off[1] > 1e-6 && off[1] < off[0],
+              "cube corner: %.3g off at sharpness 1.5, %.3g at 0, %.3g at 10", off[1], off[0], off[2]);
+}
+
+int validate(const std::string &script)
+{
+    if (run({"node", "--version"}).status != 0) {
+        std::printf("SKIP: node not found (install nodejs, then: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    std::vector<std::string> argv = {"node", script};
+    argv.insert(argv.end(), g_outputs.begin(), g_outputs.end());
+    RunResult v = run(argv);
+    std::fputs(v.out.c_str(), stdout);
+    if (v.status == 77) {
+        std::printf("SKIP: gltf-validator not installed (run: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    CHECK_MSG(v.status == 0, "validator exit %d", v.status);
+    CHECK_MSG(!g_outputs.empty(), "no output to validate");
+    size_t clean = 0;
+    for (const std::string &f : g_outputs)
+        if (contains(v.out, f + ": errors 0, warnings 0,")) ++clean;
+    CHECK_MSG(clean == g_outputs.size(), "%zu of %zu files clean", clean, g_outputs.size());
+    std::printf("validated %zu files: %zu with 0 errors and 0 warnings\n", g_outputs.size(), clean);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -506,5 +711,7 @@ int main(int argc, char **argv)
     test_equator(dir, false);
     test_dart(dir);
     test_sharp_cube(dir);
+    test_semi_sharp(dir);
+    if (argc > 2 && validate(argv[2]) == 77) return tu_failures ? 1 : 77;
     return TEST_RESULT();
 }

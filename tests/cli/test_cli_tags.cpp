@@ -3,10 +3,12 @@
 //     no --boundary; --boundary wins over it, with a warning; `info` says
 //     which is in effect and where it came from, and reports boundary edges
 //     and vertices, boundary vertices of other than two faces and corners;
-//   - `t corner` vertices are interpolated (their limit point is the control
-//     point), also semi-sharp ones (rounded up, with a warning);
+//   - `t corner` vertices of sharpness 10 or more are interpolated (their
+//     limit point is the control point); semi-sharp ones (0 < s < 10) reach
+//     the library as they are: their limit point lies between the corner's
+//     and the smooth vertex's; sharpness 0 is smooth, with a warning;
 //   - `t crease` and `t creasemethod` are honoured (test_cli_creases), with
-//     their own warning for semi-sharp values;
+//     no warning for semi-sharp values;
 //   - every other tag is named in one warning line, once per run, by every
 //     command; `smoothtriangles catmark` (the default rule) is not.
 // Usage: test_cli_tags PATH/TO/ccsmooth
@@ -54,12 +56,13 @@ int main(int argc, char **argv)
     expect_info("edgeonly", {edgeonly},
                 {"boundary edges: 32 (32 boundary vertices)",
                  "boundary extraordinary vertices (faces != 2): 16, by faces: 1:16",
-                 "corners (interpolated vertices): 6: 6 tagged (t corner), 0 boundary vertices of one face "
-                 "(edge-only keeps 10 smooth)",
+                 "corners (interpolated vertices): 4: 4 tagged (t corner), 0 boundary vertices of one face "
+                 "(edge-only keeps 12 smooth)",
                  "boundary interpolation: edge-only (t interpolateboundary 2 at " + edgeonly + ":4)",
-                 "semi-sharp corner tags (taken as infinitely sharp): 2", "supported: yes"});
+                 "sharp vertices (t corner): 6: 4 infinitely sharp (corners), 2 semi-sharp (largest sharpness 2)",
+                 "supported: yes"});
     expect_info("edgeonly --boundary edge-and-corner", {edgeonly, "--boundary", "edge-and-corner"},
-                {"corners (interpolated vertices): 16: 6 tagged (t corner), 10 boundary vertices of one face",
+                {"corners (interpolated vertices): 16: 4 tagged (t corner), 12 boundary vertices of one face",
                  "boundary interpolation: edge-and-corner (--boundary)", "supported: yes"});
     expect_info("edgecorner", {data_mesh("catmark_edgecorner")},
                 {"boundary interpolation: edge-and-corner (t interpolateboundary 1 at " +
@@ -98,8 +101,8 @@ int main(int argc, char **argv)
         CHECK_MSG(same.status == 0 && !contains(same.err, "overrides"), "eval same: %s", same.err.c_str());
     }
 
-    // 3. Ignored tags: one line, every command, once; semi-sharp and smooth
-    // corners: one line.
+    // 3. Ignored tags: one line, every command, once; smooth corners: one
+    // line; semi-sharp creases and corners: none (they are evaluated).
     const std::string tagged = dir / "tagged.obj";
     write_file(tagged, read_file(data_mesh("catmark_cube")) +
                            "t crease 2/1/0 0 1 2.0\nt crease 2/1/0 1 3 10.0\nt hole 1/0/0 2\n"
@@ -110,14 +113,7 @@ int main(int argc, char **argv)
         tagged + ": warning: tags ignored (not supported yet): vertexedit, facevaryinginterpolateboundary, "
                  "smoothtriangles, hole\n";
     const int cube_lines = static_cast<int>(count(read_file(data_mesh("catmark_cube")), "\n"));
-    const std::string crease_line =
-        tagged + ":" + std::to_string(cube_lines + 1) +
-        ": warning: 1 crease tag edge has sharpness below 10: taken as infinitely sharp (semi-sharp creases are not "
-        "supported yet; t creasemethod chaikin at " + tagged + ":" + std::to_string(cube_lines + 5) +
-        " has no effect)\n";
-    const std::string corner_line =
-        tagged + ": warning: 1 corner tag vertex has sharpness below 10: taken as infinitely sharp (semi-sharp "
-                 "corners are not supported); 1 corner tag vertex has sharpness 0: ignored (smooth)\n";
+    const std::string corner_line = tagged + ": warning: 1 corner tag vertex has sharpness 0: ignored (smooth)\n";
     const std::string glb = dir / "t.glb";
     const std::vector<std::vector<std::string>> commands = {
         {"tessellate", tagged, "-o", glb, "--level", "1"}, {"eval", tagged}, {"info", tagged}, {"curvature", tagged,
@@ -127,14 +123,20 @@ int main(int argc, char **argv)
         argv.insert(argv.end(), c.begin(), c.end());
         RunResult r = run(argv, "0 0.5 0.5\n");
         CHECK_MSG(r.status == 0 && count(r.err, ignored_line) == 1 && count(r.err, corner_line) == 1 &&
-                      count(r.err, crease_line) == 1 && count(r.err, "warning:") == 3,
+                      count(r.err, "warning:") == 2 && !contains(r.err, "semi-sharp") &&
+                      !contains(r.err, "infinitely sharp"),
                   "%s: exit %d: %s", c[0].c_str(), r.status, r.err.c_str());
         if (c[0] == "info")
             CHECK_MSG(contains(r.out, "tags not honoured: vertexedit, facevaryinginterpolateboundary, "
                                       "smoothtriangles, hole\n") &&
-                          contains(r.out, "crease edges (infinitely sharp): 2, of them semi-sharp in the file: 1\n") &&
-                          contains(r.out, "corners (interpolated vertices): 2: 2 tagged (t corner)") &&
-                          contains(r.out, "semi-sharp corner tags (taken as infinitely sharp): 1\n"),
+                          contains(r.out, "crease edges: 2: 1 infinitely sharp, 1 semi-sharp (largest sharpness 2)\n") &&
+                          contains(r.out, "corners (interpolated vertices): 1: 1 tagged (t corner)") &&
+                          contains(r.out, "sharp vertices (t corner): 2: 1 infinitely sharp (corners), 1 semi-sharp "
+                                          "(largest sharpness 2)\n") &&
+                          contains(r.out, "corner tags: 3 vertex entries: 0 repeated (the later holds), 1 sharpness 0 "
+                                          "(smooth)\n") &&
+                          contains(r.out, "crease method: chaikin (t creasemethod at " + tagged + ":" +
+                                              std::to_string(cube_lines + 5) + ")\n"),
                       "info tagged: %s", r.out.c_str());
     }
     {
@@ -149,31 +151,44 @@ int main(int argc, char **argv)
         CHECK_MSG(i.status == 0 && !contains(i.out, "tags not honoured"), "info smoothtris0: %s", i.out.c_str());
     }
 
-    // 4. Corners are interpolated: on the cube, tagged vertex 3 (sharpness
-    // 2, rounded up) and 6 are their control points in the limit, vertex 5
-    // (sharpness 0) is not; the cube's face 0 is (0, 1, 3, 2), face 2
-    // (4, 5, 7, 6) (catmark_cube.obj).
+    // 4. Corners are interpolated: on the cube, tagged vertex 6 (sharpness
+    // 10) is its control point in the limit, vertex 5 (sharpness 0) is not;
+    // vertex 3 (sharpness 2, semi-sharp) lies between: off its control
+    // point, but nearer than when a later tag makes it smooth (0), and a
+    // later tag of 10 makes it a corner (the cube's face 0 is (0, 1, 3, 2),
+    // face 2 (4, 5, 7, 6), catmark_cube.obj).
     {
         ccs_obj o;
         char msg[256];
         CHECK(ccs_obj_load(tagged.c_str(), &o, msg, sizeof msg) == 0);
-        RunResult r = run({g_tool, "eval", tagged}, "0 1 1\n2 0 1\n2 1 0\n");
-        std::istringstream in(r.out);
-        double p[3][9];
-        bool ok = r.status == 0;
-        for (int s = 0; s < 3 && ok; ++s)
-            for (int k = 0; k < 9 && ok; ++k) ok = static_cast<bool>(in >> p[s][k]);
-        CHECK_MSG(ok, "eval corners: %s", r.err.c_str());
         auto off = [&](const double *x, int v) {
             const double *c = &o.positions[3 * v];
             return std::fabs(x[0] - c[0]) + std::fabs(x[1] - c[1]) + std::fabs(x[2] - c[2]);
         };
-        if (ok) {
-            CHECK_MSG(o.face_vertices[2] == 3 && off(p[0], 3) < 1e-14, "vertex 3 off by %.3g", off(p[0], 3));
-            CHECK_MSG(o.face_vertices[11] == 6 && off(p[1], 6) < 1e-14, "vertex 6 off by %.3g", off(p[1], 6));
-            CHECK_MSG(o.face_vertices[9] == 5 && off(p[2], 5) > 0.1, "vertex 5 (smooth) off by %.3g", off(p[2], 5));
-            std::printf("  cube: tagged corners at their control points (%.2g, %.2g), sharpness 0 smooth (%.2g)\n",
-                        off(p[0], 3), off(p[1], 6), off(p[2], 5));
+        // The points at vertices 3, 6 and 5 of `path`.
+        auto corners = [&](const std::string &path, double (*p)[9]) {
+            RunResult r = run({g_tool, "eval", path}, "0 1 1\n2 0 1\n2 1 0\n");
+            std::istringstream in(r.out);
+            bool ok = r.status == 0;
+            for (int s = 0; s < 3 && ok; ++s)
+                for (int k = 0; k < 9 && ok; ++k) ok = static_cast<bool>(in >> p[s][k]);
+            CHECK_MSG(ok, "eval corners %s: exit %d: %s", path.c_str(), r.status, r.err.c_str());
+            return ok;
+        };
+        const std::string sharp3 = dir / "sharp3.obj", smooth3 = dir / "smooth3.obj";
+        write_file(sharp3, read_file(tagged) + "t corner 1/1/0 3 10\n");
+        write_file(smooth3, read_file(tagged) + "t corner 1/1/0 3 -1\n");
+        double p[3][9], q[3][9], z[3][9];
+        if (corners(tagged, p) && corners(sharp3, q) && corners(smooth3, z)) {
+            CHECK(o.face_vertices[2] == 3 && o.face_vertices[11] == 6 && o.face_vertices[9] == 5);
+            const double semi = off(p[0], 3), inf = off(q[0], 3), smooth = off(z[0], 3);
+            CHECK_MSG(off(p[1], 6) < 1e-14, "vertex 6 off by %.3g", off(p[1], 6));
+            CHECK_MSG(off(p[2], 5) > 0.1, "vertex 5 (smooth) off by %.3g", off(p[2], 5));
+            CHECK_MSG(inf < 1e-14, "vertex 3 at sharpness 10 off by %.3g", inf);
+            CHECK_MSG(semi > 1e-6 && semi < smooth, "vertex 3 at sharpness 2 off by %.3g (smooth: %.3g)", semi, smooth);
+            std::printf("  cube: corners at their control points (%.2g, %.2g), sharpness 0 smooth (%.2g); vertex 3 "
+                        "off by %.3g at sharpness 2, %.3g at 0, %.2g at 10\n",
+                        off(p[1], 6), inf, off(p[2], 5), semi, smooth, inf);
         }
         ccs_obj_free(&o);
     }

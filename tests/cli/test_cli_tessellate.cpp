@@ -45,17 +45,18 @@ using namespace clitest;
 
 namespace {
 
-// Sides of ptex faces that lie on a crease edge: (ptex face, side) with side
+// Sides of ptex faces that lie on an infinitely sharp crease edge (where
+// the tool splits vertices; semi-sharp creases are smooth in the limit):
+// (ptex face, side) with side
 // 0 v = 0, 1 u = 1, 2 v = 1, 3 u = 0 (a quad's edges 01, 12, 23, 30; an
 // n-gon's sub-face k has its half of edge k,k+1 at v = 0 and of k-1,k at
 // u = 0).
 std::vector<std::pair<int, int>> crease_ptex_sides(const ccs_obj &o, const ccs_cli::TagPlan &tags)
 {
     std::vector<std::pair<int, int>> creased, out;
-    for (size_t i = 0; i < tags.crease_lines.size(); ++i) {
-        const int a = tags.crease_vertices[2 * i], b = tags.crease_vertices[2 * i + 1];
-        creased.emplace_back(std::min(a, b), std::max(a, b));
-    }
+    const std::vector<int> sharp = ccs_cli::infinite_crease_vertices(tags);
+    for (size_t i = 0; i + 1 < sharp.size(); i += 2)
+        creased.emplace_back(std::min(sharp[i], sharp[i + 1]), std::max(sharp[i], sharp[i + 1]));
     std::sort(creased.begin(), creased.end());
     auto is_crease = [&](int a, int b) {
         return std::binary_search(creased.begin(), creased.end(), std::make_pair(std::min(a, b), std::max(a, b)));
@@ -144,8 +145,11 @@ void control_mesh_stats(const ccs_obj &o, long long *euler, double *volume, long
 // alone: boundary edge x -> y (in its face's winding) is the uniform cubic
 // B-spline segment of (p, x, y, q), p and q its neighbours along the
 // boundary, replaced by the phantom points 2x - y, 2y - x at corners
-// (`t corner` vertices of sharpness > 0; with edge-and-corner also the
-// boundary vertices of one face).
+// (`t corner` vertices of sharpness >= 10, the last tag of a vertex
+// holding; with edge-and-corner also the boundary vertices of one face). A
+// semi-sharp vertex (0 < s < 10) makes the curve near it neither the
+// corner's nor the smooth one: near_semi_sharp names the segments it
+// reaches, which are not compared.
 class BoundaryCurves {
 public:
     BoundaryCurves(const ccs_obj &o, int boundary) : o_(o)
@@ -168,12 +172,18 @@ public:
                 edges_.push_back(key(a, b));
             }
         corner_.assign(static_cast<size_t>(o.vertex_count), 0);
-        for (int i = 0; i < o.corner_count; ++i)
-            if (o.corner_sharpness[i] > 0) corner_[static_cast<size_t>(o.corner_vertices[i])] = 1;
+        semi_.assign(static_cast<size_t>(o.vertex_count), 0);
+        for (int i = 0; i < o.corner_count; ++i) {
+            const double sharp = o.corner_sharpness[i];
+            corner_[static_cast<size_t>(o.corner_vertices[i])] = sharp >= CCS_SHARPNESS_INFINITE;
+            semi_[static_cast<size_t>(o.corner_vertices[i])] = sharp > 0 && sharp < CCS_SHARPNESS_INFINITE;
+        }
         for (int v = 0; v < o.vertex_count; ++v)
             if (boundary == ccs_boundary_edge_and_corner && next[static_cast<size_t>(v)] >= 0 &&
                 faces[static_cast<size_t>(v)] == 1)
                 corner_[static_cast<size_t>(v)] = 1;
+        for (int v = 0; v < o.vertex_count; ++v)
+            if (corner_[static_cast<size_t>(v)]) semi_[static_cast<size_t>(v)] = 0;  // a corner anyway
         for (uint64_t e : edges_) {
             int x = static_cast<int>(e >> 32), y = static_cast<int>(e & 0xffffffffu);
             seg_[e] = {prev[static_cast<size_t>(x)], x, y, next[static_cast<size_t>(y)]};
@@ -183,6 +193,13 @@ public:
     const std::vector<uint64_t> &edges() const { return edges_; }
     bool is_boundary(int x, int y) const { return seg_.count(key(x, y)) != 0; }
     bool is_corner(int v) const { return corner_[static_cast<size_t>(v)] != 0; }
+    // A semi-sharp vertex among the segment's four control points.
+    bool near_semi_sharp(int x, int y) const
+    {
+        for (int v : seg_.at(key(x, y)))
+            if (v >= 0 && semi_[static_cast<size_t>(v)]) return true;
+        return false;
+    }
     // The curve of boundary edge x -> y at parameter s in [0,1] from x.
     void point(int x, int y, double s, double out[3]) const
     {
@@ -202,7 +219,7 @@ private:
     const ccs_obj &o_;
     std::vector<uint64_t> edges_;
     std::unordered_map<uint64_t, std::array<int, 4>> seg_;
-    std::vector<char> corner_;
+    std::vector<char> corner_, semi_;
 };
 
 // The control edge x -> y (in its face's winding) under the ptex side that
@@ -564,7 +581,7 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         for (int f = 1; f < o.face_count; ++f)
             offset[static_cast<size_t>(f)] = offset[static_cast<size_t>(f - 1)] + o.face_sizes[f - 1];
         std::unordered_map<uint64_t, double> covered;  // boundary edge -> parameter length
-        long long off_side = 0, inside = 0;
+        long long off_side = 0, inside = 0, near_semi = 0;
         double worst = 0;
         for (uint64_t d : unpaired) {
             const size_t c = directed_corner.at(d), t = c / 3, k = c % 3;
@@ -580,6 +597,10 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
                 continue;
             }
             covered[BoundaryCurves::key(x, y)] += std::fabs(s1 - s0);
+            if (curves.near_semi_sharp(x, y)) {
+                ++near_semi;
+                continue;
+            }
             const double s[2] = {s0, s1};
             for (int e = 0; e < 2; ++e) {
                 const size_t p = tm.vertex_point[tm.indices[3 * t + (k + static_cast<size_t>(e)) % 3]];
@@ -602,8 +623,9 @@ void check_run(const std::string &mesh_path, const Mode &mode, const TempDir &di
         CHECK_MSG(worst <= 1e-10 * diag, "%s: a boundary vertex is %.3g off the limit boundary curve", tag.c_str(),
                   worst);
         std::printf("  %s: %zu boundary edges of the tessellation over %lld of the mesh (%s), on the boundary "
-                    "curve to %.2g\n",
-                    tag.c_str(), unpaired.size(), boundary_in, ccs_cli::boundary_name(mesh.tags().boundary), worst);
+                    "curve to %.2g (%lld near semi-sharp vertices not compared)\n",
+                    tag.c_str(), unpaired.size(), boundary_in, ccs_cli::boundary_name(mesh.tags().boundary), worst,
+                    near_semi);
     }
 
     // 5. Splits only at attribute seams, and along creases (vertices whose
