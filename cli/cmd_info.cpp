@@ -1,5 +1,6 @@
 // `ccsmooth info`: what is in a control mesh and whether it is supported.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <numeric>
@@ -264,8 +265,19 @@ int run_info(int argc, char **argv)
     }
     std::printf("supported: yes\n");
     std::printf("ptex faces: %d\n", ccs_surface_ptex_face_count(mesh.surface()));
-    std::printf("isolation level (plain Catmull-Clark steps before patching): %d\n",
-                ccs_surface_isolation_level(mesh.surface()));
+    // Semi-sharp values: the whole mesh is refined ceil(largest) steps (the
+    // sharpness read as a float, as Sdc and the library read it) before
+    // patches are formed, whatever the isolation would otherwise be.
+    const float semi_top = static_cast<float>(std::max(tags.crease_semi_sharp_max, tags.semi_sharp_max));
+    std::string why;
+    if (semi_top > 0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, " (semi-sharp values, largest sharpness %g, need %d steps)",
+                      static_cast<double>(semi_top), static_cast<int>(std::ceil(semi_top)));
+        why = buf;
+    }
+    std::printf("isolation level (plain Catmull-Clark steps before patching): %d%s\n",
+                ccs_surface_isolation_level(mesh.surface()), why.c_str());
     std::printf("surface memory: %zu bytes (bound %zu)\n", mesh.surface_bytes(), mesh.bound_bytes());
     std::printf("euler characteristic: %lld\n",
                 static_cast<long long>(o.vertex_count - unused) - static_cast<long long>(edges.size()) +

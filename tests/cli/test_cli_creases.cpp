@@ -235,7 +235,7 @@ void test_tags(const TempDir &dir)
     // changes nothing without semi-sharp values.
     write_file(dir / "chaikin.obj", c.obj + tags + "t creasemethod 0/0/1 chaikin\n");
     r = run({g_tool, "info", dir / "chaikin.obj"});
-    CHECK_MSG(r.status == 0 && !contains(r.err, "chaikin") &&
+    CHECK_MSG(r.status == 0 && !contains(r.err, "creasemethod") &&
                   contains(r.out, "crease method: chaikin (t creasemethod at " + (dir / "chaikin.obj") + ":" +
                                       std::to_string(base + 9) + ")\n"),
               "chaikin: %s%s", r.err.c_str(), r.out.c_str());
