@@ -591,8 +591,11 @@ void test_semi_sharp(const TempDir &dir)
                 g_outputs.push_back(tol);
             }
             r = run({g_tool, "info", path});
-            CHECK_MSG(r.status == 0 && contains(r.out, "crease edges: 8: 0 infinitely sharp, 8 semi-sharp (largest "
-                                                       "sharpness 2)\n"),
+            // The mesh is refined ceil(2) = 2 steps (1 without semi-sharp values).
+            CHECK_MSG(r.status == 0 &&
+                          contains(r.out, "crease edges: 8: 0 infinitely sharp, 8 semi-sharp (largest sharpness 2)\n") &&
+                          contains(r.out, "isolation level (plain Catmull-Clark steps before patching): 2 (semi-sharp "
+                                          "values, largest sharpness 2, need 2 steps)\n"),
                       "info equator s = 2: exit %d: %s%s", r.status, r.err.c_str(), r.out.c_str());
         }
     }
