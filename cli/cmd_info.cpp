@@ -272,8 +272,9 @@ int run_info(int argc, char **argv)
     std::string why;
     if (semi_top > 0) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, " (semi-sharp values, largest sharpness %g, need %d steps)",
-                      static_cast<double>(semi_top), static_cast<int>(std::ceil(semi_top)));
+        const int steps = static_cast<int>(std::ceil(semi_top));
+        std::snprintf(buf, sizeof buf, " (semi-sharp values, largest sharpness %g, need %d step%s)",
+                      static_cast<double>(semi_top), steps, steps == 1 ? "" : "s");
         why = buf;
     }
     std::printf("isolation level (plain Catmull-Clark steps before patching): %d%s\n",
