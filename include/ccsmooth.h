@@ -122,8 +122,9 @@ typedef enum ccs_status {
     ccs_status_invalid_crease = 21,   /* a crease that is not an edge of the
                                          mesh, a repeated edge or vertex, a
                                          negative or non-finite sharpness */
-    ccs_status_semi_sharp_not_supported = 22, /* 0 < sharpness < 10: not
-                                         evaluated yet (docs/creases.md) */
+    ccs_status_semi_sharp_not_supported = 22, /* no longer returned: semi-
+                                         sharp values are evaluated (the
+                                         code stays for compatibility) */
     ccs_status_count_                 /* number of codes, not a status */
 } ccs_status;
 
@@ -338,10 +339,12 @@ typedef struct ccs_mesh {
     const int *corner_vertices;/* vertex sharpness >= 10): V' = V */
     /* Fields added for creases (OpenSubdiv's edge and vertex sharpness,
      * docs/creases.md); zero-initialised means none. Sharpness 0 is
-     * smooth, CCS_SHARPNESS_INFINITE or more infinitely sharp; values in
-     * between (semi-sharp) give ccs_status_semi_sharp_not_supported for
-     * now. An infinitely sharp edge is a crease: the limit along it is the
-     * cubic B-spline of the crease polygon, as on a boundary. */
+     * smooth, CCS_SHARPNESS_INFINITE or more infinitely sharp. An
+     * infinitely sharp edge is a crease: the limit along it is the cubic
+     * B-spline of the crease polygon, as on a boundary. Values in between
+     * (semi-sharp, read as float like OpenSubdiv) decay by 1 a step: the
+     * build refines the whole mesh ceil(max s) steps first, so memory grows
+     * about 4x per step (ccs_surface_memory_bound counts it). */
     int crease_count;
     const int *crease_vertices;      /* 2 per crease: ends of a mesh edge */
     const double *crease_sharpness;  /* 1 per crease */
@@ -419,7 +422,9 @@ CCS_API int ccs_surface_ptex_face_count(const ccs_surface *surface);
 CCS_API int ccs_surface_ptex_base_face(const ccs_surface *surface, int ptex);
 CCS_API int ccs_surface_ptex_first(const ccs_surface *surface, int base_face);
 
-/* Plain Catmull–Clark steps the build applied before forming patches (0..2). */
+/* Steps the build applied to the whole mesh before forming patches: plain
+ * Catmull–Clark isolation steps (0..2), or ceil(max s) steps under the
+ * semi-sharp rules if more (at most 10). */
 CCS_API int ccs_surface_isolation_level(const ccs_surface *surface);
 
 /* Deforming meshes: topology once, positions every frame.
