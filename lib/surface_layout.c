@@ -108,6 +108,15 @@ int ccs__level_count(const ccs_hemesh *m0)
 
 ccs_status ccs__check_level_count(const ccs_hemesh *m0, int L, ccs_error *err)
 {
+    /* The semi-sharp masks hold a vertex's fan on the stack (mesh_sharp.c);
+     * the layout would refuse such a valence anyway, after the steps. */
+    for (int v = 0; v < m0->V && m0->hsharp; ++v)
+        if (m0->valence[v] > CCS_VALENCE_HARD_CAP) {
+            int iv = v < m0->V - m0->dups ? v : m0->dup_src[v - (m0->V - m0->dups)];
+            ccs__set_error(err, ccs_status_valence_too_high, -1, iv, -1, -1,
+                           "vertex %d has valence %d, above the limit %d", iv, m0->valence[v], CCS_VALENCE_HARD_CAP);
+            return ccs_status_valence_too_high;
+        }
     /* Half-edges grow 4x a step and vertices stay below them. */
     if (L > 2 && ((unsigned long long)m0->H << (2 * L)) > (unsigned long long)INT_MAX / 2) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
