@@ -355,7 +355,8 @@ void ccs__fill_regular(const double *pos, int blk[4][3][3], double *grid);
 /* The 16 grid ids of a regular quad without missing points (0 if one is). */
 int ccs__regular_grid_ids(int blk[4][3][3], int ids[16]);
 /* Fan record (CCSK_FAN_DOUBLES(k)); work: ccs__fan_work(k) doubles. */
-void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work);
+void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, const double *dart_m, double *rec,
+                   double *work);
 size_t ccs__fan_work(int k);
 /* EV patch data (CCS_EV_DOUBLES(n)) from its gathered net G; C = Proj G. */
 void ccs__fill_ev(const ccs_table *t, int n, const double *G, double *C, double *e);

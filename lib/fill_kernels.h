@@ -143,11 +143,79 @@ CCSK_FN void ccsk_fan_dart_plane(const double *net, int k, double *t_s, double *
     for (int x = 0; x < 3; ++x) { t_s[x] = s[3 + x]; t_a[x] = a[3 * (1 + k) + x]; }
 }
 
+/* The same two linear maps as rows over the dart's 1-ring (ccsk_dart_ring
+ * order, R = 2k + 1), once per valence: m[0..R) the limit point's weights
+ * on the level-0 ring, m[R..2R) and m[2R..3R) t_s's and t_a's on the ring
+ * of the level-3 net relative to the limit. The iterations run on row
+ * vectors through the ring step's matrix S (R x R, probed from
+ * ccsk_dart_ring_step), so a fill costs O(k) instead of O(k^3) ring steps.
+ * work: R R + 3 R doubles. */
+CCSK_FN void ccsk_dart_masks(int k, double *m, double *work)
+{
+    int R = 2 * k + 1, n = ccsk_dart_plane_steps(k);
+    double *S = work, *a = work + (size_t)R * R, *b = a + R, *r = b + R;
+    /* Column c of S: the step of unit point c (three at once, one per channel). */
+    double ua[3 * (2 * CCS_FAN_CAP + 1)], ub[3 * (2 * CCS_FAN_CAP + 1)];
+    for (int c0 = 0; c0 < R; c0 += 3) {
+        for (int q = 0; q < 3 * R; ++q) ua[q] = 0.0;
+        for (int x = 0; x < 3 && c0 + x < R; ++x) ua[3 * (c0 + x) + x] = 1.0;
+        ccsk_dart_ring_step(ua, k, ub);
+        for (int x = 0; x < 3 && c0 + x < R; ++x)
+            for (int q = 0; q < R; ++q) S[(size_t)q * R + c0 + x] = ub[3 * q + x];
+    }
+    /* Limit: e_B S^steps. */
+    for (int q = 0; q < R; ++q) a[q] = q == 0;
+    for (int step = 0; step < CCSK_DART_STEPS; ++step) {
+        for (int c = 0; c < R; ++c) {
+            double t = 0.0;
+            for (int q = 0; q < R; ++q) t += a[q] * S[(size_t)q * R + c];
+            b[c] = t;
+        }
+        for (int q = 0; q < R; ++q) a[q] = b[q];
+    }
+    for (int q = 0; q < R; ++q) m[q] = a[q];
+    /* Plane: e_E0 (resp. e_F0) M^n with M = (I - 1 e_B^T) S / 0.6 as in
+     * ccsk_fan_dart_plane, then the class's symmetrisation (its own
+     * transpose: the reflection is an involution). */
+    for (int pass = 0; pass < 2; ++pass) {
+        for (int q = 0; q < R; ++q) r[q] = q == (pass ? 1 + k : 1);
+        for (int step = 0; step < n; ++step) {
+            double sum = 0.0;
+            for (int q = 0; q < R; ++q) sum += r[q];
+            r[0] -= sum;
+            for (int c = 0; c < R; ++c) {
+                double t = 0.0;
+                for (int q = 0; q < R; ++q) t += r[q] * S[(size_t)q * R + c];
+                b[c] = t / 0.6;
+            }
+            for (int q = 0; q < R; ++q) r[q] = b[q];
+        }
+        double sg = pass ? -1.0 : 1.0, *o = m + (size_t)(1 + pass) * R;
+        o[0] = pass ? 0.0 : r[0];
+        for (int j = 0; j < k; ++j) {
+            o[1 + j] = 0.5 * (r[1 + j] + sg * r[1 + (k - j) % k]);
+            o[1 + k + j] = 0.5 * (r[1 + k + j] + sg * r[1 + k + (k - 1 - j)]);
+        }
+    }
+}
+CCSK_FN size_t ccsk_dart_masks_work(int k) { return (size_t)(2 * k + 1) * (2 * k + 1) + 3 * (size_t)(2 * k + 1); }
+
+/* Row m (R weights) applied to a ring: the point. */
+CCSK_FN void ccsk_dart_apply(const double *m, const double *ring, int R, double *o)
+{
+    for (int x = 0; x < 3; ++x) {
+        double t = 0.0;
+        for (int q = 0; q < R; ++q) t += m[q] * ring[3 * q + x];
+        o[x] = t;
+    }
+}
+
 /* A fan record of k faces from its net ids (-1 where no point is): the
  * net, the limit point, the cells of levels 1..3 and the level-3 net, all
  * relative to the limit point; not the normals (rec + 3, and
  * CCSK_FAN_NORMALS_AT). Linear in the positions. */
-CCSK_FN void ccsk_fill_fan_linear(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
+CCSK_FN void ccsk_fill_fan_linear(const double *pos, const int *ids, int k, int flags, const double *dart_m,
+                                  double *rec, double *work)
 {
     int N = 3 * CCSK_FAN_NET(k);
     double *net = rec + CCSK_FAN_NET_AT;
@@ -158,7 +226,10 @@ CCSK_FN void ccsk_fill_fan_linear(const double *pos, const int *ids, int k, int 
     if (!(flags & CCSK_FAN_OPEN))  /* line k is line 0 again */
         memcpy(net + 3 * (1 + 2 * k), net + 3, sizeof(double) * 6);
     double *L = rec;
-    if ((flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART)
+    if ((flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART && dart_m) {
+        ccsk_dart_ring(net, k, work);
+        ccsk_dart_apply(dart_m, work, 2 * k + 1, L);
+    } else if ((flags & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART)
         ccsk_fan_dart_limit(net, k, L, work);
     else
         for (int x = 0; x < 3; ++x)

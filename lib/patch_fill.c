@@ -35,10 +35,12 @@ int ccs__regular_grid_ids(int blk4[4][3][3], int ids[16])
  * their average. At some boundary vertices the normals of the surface
  * approach their limit only like d^0.1 at distance d, so a closed-form
  * limit would not be what any tessellation shows. A dart's normal is its
- * exact tangent plane's. work: ccs__fan_work(k) doubles. */
-void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *rec, double *work)
+ * exact tangent plane's; its limit point and plane come from its valence's
+ * masks (dart_m, ccsk_dart_masks) when given. work: ccs__fan_work(k) doubles. */
+void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, const double *dart_m, double *rec,
+                   double *work)
 {
-    ccsk_fill_fan_linear(pos, ids, k, flags, rec, work);
+    ccsk_fill_fan_linear(pos, ids, k, flags, dart_m, rec, work);
     const double *net = ccsk_fan_net39(rec, k, flags, work);
     double nsum[3] = {0.0, 0.0, 0.0};
     for (int i = 0; i < k; ++i) {
@@ -53,7 +55,13 @@ void ccs__fill_fan(const double *pos, const int *ids, int k, int flags, double *
         /* A dart's surface is tangent-continuous: every sector takes the
          * exact plane (ccsk_fan_dart_plane), facing as the samples do. */
         double ts[3], ta[3], n[3];
-        ccsk_fan_dart_plane(rec + CCSK_FAN_NET_AT, k, ts, ta, work + 6 * CCSK_FAN_NET(k));
+        if (dart_m) {
+            ccsk_dart_ring(rec + CCSK_FAN_NET_AT, k, work);
+            ccsk_dart_apply(dart_m + (2 * k + 1), work, 2 * k + 1, ts);
+            ccsk_dart_apply(dart_m + 2 * (2 * k + 1), work, 2 * k + 1, ta);
+        } else {
+            ccsk_fan_dart_plane(rec + CCSK_FAN_NET_AT, k, ts, ta, work + 6 * CCSK_FAN_NET(k));
+        }
         ccs__cross3(ts, ta, n);
         ccs__normalize3(n);
         if (n[0] * nsum[0] + n[1] * nsum[1] + n[2] * nsum[2] < 0)

@@ -16,7 +16,7 @@ typedef struct ccs_tref {
 /* Patch records and patch data: patch_layout.h. */
 
 /* Layout version (in-process only; bumped when the layout changes). */
-#define CCS_SURFACE_VERSION 5
+#define CCS_SURFACE_VERSION 6
 
 struct ccs_surface {
     unsigned magic, version;
@@ -33,6 +33,8 @@ struct ccs_surface {
     size_t off_grid;       /* int[16 * grid_count]: grid ids (patch_layout.h) */
     size_t grid_count;     /* patches read through grid ids */
     size_t level_vertices; /* positions at the start of the data array */
+    size_t off_dart[CCS_FAN_CAP + 1]; /* per dart valence: its masks
+                                          (ccsk_dart_masks), 0: none */
     size_t off_data;       /* double[]: 3 * level_vertices positions, then patch data */
     unsigned long long layout_id; /* hash of the ptex map and patch records' kinds
                                      (surface_layout.c): equal for a build and a
@@ -41,6 +43,12 @@ struct ccs_surface {
 
 #define CCS_AT(s, off, type) ((type *)((char *)(s) + (off)))
 #define CCS_CAT(s, off, type) ((const type *)((const char *)(s) + (off)))
+
+/* Valence k's dart masks (ccsk_dart_masks) in a surface, NULL if none. */
+static inline const double *ccs__surface_dart(const ccs_surface *s, int k)
+{
+    return k >= 0 && k <= CCS_FAN_CAP && s->off_dart[k] ? CCS_CAT(s, s->off_dart[k], double) : NULL;
+}
 
 static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
 {

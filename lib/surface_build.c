@@ -8,6 +8,7 @@
  * caller's. */
 #include "surface.h"
 #include "eval_kernels.h"
+#include "fill_kernels.h"
 
 #include <limits.h>
 #include <stdint.h>
@@ -88,6 +89,8 @@ static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *sch
     sum += 8 * (48 * (F_L - evp) + (unsigned long long)CCS_EV_DOUBLES(nmax) * evp);
     sum += 8 * (6 * V + 3 * (2 * 2 * H0 + V)); /* ring records */
     sum += 8 * (CCSK_FAN_DOUBLES(0) * (unsigned long long)c->V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * H0); /* fans */
+    if (c->C) /* dart masks of every valence, and their scratch */
+        sum += 8ull * 3 * (CCS_FAN_CAP + 1) * (CCS_FAN_CAP + 1) + 8ull * ccsk_dart_masks_work(CCS_FAN_CAP);
     /* Run-time tables: distinct valences n_i with sum n_i <= 2 H0. */
     unsigned long long budget = 2 * H0;
     for (int n = (int)nmax; n >= 3 && budget >= (unsigned long long)n; --n) {
@@ -146,7 +149,7 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
     /* Special vertices at the patch level. */
     unsigned long long evp = 0, evd = 0, fanp = 0, ndata = 0, table_scratch = 0;
     int maxn = 4, maxk = 0;
-    char used[CCS_VALENCE_HARD_CAP + 1] = {0};
+    char used[CCS_VALENCE_HARD_CAP + 1] = {0}, dused[CCS_FAN_CAP + 1] = {0};
     for (int pass = 0; pass < 2; ++pass) {
         int count = pass == 0 ? m0->V : (L ? mesh->face_count : 0);
         for (int i = 0; i < count; ++i) {
@@ -157,6 +160,13 @@ static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0
                 fanp += (unsigned long long)n;
                 ndata += CCSK_FAN_DOUBLES(n);
                 if (n > maxk) maxk = n;
+                if (pass == 0 && ccs__smooth_dart(m0->vflags[i]) && n <= CCS_FAN_CAP && !dused[n]) {
+                    /* The valence's dart masks, and their scratch. */
+                    dused[n] = 1;
+                    front += A8(8ull * 3 * (2 * (unsigned)n + 1));
+                    unsigned long long ds = A8(8ull * ccsk_dart_masks_work(n));
+                    if (ds > table_scratch) table_scratch = ds;
+                }
                 continue;
             }
             if (kind != VK_EV || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
@@ -239,7 +249,8 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         if (kind == PK_FAN) {
             if (first) {
                 ccs__fan_ids(m, ev, fanids);
-                ccs__fill_fan(m->pos, fanids, n, ccs__fan_flags(m, ev), data + pt->ring, fanwork);
+                ccs__fill_fan(m->pos, fanids, n, ccs__fan_flags(m, ev), ccs__surface_dart(s, n), data + pt->ring,
+                              fanwork);
             }
             continue;
         }

@@ -5,6 +5,7 @@
  * update (surface_update.c), into the data array whose size this gives. */
 #include "surface.h"
 #include "eval_kernels.h"
+#include "fill_kernels.h"
 
 #include <limits.h>
 #include <string.h>
@@ -257,6 +258,17 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
         if (kind == PK_FAN) {
             if (ring_of[ev] == unseen) { ring_of[ev] = counted; ndata += CCSK_FAN_DOUBLES(n); }
             if (n > maxk) maxk = n;
+            if ((ccs__fan_flags(m, ev) & (CCSK_FAN_DART | CCSK_FAN_CORNER)) == CCSK_FAN_DART && !s->off_dart[n]) {
+                /* The valence's dart masks, with the template (an update
+                 * copies them). */
+                double *dm = ccs__front(a, sizeof(double) * 3 * (size_t)(2 * n + 1));
+                size_t mark = a->back;
+                double *scr = dry_tables ? NULL : ccs__back(a, sizeof(double) * ccsk_dart_masks_work(n));
+                if (a->failed) return ccs_status_workspace_too_small;
+                if (!dry_tables) ccsk_dart_masks(n, dm, scr);
+                a->back = mark;
+                s->off_dart[n] = (size_t)((char *)dm - (char *)s);
+            }
             continue;
         }
         if (n > CCS_VALENCE_HARD_CAP) {

@@ -125,10 +125,10 @@ static void ev_job(const ccs_topology *t, const ccs_surface *s, const ccs_job *j
     if (j->flags & CCS_JOB_RING) ccs__fill_ring(pos, ids + K, n, C, data + j->ring);
 }
 
-static void fan_job(const ccs_job *j, const int *ids, const double *pos, double *data)
+static void fan_job(const ccs_surface *s, const ccs_job *j, const int *ids, const double *pos, double *data)
 {
     double work[ccs__fan_work(j->n)];
-    ccs__fill_fan(pos, ids, j->n, j->flags, data + j->data, work);
+    ccs__fill_fan(pos, ids, j->n, j->flags, ccs__surface_dart(s, j->n), data + j->data, work);
 }
 
 static size_t share(size_t n, int part, int parts) { return (size_t)((unsigned long long)n * (unsigned)part / (unsigned)parts); }
@@ -147,7 +147,7 @@ void ccs_surface_update_part(const ccs_topology *t, ccs_surface *s, int part, in
             memcpy(blk, ids + j->ids, sizeof blk);
             ccs__fill_regular(pos, blk, data + j->data);
         } else if (j->kind == CCS_JOB_FAN) {
-            fan_job(j, ids + j->ids, pos, data);
+            fan_job(s, j, ids + j->ids, pos, data);
         } else {
             ev_job(t, s, j, ids + j->ids, pos, data);
         }

@@ -6,6 +6,7 @@
  * sized instead of computed. */
 #include "topology.h"
 #include "eval_kernels.h"
+#include "fill_kernels.h"
 
 #include <stdint.h>
 #include <string.h>
@@ -177,6 +178,8 @@ size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh)
     back += A8(8 * V) + A8(F) + 64;
     unsigned long long front = A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
                              + A8(4 * (c.F + 1)) + A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
+    if (c.C) /* dart masks of every valence (the measure lays them out), and their scratch */
+        front += 8ull * 3 * (CCS_FAN_CAP + 1) * (CCS_FAN_CAP + 1) + 8ull * ccsk_dart_masks_work(CCS_FAN_CAP);
     /* A run-time table's scratch, for the largest valence possible (the
      * scheme is not known here). */
     size_t nmax = c.maxface > c.H ? c.maxface : c.H;

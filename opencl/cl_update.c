@@ -258,7 +258,7 @@ static int fan_matrices(kind *kd, fvec *m, dvec *tv)
         for (int r = 0; r < rows + 2 * k; ++r) cm[(size_t)r * cols + q] = 0.0;
         if (kd->missing[q]) continue;
         pos[3 * q] = 1.0;
-        ccsk_fill_fan_linear(pos, ids, k, kd->flags, rec, work);
+        ccsk_fill_fan_linear(pos, ids, k, kd->flags, NULL, rec, work);
         pos[3 * q] = 0.0;
         for (int r = 0; r < rows; ++r) cm[(size_t)r * cols + q] = rec[3 * r];
         if (dart) {
