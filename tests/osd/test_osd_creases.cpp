@@ -71,6 +71,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -93,6 +94,12 @@ bool perturb = false, quick = false, check_dart_normals = true;
 double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
        g_worst_next_level = 0, g_worst_selfcheck_n = 0, g_worst_dart_n = 0;
 int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
+int g_semi_runs = 0, g_semi_points = 0, g_semi_meshes = 0, g_semi_skipped = 0;
+// OpenSubdiv's uniform refinement of a file mesh in semi mode is skipped above
+// this many faces at level L (it holds every level: catmark_single_crease,
+// 5.2e6 at L = 8, takes 3 GB and 7 s a run), as in test_osd_bf_crease.
+const double max_faces_at_L = 6e6;
+double g_semi_worst_p = 0, g_semi_worst_n = 0;
 
 double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 double dist3(const double *a, const double *b) {
@@ -110,7 +117,9 @@ double line_angle(const double *a, const double *b) {
     return std::atan2(norm3(c), std::fabs(dot));
 }
 
-// A mesh with infinitely sharp edges (pairs) and vertices.
+// A mesh with sharp edges (pairs) and vertices: infinitely sharp, or (semi)
+// with the sharpness values given, each a float (OpenSubdiv's type) held
+// exactly in a double.
 struct Case {
     std::string name;
     int nv;
@@ -119,7 +128,48 @@ struct Case {
     std::vector<int> creases;   // 2 per crease
     std::vector<int> corners;
     std::vector<int> zero_tags; // 2 per edge tagged with sharpness 0 (smooth)
+    bool semi;                  // csharp / vsharp as given, else all infinite
+    std::vector<double> csharp; // 1 per crease (semi only)
+    std::vector<double> vsharp; // 1 per corner (semi only); >= 10 infinite
+    Case() : nv(0), semi(false) {}
 };
+
+double fl(double s) { return (double)(float)s; }
+
+// Uniform refinement level: at least 3, and in semi mode deep enough that
+// every semi-sharp value has decayed (each level lowers the largest by at
+// least 1, both methods), so that Limit's rules there are those of the
+// infinitely sharp case.
+int semi_level(const Case &c) {
+    double mx = 0;
+    for (size_t i = 0; i < c.csharp.size(); ++i)
+        if (c.csharp[i] < CCS_SHARPNESS_INFINITE) mx = std::max(mx, c.csharp[i]);
+    for (size_t i = 0; i < c.vsharp.size(); ++i)
+        if (c.vsharp[i] < CCS_SHARPNESS_INFINITE) mx = std::max(mx, c.vsharp[i]);
+    return std::max(3, (int)std::ceil(mx) + 2);
+}
+
+// No boundary edge: both boundary modes give the same surface, and a semi
+// mode case runs in one.
+bool closed(const Case &c) {
+    std::map<std::pair<int, int>, int> uses;
+    for (size_t f = 0, o = 0; f < c.sizes.size(); o += c.sizes[f++])
+        for (int k = 0; k < c.sizes[f]; ++k) {
+            int a = c.verts[o + k], b = c.verts[o + (k + 1) % c.sizes[f]];
+            ++uses[std::make_pair(std::min(a, b), std::max(a, b))];
+        }
+    for (std::map<std::pair<int, int>, int>::iterator it = uses.begin(); it != uses.end(); ++it)
+        if (it->second != 2) return false;
+    return true;
+}
+
+bool has_semi(const Case &c) {
+    for (size_t i = 0; i < c.csharp.size(); ++i)
+        if (c.csharp[i] > 0 && c.csharp[i] < CCS_SHARPNESS_INFINITE) return true;
+    for (size_t i = 0; i < c.vsharp.size(); ++i)
+        if (c.vsharp[i] > 0 && c.vsharp[i] < CCS_SHARPNESS_INFINITE) return true;
+    return false;
+}
 
 double diagonal(const Case &c) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -133,16 +183,22 @@ double diagonal(const Case &c) {
 
 // ---------------------------------------------------------------- OpenSubdiv
 
-Far::TopologyRefiner *make_osd(const Case &c, bool ec) {
+Far::TopologyRefiner *make_osd(const Case &c, bool ec, int method = ccs_crease_uniform) {
     Sdc::Options opts;
     opts.SetVtxBoundaryInterpolation(ec ? Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER
                                         : Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    opts.SetCreasingMethod(method == ccs_crease_chaikin ? Sdc::Options::CREASE_CHAIKIN
+                                                        : Sdc::Options::CREASE_UNIFORM);
     opts.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
     std::vector<int> pairs(c.creases);
     std::vector<float> cw(c.creases.size() / 2, Sdc::Crease::SHARPNESS_INFINITE);
+    if (c.semi)
+        for (size_t i = 0; i < cw.size(); ++i) cw[i] = (float)c.csharp[i];
     pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
     cw.resize(pairs.size() / 2, 0.0f);
     std::vector<float> vw(c.corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
+    if (c.semi)
+        for (size_t i = 0; i < vw.size(); ++i) vw[i] = (float)c.vsharp[i];
     Far::TopologyDescriptor desc;
     desc.numVertices = c.nv;
     desc.numFaces = (int)c.sizes.size();
@@ -353,18 +409,41 @@ struct Built {
 
 enum CornerForm { CORNERS_AS_CORNERS, CORNERS_AS_SHARP };
 
-ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, Built &b, ccs_error *err) {
+bool infinite(double s) { return s >= CCS_SHARPNESS_INFINITE; }
+
+// Semi mode: the values as given, infinitely sharp corners as
+// corner_vertices (or, CORNERS_AS_SHARP, as sharp_vertices of sharpness 10,
+// 11 or 1e6), the others as sharp_vertices. --debug-perturb: in semi mode
+// the first semi-sharp value (edge, else vertex) is raised by 0.25 in
+// ccsmooth's mesh only, else the first crease is dropped.
+ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, int method, Built &b, ccs_error *err) {
     static const double esharp[3] = {10.0, 12.5, 1000.0}, vsharp[3] = {10.0, 11.0, 1e6};
     std::vector<int> pairs(c.creases);
-    if (perturb && pairs.size() >= 2) pairs.erase(pairs.begin(), pairs.begin() + 2);
     std::vector<double> sh;
-    for (size_t i = 0; i < pairs.size() / 2; ++i) sh.push_back(esharp[i % 3]);
+    for (size_t i = 0; i < pairs.size() / 2; ++i) sh.push_back(c.semi ? c.csharp[i] : esharp[i % 3]);
+    std::vector<int> cv, sv;
+    std::vector<double> vs;
+    for (size_t i = 0; i < c.corners.size(); ++i) {
+        bool inf = !c.semi || infinite(c.vsharp[i]);
+        if (inf && cf == CORNERS_AS_CORNERS) {
+            cv.push_back(c.corners[i]);
+        } else {
+            sv.push_back(c.corners[i]);
+            vs.push_back(inf ? vsharp[i % 3] : c.vsharp[i]);
+        }
+    }
+    if (perturb) {
+        bool done = false;
+        for (size_t i = 0; c.semi && i < sh.size() && !done; ++i)
+            if (sh[i] > 0 && !infinite(sh[i])) { sh[i] += sh[i] < 9 ? 0.25 : -0.25; done = true; }
+        for (size_t i = 0; c.semi && i < vs.size() && !done; ++i)
+            if (vs[i] > 0 && !infinite(vs[i])) { vs[i] += vs[i] < 9 ? 0.25 : -0.25; done = true; }
+        if (!done && pairs.size() >= 2) { pairs.erase(pairs.begin(), pairs.begin() + 2); sh.erase(sh.begin()); }
+    }
     if (with_zero) {
         pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
         sh.resize(pairs.size() / 2, 0.0);
     }
-    std::vector<double> vs;
-    for (size_t i = 0; i < c.corners.size(); ++i) vs.push_back(vsharp[i % 3]);
     ccs_mesh m;
     std::memset(&m, 0, sizeof m);
     m.vertex_count = c.nv; m.positions = &c.pos[0];
@@ -373,14 +452,12 @@ ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, Built &b
     m.crease_count = (int)sh.size();
     m.crease_vertices = pairs.empty() ? 0 : &pairs[0];
     m.crease_sharpness = sh.empty() ? 0 : &sh[0];
-    if (cf == CORNERS_AS_CORNERS) {
-        m.corner_count = (int)c.corners.size();
-        m.corner_vertices = c.corners.empty() ? 0 : &c.corners[0];
-    } else {
-        m.sharp_vertex_count = (int)c.corners.size();
-        m.sharp_vertices = c.corners.empty() ? 0 : &c.corners[0];
-        m.vertex_sharpness = vs.empty() ? 0 : &vs[0];
-    }
+    m.corner_count = (int)cv.size();
+    m.corner_vertices = cv.empty() ? 0 : &cv[0];
+    m.sharp_vertex_count = (int)sv.size();
+    m.sharp_vertices = sv.empty() ? 0 : &sv[0];
+    m.vertex_sharpness = vs.empty() ? 0 : &vs[0];
+    m.crease_method = method;
     ccs_scheme cc = {ccs_rule_catmull_clark, 0};
     size_t bound = 0;
     std::memset(err, 0, sizeof *err);
@@ -417,15 +494,18 @@ const char *rule_name(Sdc::Crease::Rule r) {
 }
 
 // The ccsmooth variants that must equal the plain build bit for bit.
-void check_equal_variants(const Case &c, bool ec, const std::vector<ccs_sample> &smp, const Eval &ref,
+void check_equal_variants(const Case &c, bool ec, int method, const std::vector<ccs_sample> &smp, const Eval &ref,
                           const char *mode, int &bad) {
+    bool inf_corner = false;
+    for (size_t i = 0; i < c.corners.size(); ++i) inf_corner = inf_corner || !c.semi || infinite(c.vsharp[i]);
     for (int variant = 0; variant < 2; ++variant) {
-        if (variant == 0 && c.corners.empty()) continue;
+        if (variant == 0 && !inf_corner) continue;
         if (variant == 1 && c.zero_tags.empty()) continue;
         Built b;
         ccs_error err;
         Eval e;
-        ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, b, &err);
+        ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, method, b,
+                              &err);
         const char *what = variant == 0 ? "corners as sharp_vertices" : "sharpness-0 tags";
         if (st != ccs_status_ok || !evaluate(b, smp, e, &err)) {
             std::printf("  %s %s: %s: %s (%s)  FAIL\n", c.name.c_str(), mode, what, ccs_status_string(st), err.message);
@@ -442,9 +522,9 @@ void check_equal_variants(const Case &c, bool ec, const std::vector<ccs_sample> 
 // level L + 1 of the full refinement: equal when the one-ring mesh
 // subdivides as the whole mesh does around the dart. Returns the largest
 // difference / diagonal.
-double check_darts_next_level(const Case &c, bool ec, int level, const std::vector<int> &darts,
+double check_darts_next_level(const Case &c, bool ec, int method, int level, const std::vector<int> &darts,
                               const std::vector<RingLimit> &limits, double diag, int &bad) {
-    Far::TopologyRefiner *ref = make_osd(c, ec);
+    Far::TopologyRefiner *ref = make_osd(c, ec, method);
     std::vector<Pt> refined, lp, ldu, ldv;
     ccs_osd::refine_and_limit(*ref, level + 1, c.nv, &c.pos[0], refined, lp, ldu, ldv);
     double worst = 0;
@@ -461,20 +541,23 @@ double check_darts_next_level(const Case &c, bool ec, int level, const std::vect
     return worst;
 }
 
-void run_case(const Case &c, bool ec, int level) {
-    const char *mode = ec ? "edge+corner" : "edge-only";
+void run_case(const Case &c, bool ec, int level, int method = ccs_crease_uniform) {
+    const char *mode = !c.semi ? (ec ? "edge+corner" : "edge-only")
+                       : method == ccs_crease_chaikin ? (ec ? "edge+corner chaikin" : "edge-only chaikin")
+                                                      : (ec ? "edge+corner uniform" : "edge-only uniform");
     double diag = diagonal(c);
     Built b;
     ccs_error err;
-    ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, b, &err);
+    ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, method, b, &err);
     ++g_runs;
+    if (c.semi) ++g_semi_runs;
     if (st != ccs_status_ok) {
         std::printf("%-30s %-11s ccs_surface_build: %s (%s)  FAIL\n", c.name.c_str(), mode, ccs_status_string(st),
                     err.message);
         ++failures;
         return;
     }
-    Far::TopologyRefiner *ref = make_osd(c, ec);
+    Far::TopologyRefiner *ref = make_osd(c, ec, method);
     if (!ref) { std::printf("%s: OpenSubdiv refiner failed  FAIL\n", c.name.c_str()); ++failures; return; }
     std::vector<Pt> refined, lp, ldu, ldv;
     ccs_osd::refine_and_limit(*ref, level, c.nv, &c.pos[0], refined, lp, ldu, ldv);
@@ -485,14 +568,22 @@ void run_case(const Case &c, bool ec, int level) {
     }
     const Far::TopologyLevel &ll = ref->GetLevel(level);
     // one sample per used vertex; at a crease vertex in the face that starts
-    // the span Sdc's crease tangents describe
+    // the span Sdc's crease tangents describe. Deep levels (semi mode) keep
+    // every vertex that is not smooth, regular and interior, and of the
+    // others every stride-th (index order mixes the whole surface), to keep
+    // the number of points near max_points.
+    const int max_points = 60000;
+    int nll = ll.GetNumVertices(), stride = std::max(1, (nll + max_points - 1) / max_points);
     std::vector<int> idx;
     std::vector<ccs_sample> smp;
     std::vector<char> exact_tangents;
-    for (int i = 0; i < ll.GetNumVertices(); ++i) {
+    for (int i = 0; i < nll; ++i) {
         Far::ConstIndexArray vf = ll.GetVertexFaces(i);
         if (vf.size() == 0) continue;
         Sdc::Crease::Rule rule = ll.GetVertexRule(i);
+        if (stride > 1 && i % stride && rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) &&
+            vf.size() == 4)
+            continue;
         int face = 0, span = 0;
         bool exact = rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) && vf.size() == 4;
         if (rule == Sdc::Crease::RULE_CREASE && crease_span(ll, i, face, span)) exact = span == 2;
@@ -578,8 +669,9 @@ void run_case(const Case &c, bool ec, int level) {
                             ep, ang, exact ? "" : " (not checked)");
         }
     }
-    check_equal_variants(c, ec, smp, e, mode, bad);
-    double next_level = dart_ids.empty() ? 0 : check_darts_next_level(c, ec, level, dart_ids, dart_limits, diag, bad);
+    check_equal_variants(c, ec, method, smp, e, mode, bad);
+    double next_level =
+        dart_ids.empty() ? 0 : check_darts_next_level(c, ec, method, level, dart_ids, dart_limits, diag, bad);
     g_worst_next_level = std::max(g_worst_next_level, next_level);
     failures += bad;
     g_points += n;
@@ -587,6 +679,11 @@ void run_case(const Case &c, bool ec, int level) {
     g_selfchecks += selfchecks;
     g_worst_p = std::max(g_worst_p, worst_p);
     g_worst_n = std::max(g_worst_n, worst_n);
+    if (c.semi) {
+        g_semi_points += n;
+        g_semi_worst_p = std::max(g_semi_worst_p, worst_p);
+        g_semi_worst_n = std::max(g_semi_worst_n, worst_n);
+    }
     g_worst_n_unchecked = std::max(g_worst_n_unchecked, worst_nu);
     g_worst_dart_osd = std::max(g_worst_dart_osd, worst_dart_osd);
     g_worst_dart_n = std::max(g_worst_dart_n, worst_n_dart_ring);
@@ -595,39 +692,61 @@ void run_case(const Case &c, bool ec, int level) {
         std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e; "
                       "normal vs 1-ring %.1e rad, vs OSD %.1e rad",
                       darts, max_sq, worst_move, worst_dart_osd, next_level, worst_n_dart_ring, worst_n_dart);
-    std::printf("%-30s %-11s L=%d %6d points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
-                c.name.c_str(), mode, level, n, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
+    char of[48] = "";
+    if (stride > 1) std::snprintf(of, sizeof of, " of %d", nll);
+    std::printf("%-30s %-11s L=%d %6d%s points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
+                c.name.c_str(), mode, level, n, of, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
     delete ref;
 }
 
 // --------------------------------------------------------------- mesh files
 
-// `t crease` pairs and `t corner` vertices of an OBJ file; their values are
-// ignored: every tag is made infinitely sharp.
+// `t crease` pairs and `t corner` vertices of an OBJ file, with their values
+// (used in semi mode only; the infinitely sharp case ignores them).
 bool read_tags(const std::string &path, Case &c, unsigned &flags) {
     std::vector<float> csharp, vsharp;
-    return ccs_osd::read_sharpness_tags(path, c.creases, csharp, c.corners, vsharp, flags);
+    if (!ccs_osd::read_sharpness_tags(path, c.creases, csharp, c.corners, vsharp, flags)) return false;
+    c.csharp.assign(csharp.begin(), csharp.end());
+    c.vsharp.assign(vsharp.begin(), vsharp.end());
+    return true;
 }
 
 // Keeps the crease tags on edges of the mesh, each edge once, and each
-// corner once. Returns the number of tags dropped.
+// corner once, with the value of the last tag (a later tag replaces an
+// earlier one, as in OpenSubdiv). Returns the number of tags dropped.
 int clean_tags(Case &c, const bc_mesh &m) {
-    std::set<std::pair<int, int> > seen;
+    std::map<std::pair<int, int>, size_t> seen;  // edge -> its slot in keep
     std::vector<int> keep;
+    std::vector<double> keep_sh;
     int dropped = 0;
     for (size_t i = 0; i + 1 < c.creases.size(); i += 2) {
         int a = c.creases[i], b = c.creases[i + 1];
         std::pair<int, int> key(std::min(a, b), std::max(a, b));
-        if (a < 0 || b < 0 || a >= c.nv || b >= c.nv || bc_find_edge(&m, a, b) < 0 || !seen.insert(key).second) {
+        if (a < 0 || b < 0 || a >= c.nv || b >= c.nv || bc_find_edge(&m, a, b) < 0) {
             ++dropped;
             continue;
         }
+        std::map<std::pair<int, int>, size_t>::iterator it = seen.find(key);
+        if (it != seen.end()) {
+            ++dropped;
+            keep_sh[it->second] = c.csharp[i / 2];
+            continue;
+        }
+        seen[key] = keep_sh.size();
         keep.push_back(a);
         keep.push_back(b);
+        keep_sh.push_back(c.csharp[i / 2]);
     }
     c.creases.swap(keep);
-    std::sort(c.corners.begin(), c.corners.end());
-    c.corners.erase(std::unique(c.corners.begin(), c.corners.end()), c.corners.end());
+    c.csharp.swap(keep_sh);
+    std::map<int, double> corner;
+    for (size_t i = 0; i < c.corners.size(); ++i) corner[c.corners[i]] = c.vsharp[i];
+    c.corners.clear();
+    c.vsharp.clear();
+    for (std::map<int, double>::iterator it = corner.begin(); it != corner.end(); ++it) {
+        c.corners.push_back(it->first);
+        c.vsharp.push_back(it->second);
+    }
     return dropped;
 }
 
@@ -672,6 +791,19 @@ int run_files() {
         if (dropped) std::printf("%-30s note: %d crease tags on no edge or repeated, dropped\n", c.name.c_str(), dropped);
         for (int ec = 0; ec < 2; ++ec) run_case(c, ec == 0, total > 1000 ? 2 : 3);
         ++meshes;
+        if (!has_semi(c)) continue;
+        // the same tags with their values, both crease methods
+        c.semi = true;
+        int L = semi_level(c);
+        double faces_at_L = total * std::pow(4.0, L - 1);
+        if (faces_at_L > max_faces_at_L) {
+            std::printf("%-30s semi-sharp L=%d skipped (%.3g faces at level L)\n", c.name.c_str(), L, faces_at_L);
+            ++g_semi_skipped;
+            continue;
+        }
+        for (int method = 0; method < 2; ++method)
+            for (int ec = 0; ec < (closed(c) ? 1 : 2); ++ec) run_case(c, ec == 0, L, method);
+        ++g_semi_meshes;
     }
     return meshes;
 }
@@ -692,9 +824,13 @@ struct Disk {
         return (k * (s + 1) + i) * (s + 1) + j;
     }
     int at(int k, int i, int j) const { return id[key(k, i, j)]; }
-    // spoke k from ring a to ring b made a crease
-    void spoke(int k, int a, int b) {
-        for (int i = a; i < b; ++i) { c.creases.push_back(at(k, i, 0)); c.creases.push_back(at(k, i + 1, 0)); }
+    // spoke k from ring a to ring b made a crease (of sharpness sh in semi
+    // mode)
+    void spoke(int k, int a, int b, double sh = -1) {
+        for (int i = a; i < b; ++i) {
+            c.creases.push_back(at(k, i, 0)); c.creases.push_back(at(k, i + 1, 0));
+            if (sh >= 0) c.csharp.push_back(fl(sh));
+        }
     }
 };
 
@@ -767,6 +903,8 @@ Case make_cube(const std::string &name) {
 }
 
 void add_edge(Case &c, int a, int b) { c.creases.push_back(a); c.creases.push_back(b); }
+void add_edge(Case &c, int a, int b, double sh) { add_edge(c, a, b); c.csharp.push_back(fl(sh)); }
+void add_vertex(Case &c, int v, double sh) { c.corners.push_back(v); c.vsharp.push_back(fl(sh)); }
 
 std::vector<Case> synthetic() {
     std::vector<Case> out;
@@ -876,6 +1014,138 @@ std::vector<Case> synthetic() {
     return out;
 }
 
+// Semi-sharp cases (semi mode; 10 = infinitely sharp). Chaikin equals
+// uniform along a line of one value, so several cases vary it.
+std::vector<Case> synthetic_semi() {
+    std::vector<Case> out;
+    static const double vals[4] = {0.5, 1.0, 2.5, 5.0};
+    for (int q = 0; q < 4; ++q) {   // lines (boundary to boundary) and single edges
+        char name[64];
+        int g = vals[q] > 3 ? 2 : 3;   // smaller disks where L is deep
+        std::snprintf(name, sizeof name, "syn_semi_line_%g", vals[q]);
+        Disk d = make_disk(4, g, name);
+        d.spoke(0, 0, g, vals[q]); d.spoke(2, 0, g, vals[q]);
+        out.push_back(d.c);
+        std::snprintf(name, sizeof name, "syn_semi_edge_%g", vals[q]);
+        Disk e = make_disk(4, g, name);
+        e.spoke(1, g - 2, g - 1, vals[q]);
+        out.push_back(e.c);
+    }
+    {   // a line whose value varies along it
+        Disk d = make_disk(4, 3, "syn_semi_line_varying");
+        d.spoke(0, 0, 1, 2.25); d.spoke(0, 1, 2, 1); d.spoke(0, 2, 3, 0.5);
+        d.spoke(2, 0, 1, 1.5); d.spoke(2, 1, 2, 2.25); d.spoke(2, 2, 3, 0.75);
+        out.push_back(d.c);
+    }
+    {   // vertex sharpness: interior valence 4 and 5, on an infinitely sharp
+        // crease (and at its valence-5 crossing), on a semi-sharp crease
+        Disk d = make_disk(4, 3, "syn_semi_vertex_v4");
+        add_vertex(d.c, d.at(1, 1, 1), 1.5); add_vertex(d.c, d.at(3, 1, 2), 0.5);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 3, "syn_semi_vertex_v5");
+        add_vertex(e.c, e.at(0, 0, 0), 1.5);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_vertex_on_crease");
+        f.spoke(0, 0, 3, 10); f.spoke(2, 0, 3, 10);
+        add_vertex(f.c, f.at(0, 1, 0), 1.5); add_vertex(f.c, f.at(0, 0, 0), 2.5);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 3, "syn_semi_vertex_on_semi");
+        g.spoke(0, 0, 3, 2.5); g.spoke(2, 0, 3, 2.5);
+        add_vertex(g.c, g.at(0, 1, 0), 1.5);
+        out.push_back(g.c);
+    }
+    {   // semi-sharp edges ending on an infinitely sharp crease line, on one
+        // side only: along a spoke (corner rule there until it decays), a
+        // single edge, at valence 5 (the side of 3 faces), across a regular
+        // crease vertex
+        Disk d = make_disk(4, 3, "syn_semi_meets_crease");
+        d.spoke(1, 0, 3, 2.5); d.spoke(0, 0, 3, 10); d.spoke(2, 0, 3, 10);
+        out.push_back(d.c);
+        Disk e = make_disk(4, 3, "syn_semi_edge_on_crease");
+        e.spoke(1, 0, 1, 0.5); e.spoke(0, 0, 3, 10); e.spoke(2, 0, 3, 10);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_meets_crease_v5");
+        f.spoke(3, 0, 2, 1.5); f.spoke(0, 0, 3, 10); f.spoke(2, 0, 3, 10);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 3, "syn_semi_across_crease");
+        add_edge(g.c, g.at(0, 1, 0), g.at(0, 1, 1), 1.5); g.spoke(0, 0, 3, 10); g.spoke(2, 0, 3, 10);
+        out.push_back(g.c);
+    }
+    {   // semi-sharp continuing an infinitely sharp crease (a dart once it
+        // decays), and across the end of one (a dart)
+        Disk d = make_disk(4, 3, "syn_semi_continues_crease");
+        d.spoke(0, 0, 1, 2.5); d.spoke(0, 1, 3, 10);
+        out.push_back(d.c);
+        Disk e = make_disk(4, 3, "syn_semi_at_dart");
+        add_edge(e.c, e.at(0, 2, 0), e.at(0, 2, 1), 1); e.spoke(0, 0, 2, 10);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_at_dart_v5");   // the dart at the EV
+        f.spoke(2, 0, 2, 1.5); f.spoke(0, 0, 2, 10);
+        out.push_back(f.c);
+    }
+    {   // next to the boundary: a spoke into it, an interior edge ending on
+        // it, a tag on a boundary edge (no effect), a boundary corner's
+        // vertex sharpness (kept in edge-only mode)
+        Disk d = make_disk(4, 3, "syn_semi_boundary");
+        d.spoke(1, 0, 3, 2.5);
+        add_edge(d.c, d.at(3, 2, 1), d.at(3, 3, 1), 1.5);
+        add_edge(d.c, d.at(0, 3, 1), d.at(0, 3, 2), 0.5);
+        add_vertex(d.c, d.at(0, 3, 3), 1.5);
+        add_vertex(d.c, d.at(2, 3, 1), 2.5);   // boundary vertex of 2 faces
+        out.push_back(d.c);
+    }
+    {   // extraordinary vertices: lines through valence 5 and 3, segments
+        // from valence 6, three semi-sharp spokes at valence 5 (a corner
+        // until they decay)
+        Disk d = make_disk(5, 3, "syn_semi_line_v5");
+        d.spoke(0, 0, 3, 2.5); d.spoke(2, 0, 3, 2.5);
+        out.push_back(d.c);
+        Disk e = make_disk(3, 3, "syn_semi_line_v3");
+        e.spoke(0, 0, 3, 1.5); e.spoke(1, 0, 3, 1.5);
+        out.push_back(e.c);
+        Disk f = make_disk(6, 3, "syn_semi_segments_v6");
+        f.spoke(0, 0, 2, 2.5); f.spoke(3, 0, 1, 0.5);
+        out.push_back(f.c);
+        Disk g = make_disk(5, 3, "syn_semi_corner_v5");
+        g.spoke(0, 0, 3, 1); g.spoke(1, 0, 3, 1); g.spoke(3, 0, 3, 1);
+        out.push_back(g.c);
+    }
+    {   // Chaikin: several values at one vertex (dyadic: exact sums; five
+        // non-dyadic: float sums in OpenSubdiv's order), mixed with an
+        // infinitely sharp edge, a value that grows (0.75 next to 5:
+        // 0.8125)
+        Disk d = make_disk(5, 3, "syn_chaikin_mixed_v5");
+        d.spoke(0, 0, 2, 0.5); d.spoke(1, 0, 2, 1.5); d.spoke(2, 0, 1, 2.25); d.spoke(3, 0, 3, 3);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 2, "syn_chaikin_nondyadic_v5");
+        static const double nd[5] = {0.3, 1.7, 2.9, 0.9, 2.2};
+        for (int k = 0; k < 5; ++k) e.spoke(k, 0, 1, nd[k]);
+        out.push_back(e.c);
+        Disk f = make_disk(4, 3, "syn_chaikin_with_crease");
+        f.spoke(1, 0, 2, 0.75); f.spoke(2, 0, 2, 2.25); f.spoke(3, 0, 1, 1.25); f.spoke(0, 0, 3, 10);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 2, "syn_chaikin_grows");
+        g.spoke(0, 0, 1, 0.75); g.spoke(2, 0, 1, 5);
+        out.push_back(g.c);
+    }
+    {   // closed: a loop and a crossing open line on a torus (4 semi-sharp
+        // edges at the crossing), a cube corner of three values and a
+        // sharp vertex of valence 3
+        Torus t = make_torus(8, 6, "syn_semi_torus");
+        for (int j = 0; j < 6; ++j) add_edge(t.c, t.at(2, j), t.at(2, j + 1), 2.5);
+        for (int i = 1; i < 5; ++i) add_edge(t.c, t.at(i, 1), t.at(i + 1, 1), 1.5);
+        t.c.semi = true;
+        out.push_back(t.c);
+        Case c = make_cube("syn_semi_cube");
+        add_edge(c, 0, 1, 0.5); add_edge(c, 0, 3, 1.5); add_edge(c, 0, 4, 2.25);
+        add_vertex(c, 6, 1.5);
+        c.semi = true;
+        out.push_back(c);
+    }
+    for (size_t i = 0; i < out.size(); ++i) out[i].semi = true;
+    return out;
+}
+
 // ------------------------------------------------------------------ errors
 
 // One bad tag on a 4 x 4 grid must give `want`, naming edge (a, b) or
@@ -935,7 +1205,7 @@ void check_errors() {
     }
     std::vector<double> semi(2, 10.0);
     semi[1] = 0.5;
-    expect_error("semi-sharp crease", pair2, semi, none_i, none_d, ccs_status_semi_sharp_not_supported, a, e, -1);
+    expect_error("semi-sharp crease (valid)", pair2, semi, none_i, none_d, ccs_status_ok, -1, -1, -1);
     std::vector<int> sv(2, c);
     std::vector<double> vs(2, 10.0);
     expect_error("repeated sharp vertex", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, c);
@@ -943,7 +1213,7 @@ void check_errors() {
     vs[1] = -2.0;
     expect_error("negative vertex sharpness", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, e);
     vs[1] = 3.0;
-    expect_error("semi-sharp vertex", none_i, none_d, sv, vs, ccs_status_semi_sharp_not_supported, -1, -1, e);
+    expect_error("semi-sharp vertex (valid)", none_i, none_d, sv, vs, ccs_status_ok, -1, -1, -1);
 }
 
 }  // namespace
@@ -961,6 +1231,11 @@ int main(int argc, char **argv) {
     std::vector<Case> syn = synthetic();
     for (size_t i = 0; i < syn.size(); ++i)
         for (int ec = 0; ec < 2; ++ec) run_case(syn[i], ec == 0, 3);
+    std::vector<Case> semi = synthetic_semi();
+    for (size_t i = 0; i < semi.size(); ++i)
+        for (int method = 0; method < 2; ++method)
+            for (int ec = 0; ec < (closed(semi[i]) ? 1 : 2); ++ec)
+                run_case(semi[i], ec == 0, semi_level(semi[i]), method);
     std::printf("test_osd_creases: %d meshes + %d synthetic cases, %d runs (both boundary modes), %d points (%d darts): "
                 "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked), at darts against the 1-ring "
                 "%.2e rad; OSD Limit at darts off by up to %.2e of the diagonal; 1-ring at %d smooth vertices within "
@@ -968,5 +1243,9 @@ int main(int argc, char **argv) {
                 meshes, (int)syn.size(), g_runs, g_points, g_darts, g_worst_p, g_worst_n, g_worst_n_unchecked,
                 g_worst_dart_n, g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_selfcheck_n,
                 g_worst_next_level, failures);
-    return failures || (!quick && meshes < 10) ? 1 : 0;
+    std::printf("test_osd_creases semi-sharp: %d meshes (%d skipped) + %d synthetic cases, %d runs (both methods and "
+                "boundary modes), %d points: max |dP|/diag %.2e, max normal angle %.2e rad\n",
+                g_semi_meshes, g_semi_skipped, (int)semi.size(), g_semi_runs, g_semi_points, g_semi_worst_p,
+                g_semi_worst_n);
+    return failures || (!quick && (meshes < 10 || g_semi_meshes < 10)) ? 1 : 0;
 }
