@@ -358,7 +358,13 @@ RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, 
     std::vector<double> S(m * m), T(m * m);
     for (int j = 0; j < m; ++j)
         for (int k = 0; k < m; ++k) S[j * m + k] = dst[child[j]].w[k];
-    r.normal_ok = ring_normal(S, m, ring.pos, r.normal);
+    // the tangents y.x (sum y = 0) from positions relative to v: at deep
+    // levels the 1-ring is small next to its coordinates, and the
+    // cancellation would keep the normal from settling
+    std::vector<double> rel(ring.pos);
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < 3; ++k) rel[3 * j + k] -= ring.pos[k];
+    r.normal_ok = ring_normal(S, m, rel, r.normal);
     double prev[3] = {pts[v].p[0], pts[v].p[1], pts[v].p[2]};
     for (int it = 1; it <= 40; ++it) {
         for (int j = 0; j < m; ++j)
