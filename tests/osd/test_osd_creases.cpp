@@ -1037,6 +1037,11 @@ std::vector<Case> synthetic_semi() {
         e.spoke(1, g - 2, g - 1, vals[q]);
         out.push_back(e.c);
     }
+    {   // deep: 6 levels before patches (L = 8: 2.6e5 faces in OpenSubdiv)
+        Disk d = make_disk(4, 1, "syn_semi_line_5.5");
+        d.spoke(0, 0, 1, 5.5); d.spoke(2, 0, 1, 4.75);
+        out.push_back(d.c);
+    }
     {   // a line whose value varies along it
         Disk d = make_disk(4, 3, "syn_semi_line_varying");
         d.spoke(0, 0, 1, 2.25); d.spoke(0, 1, 2, 1); d.spoke(0, 2, 3, 0.5);
@@ -1157,7 +1162,8 @@ std::vector<Case> synthetic_semi() {
 // One bad tag on a 4 x 4 grid must give `want`, naming edge (a, b) or
 // vertex v.
 void expect_error(const char *what, const std::vector<int> &pairs, const std::vector<double> &esh,
-                  const std::vector<int> &sv, const std::vector<double> &vsh, ccs_status want, int a, int b, int v) {
+                  const std::vector<int> &sv, const std::vector<double> &vsh, ccs_status want, int a, int b, int v,
+                  int method = ccs_crease_uniform) {
     Disk d = make_disk(4, 2, "grid");
     ccs_mesh m;
     std::memset(&m, 0, sizeof m);
@@ -1169,15 +1175,17 @@ void expect_error(const char *what, const std::vector<int> &pairs, const std::ve
     m.sharp_vertex_count = (int)vsh.size();
     m.sharp_vertices = sv.empty() ? 0 : &sv[0];
     m.vertex_sharpness = vsh.empty() ? 0 : &vsh[0];
+    m.crease_method = method;
     ccs_scheme cc = {ccs_rule_catmull_clark, 0};
     size_t bound = 0;
     ccs_error err;
     std::memset(&err, 0, sizeof err);
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
+    bool built = st == ccs_status_ok;   // memory_bound has no ccs_error
     std::vector<double> mem(bound / 8 + 1);
     ccs_surface *s = 0;
-    if (st == ccs_status_ok) st = ccs_surface_build(&m, &cc, &mem[0], bound, &s, &err);
-    bool ok = st == want && err.status == want;
+    if (built) st = ccs_surface_build(&m, &cc, &mem[0], bound, &s, &err);
+    bool ok = st == want && (!built || err.status == want);
     if (a >= 0) ok = ok && ((err.edge_v0 == a && err.edge_v1 == b) || (err.edge_v0 == b && err.edge_v1 == a));
     if (v >= 0) ok = ok && err.vertex == v;
     if (!ok) ++failures;
@@ -1212,6 +1220,8 @@ void check_errors() {
     std::vector<double> semi(2, 10.0);
     semi[1] = 0.5;
     expect_error("semi-sharp crease (valid)", pair2, semi, none_i, none_d, ccs_status_ok, -1, -1, -1);
+    expect_error("chaikin (valid)", pair2, semi, none_i, none_d, ccs_status_ok, -1, -1, -1, ccs_crease_chaikin);
+    expect_error("crease_method 2", pair2, semi, none_i, none_d, ccs_status_invalid_argument, -1, -1, -1, 2);
     std::vector<int> sv(2, c);
     std::vector<double> vs(2, 10.0);
     expect_error("repeated sharp vertex", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, c);
