@@ -409,7 +409,7 @@ bool crease_span(const Far::TopologyLevel &lev, int v, int &first_face, int &spa
 // ------------------------------------------------------------------ ccsmooth
 
 struct Built {
-    std::vector<double> mem;
+    std::vector<double> mem, topo_mem;
     ccs_surface *s;
 };
 
@@ -422,7 +422,10 @@ bool infinite(double s) { return s >= CCS_SHARPNESS_INFINITE; }
 // 11 or 1e6), the others as sharp_vertices. --debug-perturb: in semi mode
 // the first semi-sharp value (edge, else vertex) is raised by 0.25 in
 // ccsmooth's mesh only, else the first crease is dropped.
-ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, int method, Built &b, ccs_error *err) {
+// update: through ccs_topology_build (positions not given) and
+// ccs_surface_update instead of ccs_surface_build.
+ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, int method, Built &b, ccs_error *err,
+                 bool update = false) {
     static const double esharp[3] = {10.0, 12.5, 1000.0}, vsharp[3] = {10.0, 11.0, 1e6};
     std::vector<int> pairs(c.creases);
     std::vector<double> sh;
@@ -470,7 +473,18 @@ ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, int meth
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
     if (st != ccs_status_ok) return st;
     b.mem.assign(bound / 8 + 1, 0.0);
-    return ccs_surface_build(&m, &cc, &b.mem[0], bound, &b.s, err);
+    if (!update) return ccs_surface_build(&m, &cc, &b.mem[0], bound, &b.s, err);
+    m.positions = 0;
+    size_t sb = ccs_topology_scratch_bytes(&m), tb = 0, ub = 0;
+    std::vector<double> scratch(sb / 8 + 1);
+    st = ccs_topology_measure(&m, &cc, &scratch[0], sb, &tb, &ub, err);
+    if (st != ccs_status_ok) return st;
+    b.topo_mem.assign(tb / 8 + 1, 0.0);
+    ccs_topology *topo = 0;
+    st = ccs_topology_build(&m, &cc, &b.topo_mem[0], tb, &scratch[0], sb, &topo, err);
+    if (st != ccs_status_ok) return st;
+    b.mem.assign(ub / 8 + 1, 0.0);
+    return ccs_surface_update(topo, &c.pos[0], 0, &b.mem[0], ub, &b.s, err);
 }
 
 struct Eval {
@@ -504,15 +518,17 @@ void check_equal_variants(const Case &c, bool ec, int method, const std::vector<
                           const char *mode, int &bad) {
     bool inf_corner = false;
     for (size_t i = 0; i < c.corners.size(); ++i) inf_corner = inf_corner || !c.semi || infinite(c.vsharp[i]);
-    for (int variant = 0; variant < 2; ++variant) {
+    for (int variant = 0; variant < 3; ++variant) {
         if (variant == 0 && !inf_corner) continue;
         if (variant == 1 && c.zero_tags.empty()) continue;
+        if (variant == 2 && !c.semi) continue;   // semi mode: topology + update
         Built b;
         ccs_error err;
         Eval e;
         ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, method, b,
-                              &err);
-        const char *what = variant == 0 ? "corners as sharp_vertices" : "sharpness-0 tags";
+                              &err, variant == 2);
+        const char *what = variant == 0 ? "corners as sharp_vertices"
+                           : variant == 1 ? "sharpness-0 tags" : "topology + ccs_surface_update";
         if (st != ccs_status_ok || !evaluate(b, smp, e, &err)) {
             std::printf("  %s %s: %s: %s (%s)  FAIL\n", c.name.c_str(), mode, what, ccs_status_string(st), err.message);
             ++bad;
@@ -1081,6 +1097,21 @@ std::vector<Case> synthetic_semi() {
         Disk g = make_disk(4, 3, "syn_semi_across_crease");
         add_edge(g.c, g.at(0, 1, 0), g.at(0, 1, 1), 1.5); g.spoke(0, 0, 3, 10); g.spoke(2, 0, 3, 10);
         out.push_back(g.c);
+        // a semi-sharp path from one infinitely sharp line to another
+        Disk h = make_disk(4, 3, "syn_semi_bridge");
+        add_edge(h.c, h.at(0, 1, 0), h.at(0, 1, 1), 2.25); add_edge(h.c, h.at(0, 1, 1), h.at(0, 0, 1), 0.75);
+        h.spoke(0, 0, 3, 10); h.spoke(1, 0, 3, 10);
+        out.push_back(h.c);
+        // semi-sharp edges on both sides of an infinitely sharp line (a
+        // vertex the line cuts in two: Chaikin's mean takes both sides'
+        // edges), with a vertex sharpness there; at valence 5 (2 | 3)
+        Disk k = make_disk(4, 3, "syn_semi_both_sides");
+        k.spoke(1, 0, 2, 0.75); k.spoke(3, 0, 2, 2.25); k.spoke(0, 0, 3, 10); k.spoke(2, 0, 3, 10);
+        add_vertex(k.c, k.at(0, 0, 0), 1.25);
+        out.push_back(k.c);
+        Disk l = make_disk(5, 3, "syn_semi_both_sides_v5");
+        l.spoke(1, 0, 1, 1.5); l.spoke(3, 0, 2, 0.5); l.spoke(4, 0, 1, 2.75); l.spoke(0, 0, 3, 10); l.spoke(2, 0, 3, 10);
+        out.push_back(l.c);
     }
     {   // semi-sharp continuing an infinitely sharp crease (a dart once it
         // decays), and across the end of one (a dart)
