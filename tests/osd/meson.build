@@ -62,17 +62,19 @@ if have_osd
   test('test_osd_bf_crease_fails_blend', test_osd_bf_crease, args: ['--debug', '2', '--quick'],
     should_fail: true, suite: 'opensubdiv', timeout: 300)
 endif
-# test_osd_creases: the library's infinitely sharp creases and sharp
-# vertices against OpenSubdiv (darts against the limit of OpenSubdiv's own
-# refinement); test_osd_creases_fails: one crease dropped from ccsmooth's
-# mesh only (--debug-perturb), which must fail.
+# test_osd_creases: the library's infinitely sharp and semi-sharp creases
+# and sharp vertices (both crease methods) against OpenSubdiv (darts against
+# the limit of OpenSubdiv's own refinement; about a minute, 3 GB at its peak
+# for catmark_single_crease at L = 8); test_osd_creases_fails: ccsmooth's
+# mesh only changed (--debug-perturb: the first semi-sharp value raised, or
+# the first crease dropped), which must fail.
 if have_osd
   test_osd_creases = executable('test_osd_creases', 'test_osd_creases.cpp',
     cpp_args: test_c_args,
     include_directories: test_inc + [include_directories('../oracle')],
     link_with: oracle_lib,
     dependencies: test_dep + [osd_dep])
-  test('test_osd_creases', test_osd_creases, suite: 'opensubdiv', timeout: 120)
+  test('test_osd_creases', test_osd_creases, suite: 'opensubdiv', timeout: 300)
   test('test_osd_creases_fails', test_osd_creases, args: ['--debug-perturb', '--quick'],
     should_fail: true, suite: 'opensubdiv', timeout: 120)
 endif

@@ -1,17 +1,31 @@
-// Infinitely sharp creases (issue 18): plain Catmull-Clark
-// (ccs_rule_catmull_clark) with ccs_mesh.crease_* / sharp_vertices against
-// OpenSubdiv, as test_osd_boundary does for open meshes: Far::TopologyRefiner
-// (Sdc CATMARK, the same creases and corners as Sdc::Crease::SHARPNESS_INFINITE)
-// refined uniformly to level L, positions interpolated with PrimvarRefiner and
-// pushed to the limit with PrimvarRefiner::Limit; every refined vertex is
-// mapped to (ptex face, u, v) through the parent/child relations
-// (osd_common.h) and ccsmooth is evaluated there.
+// Creases (issue 18): plain Catmull-Clark (ccs_rule_catmull_clark) with
+// ccs_mesh.crease_* / sharp_vertices / crease_method against OpenSubdiv, as
+// test_osd_boundary does for open meshes: Far::TopologyRefiner (Sdc CATMARK,
+// the same creases and corners) refined uniformly to level L, positions
+// interpolated with PrimvarRefiner and pushed to the limit with
+// PrimvarRefiner::Limit; every refined vertex is mapped to (ptex face, u, v)
+// through the parent/child relations (osd_common.h) and ccsmooth is
+// evaluated there. Two modes:
+//   - infinitely sharp: every tag made infinitely sharp, L = 3 (2 above
+//     1000 face corners), both boundary modes;
+//   - semi-sharp: the tags as given (sharpness values are floats in Sdc;
+//     ccsmooth gets the same floats as doubles), both crease methods
+//     (ccs_crease_uniform / CREASE_UNIFORM, ccs_crease_chaikin /
+//     CREASE_CHAIKIN) and both boundary modes (one for closed meshes, where
+//     they agree). L = max(3, ceil(max semi-sharp s) + 2): each level lowers
+//     the largest value by at least 1 under either method, so at L every
+//     sharpness is 0 or infinite, Limit's rules are those of the infinitely
+//     sharp mode and the same criteria apply. Above 60000 vertices at L only
+//     the vertices that are not smooth, regular and interior and every
+//     stride-th other one are compared. File meshes above 6e6 faces at L
+//     are skipped (none today: catmark_single_crease, 5.2e6 at L = 8, takes
+//     3 GB).
 //
-// Cases: every manifold mesh of tests/data/meshes with `t crease` or
-// `t corner` tags (no holes, no hierarchical edits, no interior vertex of 2
-// faces), every tag made infinitely sharp whatever its value (semi-sharp
-// files become infinitely sharp cases; tags on pairs that are no edge are
-// dropped, repeated ones kept once), and synthetic meshes (synthetic()):
+// Infinitely sharp cases: every manifold mesh of tests/data/meshes with
+// `t crease` or `t corner` tags (no holes, no hierarchical edits, no
+// interior vertex of 2 faces; tags on pairs that are no edge are dropped,
+// repeated ones kept once, the last value counting), and synthetic meshes
+// (synthetic()):
 // crease lines through regular vertices and through vertices of valence 3, 5
 // and 6, closed loops on a torus and a cube, corners of 3 and 4 creases, a
 // crease turning at a vertex (one face on one side), creases ending at a
@@ -21,6 +35,22 @@
 // VTX_BOUNDARY_EDGE_ONLY, ccs_boundary_edge_and_corner / EDGE_AND_CORNER).
 // ccsmooth gets the crease sharpness as 10, 12.5 or 1000 in turn (all
 // infinite), OpenSubdiv 10.
+// Semi-sharp cases: those of the files with a value in (0, 10) (16 today),
+// and synthetic_semi(): lines and single edges of s = 0.5, 1, 2.5, 5 and
+// 5.5 (L = 8), lines of varying values; vertex sharpness at valence 4 and 5,
+// on an infinitely sharp and on a semi-sharp crease; semi-sharp edges ending
+// on an infinitely sharp line on one side only (along a spoke, one edge,
+// valence 5, across a regular crease vertex), on both sides (where
+// Chaikin's mean spans the line), joining two lines, continuing one (a
+// dart once decayed) and ending at a dart (also at valence 5); next to a
+// boundary (a spoke into it, an edge ending on it, a tag on a boundary edge,
+// vertex sharpness at boundary vertices of 1 and 2 faces); lines through
+// valence 5 and 3, segments from valence 6, three spokes at valence 5;
+// Chaikin with several values at a vertex (dyadic; five non-dyadic, whose
+// float sums depend on Sdc's order), next to an infinitely sharp edge, and a
+// value that grows (0.75 next to 5); a torus loop crossed by an open line
+// and a cube corner of three values.
+// Criteria, both modes:
 //   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
 //   - normals: angle(N_ccs, du x dv) <= 1e-9 rad where OpenSubdiv's limit
 //     tangents are exact: smooth interior vertices of valence 4 and crease
@@ -46,20 +76,28 @@
 //     eigenvalues, by subspace iteration): ccsmooth's N there must be within
 //     1e-9 rad of the latter (its sector normals at (2^-40, 2^-40) were
 //     ~1e-5 rad off at valence 6 before darts took their exact plane;
-//     --no-check-dart-normals only reports it). The same construction at smooth vertices must
-//     reproduce Limit and its tangent plane (a self-check of the matrix);
+//     --no-check-dart-normals only reports it). The same construction at
+//     smooth vertices must reproduce Limit and its tangent plane (a
+//     self-check of the matrix);
 //   - corners: `t corner` vertices given as corner_vertices and as
 //     sharp_vertices (sharpness 10, 11 or 1e6) give equal P and N, bit for
-//     bit; sharpness-0 crease tags change nothing, bit for bit;
+//     bit (semi mode: the infinite ones); sharpness-0 crease tags change
+//     nothing, bit for bit; semi mode: ccs_topology_build (no positions) +
+//     ccs_surface_update gives the plain build's P and N, bit for bit;
 //   - errors: a crease that is no edge, a repeated crease, negative, NaN or
 //     infinite sharpness give ccs_status_invalid_crease naming the edge
 //     (err.edge_v0/edge_v1); a repeated or negative sharp vertex
-//     ccs_status_invalid_crease naming it (err.vertex); semi-sharp edge or
-//     vertex values ccs_status_semi_sharp_not_supported.
+//     ccs_status_invalid_crease naming it (err.vertex); crease_method 2
+//     ccs_status_invalid_argument; semi-sharp edge and vertex values and
+//     Chaikin build (ccs_status_ok).
 //
-// --debug-perturb drops the first crease from ccsmooth's mesh (not from
-// OpenSubdiv's): the test must then fail (test_osd_creases_fails). --quick:
-// synthetic cases only. --no-check-dart-normals: N at darts only reported.
+// --debug-perturb changes ccsmooth's mesh only (not OpenSubdiv's): in semi
+// mode the first semi-sharp value (edge, else vertex) is raised by 0.25,
+// else the first crease is dropped; the test must then fail
+// (test_osd_creases_fails; every semi-sharp run fails but catmark_edgeonly's
+// in edge+corner mode, whose semi-sharp vertices are boundary corners
+// there). --quick: synthetic cases only. --no-check-dart-normals: N at darts
+// only reported.
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyLevel.h>
@@ -91,15 +129,17 @@ namespace {
 const double pos_tol = 1e-12, nrm_tol = 1e-9, conv_tol = 1e-16;
 int failures = 0;
 bool perturb = false, quick = false, check_dart_normals = true;
-double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
-       g_worst_next_level = 0, g_worst_selfcheck_n = 0, g_worst_dart_n = 0;
-int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
-int g_semi_runs = 0, g_semi_points = 0, g_semi_meshes = 0, g_semi_skipped = 0;
+// Figures of the infinitely sharp (0) and the semi-sharp (1) runs.
+struct Stats {
+    double worst_p, worst_n, worst_n_unchecked, worst_dart_osd, worst_selfcheck, worst_next_level, worst_selfcheck_n,
+        worst_dart_n;
+    int points, darts, runs, selfchecks;
+} g_stats[2];
+int g_semi_meshes = 0, g_semi_skipped = 0;
 // OpenSubdiv's uniform refinement of a file mesh in semi mode is skipped above
 // this many faces at level L (it holds every level: catmark_single_crease,
 // 5.2e6 at L = 8, takes 3 GB and 7 s a run), as in test_osd_bf_crease.
 const double max_faces_at_L = 6e6;
-double g_semi_worst_p = 0, g_semi_worst_n = 0;
 
 double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 double dist3(const double *a, const double *b) {
@@ -571,8 +611,8 @@ void run_case(const Case &c, bool ec, int level, int method = ccs_crease_uniform
     Built b;
     ccs_error err;
     ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, method, b, &err);
-    ++g_runs;
-    if (c.semi) ++g_semi_runs;
+    Stats &S = g_stats[c.semi ? 1 : 0];
+    ++S.runs;
     if (st != ccs_status_ok) {
         std::printf("%-30s %-11s ccs_surface_build: %s (%s)  FAIL\n", c.name.c_str(), mode, ccs_status_string(st),
                     err.message);
@@ -664,8 +704,8 @@ void run_case(const Case &c, bool ec, int level, int method = ccs_crease_uniform
                 double on[3];
                 cross3(ldu[i].p, ldv[i].p, on);
                 double sa = rl.normal_ok ? line_angle(rl.normal, on) : 10;
-                g_worst_selfcheck = std::max(g_worst_selfcheck, dev);
-                g_worst_selfcheck_n = std::max(g_worst_selfcheck_n, sa);
+                S.worst_selfcheck = std::max(S.worst_selfcheck, dev);
+                S.worst_selfcheck_n = std::max(S.worst_selfcheck_n, sa);
                 if (!(dev <= pos_tol) || !(sa <= nrm_tol)) {
                     std::printf("  %s %s: self-check vertex %d: 1-ring limit %.3g from Limit, normal %.3g rad from "
                                 "du x dv  FAIL\n", c.name.c_str(), mode, i, dev, sa);
@@ -694,21 +734,16 @@ void run_case(const Case &c, bool ec, int level, int method = ccs_crease_uniform
     check_equal_variants(c, ec, method, smp, e, mode, bad);
     double next_level =
         dart_ids.empty() ? 0 : check_darts_next_level(c, ec, method, level, dart_ids, dart_limits, diag, bad);
-    g_worst_next_level = std::max(g_worst_next_level, next_level);
+    S.worst_next_level = std::max(S.worst_next_level, next_level);
     failures += bad;
-    g_points += n;
-    g_darts += darts;
-    g_selfchecks += selfchecks;
-    g_worst_p = std::max(g_worst_p, worst_p);
-    g_worst_n = std::max(g_worst_n, worst_n);
-    if (c.semi) {
-        g_semi_points += n;
-        g_semi_worst_p = std::max(g_semi_worst_p, worst_p);
-        g_semi_worst_n = std::max(g_semi_worst_n, worst_n);
-    }
-    g_worst_n_unchecked = std::max(g_worst_n_unchecked, worst_nu);
-    g_worst_dart_osd = std::max(g_worst_dart_osd, worst_dart_osd);
-    g_worst_dart_n = std::max(g_worst_dart_n, worst_n_dart_ring);
+    S.points += n;
+    S.darts += darts;
+    S.selfchecks += selfchecks;
+    S.worst_p = std::max(S.worst_p, worst_p);
+    S.worst_n = std::max(S.worst_n, worst_n);
+    S.worst_n_unchecked = std::max(S.worst_n_unchecked, worst_nu);
+    S.worst_dart_osd = std::max(S.worst_dart_osd, worst_dart_osd);
+    S.worst_dart_n = std::max(S.worst_dart_n, worst_n_dart_ring);
     char dart_note[320] = "";
     if (darts)
         std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e; "
@@ -1283,16 +1318,24 @@ int main(int argc, char **argv) {
         for (int method = 0; method < 2; ++method)
             for (int ec = 0; ec < (closed(semi[i]) ? 1 : 2); ++ec)
                 run_case(semi[i], ec == 0, semi_level(semi[i]), method);
-    std::printf("test_osd_creases: %d meshes + %d synthetic cases, %d runs (both boundary modes), %d points (%d darts): "
-                "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked), at darts against the 1-ring "
-                "%.2e rad; OSD Limit at darts off by up to %.2e of the diagonal; 1-ring at %d smooth vertices within "
-                "%.2e of Limit and %.2e rad of its tangents, at darts across levels %.2e; %d failures\n",
-                meshes, (int)syn.size(), g_runs, g_points, g_darts, g_worst_p, g_worst_n, g_worst_n_unchecked,
-                g_worst_dart_n, g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_selfcheck_n,
-                g_worst_next_level, failures);
-    std::printf("test_osd_creases semi-sharp: %d meshes (%d skipped) + %d synthetic cases, %d runs (both methods and "
-                "boundary modes), %d points: max |dP|/diag %.2e, max normal angle %.2e rad\n",
-                g_semi_meshes, g_semi_skipped, (int)semi.size(), g_semi_runs, g_semi_points, g_semi_worst_p,
-                g_semi_worst_n);
+    for (int k = 0; k < 2; ++k) {
+        const Stats &S = g_stats[k];
+        char what[160];
+        if (k == 0)
+            std::snprintf(what, sizeof what, "%d meshes + %d synthetic cases, %d runs (both boundary modes)", meshes,
+                          (int)syn.size(), S.runs);
+        else
+            std::snprintf(what, sizeof what, "%d meshes (%d skipped) + %d synthetic cases, %d runs (both crease "
+                          "methods and, unless closed, boundary modes)", g_semi_meshes, g_semi_skipped,
+                          (int)semi.size(), S.runs);
+        std::printf("test_osd_creases%s: %s, %d points (%d darts): max |dP|/diag %.2e, max normal angle %.2e rad "
+                    "(%.2e where not checked), at darts against the 1-ring %.2e rad; OSD Limit at darts off by up to "
+                    "%.2e of the diagonal; 1-ring at %d smooth vertices within %.2e of Limit and %.2e rad of its "
+                    "tangents, at darts across levels %.2e\n",
+                    k ? " semi-sharp" : "", what, S.points, S.darts, S.worst_p, S.worst_n, S.worst_n_unchecked,
+                    S.worst_dart_n, S.worst_dart_osd, S.selfchecks, S.worst_selfcheck, S.worst_selfcheck_n,
+                    S.worst_next_level);
+    }
+    std::printf("test_osd_creases: %d failures\n", failures);
     return failures || (!quick && (meshes < 10 || g_semi_meshes < 10)) ? 1 : 0;
 }
