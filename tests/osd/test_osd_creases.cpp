@@ -48,8 +48,8 @@
 // valence 5 and 3, segments from valence 6, three spokes at valence 5;
 // Chaikin with several values at a vertex (dyadic; five non-dyadic, whose
 // float sums depend on Sdc's order), next to an infinitely sharp edge, and a
-// value that grows (0.75 next to 5); a torus loop crossed by an open line
-// and a cube corner of three values.
+// value that grows (0.75 next to 5); a torus loop crossed by an open line,
+// a cube corner of three values, a prism (a pentagon, triangles).
 // Criteria, both modes:
 //   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
 //   - normals: angle(N_ccs, du x dv) <= 1e-9 rad where OpenSubdiv's limit
@@ -1207,12 +1207,40 @@ std::vector<Case> synthetic_semi() {
     }
     {   // closed: a loop and a crossing open line on a torus (4 semi-sharp
         // edges at the crossing), a cube corner of three values and a
-        // sharp vertex of valence 3
+        // sharp vertex of valence 3; a prism with a pentagon and triangles
         Torus t = make_torus(8, 6, "syn_semi_torus");
         for (int j = 0; j < 6; ++j) add_edge(t.c, t.at(2, j), t.at(2, j + 1), 2.5);
         for (int i = 1; i < 5; ++i) add_edge(t.c, t.at(i, 1), t.at(i + 1, 1), 1.5);
         t.c.semi = true;
         out.push_back(t.c);
+        Case p;   // a pentagonal prism: n-gons at level 0 (and a triangle cap)
+        p.name = "syn_semi_prism";
+        p.nv = 11;
+        const double pi = 3.14159265358979323846;
+        for (int z = 0; z < 2; ++z)
+            for (int k = 0; k < 5; ++k) {
+                p.pos.push_back(std::cos(2 * pi * k / 5) * (1 + 0.1 * z));
+                p.pos.push_back(std::sin(2 * pi * k / 5));
+                p.pos.push_back(1.5 * z + 0.05 * k);
+            }
+        p.pos.push_back(0.1); p.pos.push_back(0.2); p.pos.push_back(2.3);   // apex over the top
+        p.sizes.push_back(5);
+        for (int k = 4; k >= 0; --k) p.verts.push_back(k);   // bottom, facing down
+        for (int k = 0; k < 5; ++k) {
+            int q[4] = {k, (k + 1) % 5, 5 + (k + 1) % 5, 5 + k};
+            p.sizes.push_back(4);
+            p.verts.insert(p.verts.end(), q, q + 4);
+        }
+        for (int k = 0; k < 4; ++k) {   // the top: four triangles to the apex, one quad
+            int t[3] = {5 + k, 5 + k + 1, 10};
+            p.sizes.push_back(3);
+            p.verts.insert(p.verts.end(), t, t + 3);
+        }
+        p.sizes.push_back(3);
+        { int t[3] = {9, 5, 10}; p.verts.insert(p.verts.end(), t, t + 3); }
+        add_edge(p, 0, 1, 1.5); add_edge(p, 1, 6, 0.5); add_edge(p, 6, 10, 2.25); add_edge(p, 7, 8, 10);
+        add_vertex(p, 3, 2.25); add_vertex(p, 10, 0.75);
+        out.push_back(p);
         Case c = make_cube("syn_semi_cube");
         add_edge(c, 0, 1, 0.5); add_edge(c, 0, 3, 1.5); add_edge(c, 0, 4, 2.25);
         add_vertex(c, 6, 1.5);
