@@ -46,8 +46,10 @@
 // boundary (a spoke into it, an edge ending on it, a tag on a boundary edge,
 // vertex sharpness at boundary vertices of 1 and 2 faces); lines through
 // valence 5 and 3, segments from valence 6, three spokes at valence 5;
-// Chaikin with several values at a vertex (dyadic; five non-dyadic, whose
-// float sums depend on Sdc's order), next to an infinitely sharp edge, and a
+// Chaikin with several values at a vertex (dyadic; non-dyadic, whose float
+// sums depend on Sdc's order: five at a smooth vertex, four on both sides of
+// an infinitely sharp line, four at a dart), next to an infinitely sharp
+// edge, and a
 // value that grows (0.75 next to 5); a torus loop crossed by an open line,
 // a cube corner of three values, a prism (a pentagon, triangles).
 // Criteria, both modes:
@@ -1198,6 +1200,21 @@ std::vector<Case> synthetic_semi() {
         static const double nd[5] = {0.3, 1.7, 2.9, 0.9, 2.2};
         for (int k = 0; k < 5; ++k) e.spoke(k, 0, 1, nd[k]);
         out.push_back(e.c);
+        // non-dyadic values on both sides of an infinitely sharp line (the
+        // sum spans the two copies of the cut vertex) and at a dart
+        Disk h = make_disk(6, 3, "syn_chaikin_nondyadic_cut_v6");
+        h.spoke(1, 0, 1, 0.3); h.spoke(2, 0, 2, 1.7); h.spoke(4, 0, 1, 2.9); h.spoke(5, 0, 2, 0.9);
+        h.spoke(0, 0, 3, 10); h.spoke(3, 0, 3, 10);
+        out.push_back(h.c);
+        Disk k = make_disk(5, 3, "syn_chaikin_nondyadic_dart_v5");
+        k.spoke(1, 0, 1, 2.2); k.spoke(2, 0, 2, 0.7); k.spoke(3, 0, 1, 1.3); k.spoke(4, 0, 1, 2.6);
+        k.spoke(0, 0, 2, 10);
+        out.push_back(k.c);
+        Disk l = make_disk(4, 3, "syn_chaikin_nondyadic_cut_v4");   // off the centre too
+        l.spoke(1, 0, 1, 0.7); l.spoke(3, 0, 1, 1.9); l.spoke(0, 0, 3, 10); l.spoke(2, 0, 3, 10);
+        add_edge(l.c, l.at(0, 1, 0), l.at(0, 1, 1), 2.3); add_edge(l.c, l.at(3, 1, 0), l.at(3, 1, 1), 0.6);
+        add_edge(l.c, l.at(3, 0, 1), l.at(3, 1, 1), 1.1);
+        out.push_back(l.c);
         Disk f = make_disk(4, 3, "syn_chaikin_with_crease");
         f.spoke(1, 0, 2, 0.75); f.spoke(2, 0, 2, 2.25); f.spoke(3, 0, 1, 1.25); f.spoke(0, 0, 3, 10);
         out.push_back(f.c);
