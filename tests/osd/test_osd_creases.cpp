@@ -1073,6 +1073,36 @@ std::vector<Case> synthetic() {
     return out;
 }
 
+// The same surface under another numbering: vertices and faces permuted
+// (a fixed pseudo-random order) and each face's vertex list rotated. Sdc
+// sums a vertex's float sharpness values in an order that starts from its
+// lowest-numbered face, so the sums change with the numbering.
+Case renumbered(const Case &c, unsigned seed, const std::string &name) {
+    Case r(c);
+    r.name = name;
+    std::vector<int> vperm(c.nv), fperm(c.sizes.size());
+    for (int i = 0; i < c.nv; ++i) vperm[i] = i;
+    for (size_t f = 0; f < fperm.size(); ++f) fperm[f] = (int)f;
+    unsigned x = seed;
+    for (int i = c.nv - 1; i > 0; --i) { x = x * 1103515245u + 12345u; std::swap(vperm[i], vperm[(x >> 8) % (i + 1)]); }
+    for (int i = (int)fperm.size() - 1; i > 0; --i) { x = x * 1103515245u + 12345u; std::swap(fperm[i], fperm[(x >> 8) % (i + 1)]); }
+    std::vector<int> offs(c.sizes.size() + 1, 0);
+    for (size_t f = 0; f < c.sizes.size(); ++f) offs[f + 1] = offs[f] + c.sizes[f];
+    for (int i = 0; i < c.nv; ++i)
+        for (int k = 0; k < 3; ++k) r.pos[3 * vperm[i] + k] = c.pos[3 * i + k];
+    r.sizes.clear();
+    r.verts.clear();
+    for (size_t q = 0; q < fperm.size(); ++q) {   // new face q is old face fperm[q]
+        int f = fperm[q], n = c.sizes[f], rot = (int)(q % n);
+        r.sizes.push_back(n);
+        for (int k = 0; k < n; ++k) r.verts.push_back(vperm[c.verts[offs[f] + (k + rot) % n]]);
+    }
+    for (size_t i = 0; i < r.creases.size(); ++i) r.creases[i] = vperm[c.creases[i]];
+    for (size_t i = 0; i < r.corners.size(); ++i) r.corners[i] = vperm[c.corners[i]];
+    for (size_t i = 0; i < r.zero_tags.size(); ++i) r.zero_tags[i] = vperm[c.zero_tags[i]];
+    return r;
+}
+
 // Semi-sharp cases (semi mode; 10 = infinitely sharp). Chaikin equals
 // uniform along a line of one value, so several cases vary it.
 std::vector<Case> synthetic_semi() {
@@ -1264,6 +1294,10 @@ std::vector<Case> synthetic_semi() {
         c.semi = true;
         out.push_back(c);
     }
+    for (size_t i = 0, n = out.size(); i < n; ++i)   // the non-dyadic sums under two other numberings
+        if (out[i].name.find("nondyadic") != std::string::npos)
+            for (unsigned seed = 1; seed <= 2; ++seed)
+                out.push_back(renumbered(out[i], seed, out[i].name + (seed == 1 ? "_renum1" : "_renum2")));
     for (size_t i = 0; i < out.size(); ++i) out[i].semi = true;
     return out;
 }
