@@ -48,8 +48,8 @@
 // valence 5 and 3, segments from valence 6, three spokes at valence 5;
 // Chaikin with several values at a vertex (dyadic; non-dyadic, whose float
 // sums depend on Sdc's order: five at a smooth vertex, four on both sides of
-// an infinitely sharp line, four at a dart), next to an infinitely sharp
-// edge, and a
+// an infinitely sharp line, four at a dart; each also renumbered twice),
+// next to an infinitely sharp edge, and a
 // value that grows (0.75 next to 5); a torus loop crossed by an open line,
 // a cube corner of three values, a prism (a pentagon, triangles).
 // Criteria, both modes:
