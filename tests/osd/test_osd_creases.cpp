@@ -49,9 +49,9 @@
 // Chaikin with several values at a vertex (dyadic; non-dyadic, whose float
 // sums depend on Sdc's order: five at a smooth vertex, four on both sides of
 // an infinitely sharp line, four at a dart; each also renumbered twice),
-// next to an infinitely sharp edge, and a
-// value that grows (0.75 next to 5); a torus loop crossed by an open line,
-// a cube corner of three values, a prism (a pentagon, triangles).
+// next to an infinitely sharp edge, and a value that grows (0.75 next to
+// 5); a torus loop crossed by an open line, a cube corner of three values,
+// a prism (a pentagon, triangles).
 // Criteria, both modes:
 //   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
 //   - normals: angle(N_ccs, du x dv) <= 1e-9 rad where OpenSubdiv's limit
