@@ -1,17 +1,31 @@
-// Infinitely sharp creases (issue 18): plain Catmull-Clark
-// (ccs_rule_catmull_clark) with ccs_mesh.crease_* / sharp_vertices against
-// OpenSubdiv, as test_osd_boundary does for open meshes: Far::TopologyRefiner
-// (Sdc CATMARK, the same creases and corners as Sdc::Crease::SHARPNESS_INFINITE)
-// refined uniformly to level L, positions interpolated with PrimvarRefiner and
-// pushed to the limit with PrimvarRefiner::Limit; every refined vertex is
-// mapped to (ptex face, u, v) through the parent/child relations
-// (osd_common.h) and ccsmooth is evaluated there.
+// Creases (issue 18): plain Catmull-Clark (ccs_rule_catmull_clark) with
+// ccs_mesh.crease_* / sharp_vertices / crease_method against OpenSubdiv, as
+// test_osd_boundary does for open meshes: Far::TopologyRefiner (Sdc CATMARK,
+// the same creases and corners) refined uniformly to level L, positions
+// interpolated with PrimvarRefiner and pushed to the limit with
+// PrimvarRefiner::Limit; every refined vertex is mapped to (ptex face, u, v)
+// through the parent/child relations (osd_common.h) and ccsmooth is
+// evaluated there. Two modes:
+//   - infinitely sharp: every tag made infinitely sharp, L = 3 (2 above
+//     1000 face corners), both boundary modes;
+//   - semi-sharp: the tags as given (sharpness values are floats in Sdc;
+//     ccsmooth gets the same floats as doubles), both crease methods
+//     (ccs_crease_uniform / CREASE_UNIFORM, ccs_crease_chaikin /
+//     CREASE_CHAIKIN) and both boundary modes (one for closed meshes, where
+//     they agree). L = max(3, ceil(max semi-sharp s) + 2): each level lowers
+//     the largest value by at least 1 under either method, so at L every
+//     sharpness is 0 or infinite, Limit's rules are those of the infinitely
+//     sharp mode and the same criteria apply. Above 60000 vertices at L only
+//     the vertices that are not smooth, regular and interior and every
+//     stride-th other one are compared. File meshes above 6e6 faces at L
+//     are skipped (none today: catmark_single_crease, 5.2e6 at L = 8, takes
+//     3 GB).
 //
-// Cases: every manifold mesh of tests/data/meshes with `t crease` or
-// `t corner` tags (no holes, no hierarchical edits, no interior vertex of 2
-// faces), every tag made infinitely sharp whatever its value (semi-sharp
-// files become infinitely sharp cases; tags on pairs that are no edge are
-// dropped, repeated ones kept once), and synthetic meshes (synthetic()):
+// Infinitely sharp cases: every manifold mesh of tests/data/meshes with
+// `t crease` or `t corner` tags (no holes, no hierarchical edits, no
+// interior vertex of 2 faces; tags on pairs that are no edge are dropped,
+// repeated ones kept once, the last value counting), and synthetic meshes
+// (synthetic()):
 // crease lines through regular vertices and through vertices of valence 3, 5
 // and 6, closed loops on a torus and a cube, corners of 3 and 4 creases, a
 // crease turning at a vertex (one face on one side), creases ending at a
@@ -21,6 +35,24 @@
 // VTX_BOUNDARY_EDGE_ONLY, ccs_boundary_edge_and_corner / EDGE_AND_CORNER).
 // ccsmooth gets the crease sharpness as 10, 12.5 or 1000 in turn (all
 // infinite), OpenSubdiv 10.
+// Semi-sharp cases: those of the files with a value in (0, 10) (16 today),
+// and synthetic_semi(): lines and single edges of s = 0.5, 1, 2.5, 5 and
+// 5.5 (L = 8), lines of varying values; vertex sharpness at valence 4 and 5,
+// on an infinitely sharp and on a semi-sharp crease; semi-sharp edges ending
+// on an infinitely sharp line on one side only (along a spoke, one edge,
+// valence 5, across a regular crease vertex), on both sides (where
+// Chaikin's mean spans the line), joining two lines, continuing one (a
+// dart once decayed) and ending at a dart (also at valence 5); next to a
+// boundary (a spoke into it, an edge ending on it, a tag on a boundary edge,
+// vertex sharpness at boundary vertices of 1 and 2 faces); lines through
+// valence 5 and 3, segments from valence 6, three spokes at valence 5;
+// Chaikin with several values at a vertex (dyadic; non-dyadic, whose float
+// sums depend on Sdc's order: five at a smooth vertex, four on both sides of
+// an infinitely sharp line, four at a dart; each also renumbered twice),
+// next to an infinitely sharp edge, and a value that grows (0.75 next to
+// 5); a torus loop crossed by an open line, a cube corner of three values,
+// a prism (a pentagon, triangles).
+// Criteria, both modes:
 //   - positions: |P_ccs - P_osd| <= 1e-12 x bounding-box diagonal;
 //   - normals: angle(N_ccs, du x dv) <= 1e-9 rad where OpenSubdiv's limit
 //     tangents are exact: smooth interior vertices of valence 4 and crease
@@ -46,20 +78,28 @@
 //     eigenvalues, by subspace iteration): ccsmooth's N there must be within
 //     1e-9 rad of the latter (its sector normals at (2^-40, 2^-40) were
 //     ~1e-5 rad off at valence 6 before darts took their exact plane;
-//     --no-check-dart-normals only reports it). The same construction at smooth vertices must
-//     reproduce Limit and its tangent plane (a self-check of the matrix);
+//     --no-check-dart-normals only reports it). The same construction at
+//     smooth vertices must reproduce Limit and its tangent plane (a
+//     self-check of the matrix);
 //   - corners: `t corner` vertices given as corner_vertices and as
 //     sharp_vertices (sharpness 10, 11 or 1e6) give equal P and N, bit for
-//     bit; sharpness-0 crease tags change nothing, bit for bit;
+//     bit (semi mode: the infinite ones); sharpness-0 crease tags change
+//     nothing, bit for bit; semi mode: ccs_topology_build (no positions) +
+//     ccs_surface_update gives the plain build's P and N, bit for bit;
 //   - errors: a crease that is no edge, a repeated crease, negative, NaN or
 //     infinite sharpness give ccs_status_invalid_crease naming the edge
 //     (err.edge_v0/edge_v1); a repeated or negative sharp vertex
-//     ccs_status_invalid_crease naming it (err.vertex); semi-sharp edge or
-//     vertex values ccs_status_semi_sharp_not_supported.
+//     ccs_status_invalid_crease naming it (err.vertex); crease_method 2
+//     ccs_status_invalid_argument; semi-sharp edge and vertex values and
+//     Chaikin build (ccs_status_ok).
 //
-// --debug-perturb drops the first crease from ccsmooth's mesh (not from
-// OpenSubdiv's): the test must then fail (test_osd_creases_fails). --quick:
-// synthetic cases only. --no-check-dart-normals: N at darts only reported.
+// --debug-perturb changes ccsmooth's mesh only (not OpenSubdiv's): in semi
+// mode the first semi-sharp value (edge, else vertex) is raised by 0.25,
+// else the first crease is dropped; the test must then fail
+// (test_osd_creases_fails; every semi-sharp run fails but catmark_edgeonly's
+// in edge+corner mode, whose semi-sharp vertices are boundary corners
+// there). --quick: synthetic cases only. --no-check-dart-normals: N at darts
+// only reported.
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyLevel.h>
@@ -71,6 +111,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -90,9 +131,17 @@ namespace {
 const double pos_tol = 1e-12, nrm_tol = 1e-9, conv_tol = 1e-16;
 int failures = 0;
 bool perturb = false, quick = false, check_dart_normals = true;
-double g_worst_p = 0, g_worst_n = 0, g_worst_n_unchecked = 0, g_worst_dart_osd = 0, g_worst_selfcheck = 0,
-       g_worst_next_level = 0, g_worst_selfcheck_n = 0, g_worst_dart_n = 0;
-int g_points = 0, g_darts = 0, g_runs = 0, g_selfchecks = 0;
+// Figures of the infinitely sharp (0) and the semi-sharp (1) runs.
+struct Stats {
+    double worst_p, worst_n, worst_n_unchecked, worst_dart_osd, worst_selfcheck, worst_next_level, worst_selfcheck_n,
+        worst_dart_n;
+    int points, darts, runs, selfchecks;
+} g_stats[2];
+int g_semi_meshes = 0, g_semi_skipped = 0;
+// OpenSubdiv's uniform refinement of a file mesh in semi mode is skipped above
+// this many faces at level L (it holds every level: catmark_single_crease,
+// 5.2e6 at L = 8, takes 3 GB and 7 s a run), as in test_osd_bf_crease.
+const double max_faces_at_L = 6e6;
 
 double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 double dist3(const double *a, const double *b) {
@@ -110,7 +159,9 @@ double line_angle(const double *a, const double *b) {
     return std::atan2(norm3(c), std::fabs(dot));
 }
 
-// A mesh with infinitely sharp edges (pairs) and vertices.
+// A mesh with sharp edges (pairs) and vertices: infinitely sharp, or (semi)
+// with the sharpness values given, each a float (OpenSubdiv's type) held
+// exactly in a double.
 struct Case {
     std::string name;
     int nv;
@@ -119,7 +170,48 @@ struct Case {
     std::vector<int> creases;   // 2 per crease
     std::vector<int> corners;
     std::vector<int> zero_tags; // 2 per edge tagged with sharpness 0 (smooth)
+    bool semi;                  // csharp / vsharp as given, else all infinite
+    std::vector<double> csharp; // 1 per crease (semi only)
+    std::vector<double> vsharp; // 1 per corner (semi only); >= 10 infinite
+    Case() : nv(0), semi(false) {}
 };
+
+double fl(double s) { return (double)(float)s; }
+
+// Uniform refinement level: at least 3, and in semi mode deep enough that
+// every semi-sharp value has decayed (each level lowers the largest by at
+// least 1, both methods), so that Limit's rules there are those of the
+// infinitely sharp case.
+int semi_level(const Case &c) {
+    double mx = 0;
+    for (size_t i = 0; i < c.csharp.size(); ++i)
+        if (c.csharp[i] < CCS_SHARPNESS_INFINITE) mx = std::max(mx, c.csharp[i]);
+    for (size_t i = 0; i < c.vsharp.size(); ++i)
+        if (c.vsharp[i] < CCS_SHARPNESS_INFINITE) mx = std::max(mx, c.vsharp[i]);
+    return std::max(3, (int)std::ceil(mx) + 2);
+}
+
+// No boundary edge: both boundary modes give the same surface, and a semi
+// mode case runs in one.
+bool closed(const Case &c) {
+    std::map<std::pair<int, int>, int> uses;
+    for (size_t f = 0, o = 0; f < c.sizes.size(); o += c.sizes[f++])
+        for (int k = 0; k < c.sizes[f]; ++k) {
+            int a = c.verts[o + k], b = c.verts[o + (k + 1) % c.sizes[f]];
+            ++uses[std::make_pair(std::min(a, b), std::max(a, b))];
+        }
+    for (std::map<std::pair<int, int>, int>::iterator it = uses.begin(); it != uses.end(); ++it)
+        if (it->second != 2) return false;
+    return true;
+}
+
+bool has_semi(const Case &c) {
+    for (size_t i = 0; i < c.csharp.size(); ++i)
+        if (c.csharp[i] > 0 && c.csharp[i] < CCS_SHARPNESS_INFINITE) return true;
+    for (size_t i = 0; i < c.vsharp.size(); ++i)
+        if (c.vsharp[i] > 0 && c.vsharp[i] < CCS_SHARPNESS_INFINITE) return true;
+    return false;
+}
 
 double diagonal(const Case &c) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -133,16 +225,22 @@ double diagonal(const Case &c) {
 
 // ---------------------------------------------------------------- OpenSubdiv
 
-Far::TopologyRefiner *make_osd(const Case &c, bool ec) {
+Far::TopologyRefiner *make_osd(const Case &c, bool ec, int method = ccs_crease_uniform) {
     Sdc::Options opts;
     opts.SetVtxBoundaryInterpolation(ec ? Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER
                                         : Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    opts.SetCreasingMethod(method == ccs_crease_chaikin ? Sdc::Options::CREASE_CHAIKIN
+                                                        : Sdc::Options::CREASE_UNIFORM);
     opts.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
     std::vector<int> pairs(c.creases);
     std::vector<float> cw(c.creases.size() / 2, Sdc::Crease::SHARPNESS_INFINITE);
+    if (c.semi)
+        for (size_t i = 0; i < cw.size(); ++i) cw[i] = (float)c.csharp[i];
     pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
     cw.resize(pairs.size() / 2, 0.0f);
     std::vector<float> vw(c.corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
+    if (c.semi)
+        for (size_t i = 0; i < vw.size(); ++i) vw[i] = (float)c.vsharp[i];
     Far::TopologyDescriptor desc;
     desc.numVertices = c.nv;
     desc.numFaces = (int)c.sizes.size();
@@ -302,7 +400,13 @@ RingLimit ring_limit(const Far::TopologyLevel &lev, const std::vector<Pt> &pts, 
     std::vector<double> S(m * m), T(m * m);
     for (int j = 0; j < m; ++j)
         for (int k = 0; k < m; ++k) S[j * m + k] = dst[child[j]].w[k];
-    r.normal_ok = ring_normal(S, m, ring.pos, r.normal);
+    // the tangents y.x (sum y = 0) from positions relative to v: at deep
+    // levels the 1-ring is small next to its coordinates, and the
+    // cancellation would keep the normal from settling
+    std::vector<double> rel(ring.pos);
+    for (int j = 0; j < m; ++j)
+        for (int k = 0; k < 3; ++k) rel[3 * j + k] -= ring.pos[k];
+    r.normal_ok = ring_normal(S, m, rel, r.normal);
     double prev[3] = {pts[v].p[0], pts[v].p[1], pts[v].p[2]};
     for (int it = 1; it <= 40; ++it) {
         for (int j = 0; j < m; ++j)
@@ -347,24 +451,50 @@ bool crease_span(const Far::TopologyLevel &lev, int v, int &first_face, int &spa
 // ------------------------------------------------------------------ ccsmooth
 
 struct Built {
-    std::vector<double> mem;
+    std::vector<double> mem, topo_mem;
     ccs_surface *s;
 };
 
 enum CornerForm { CORNERS_AS_CORNERS, CORNERS_AS_SHARP };
 
-ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, Built &b, ccs_error *err) {
+bool infinite(double s) { return s >= CCS_SHARPNESS_INFINITE; }
+
+// Semi mode: the values as given, infinitely sharp corners as
+// corner_vertices (or, CORNERS_AS_SHARP, as sharp_vertices of sharpness 10,
+// 11 or 1e6), the others as sharp_vertices. --debug-perturb: in semi mode
+// the first semi-sharp value (edge, else vertex) is raised by 0.25 in
+// ccsmooth's mesh only, else the first crease is dropped.
+// update: through ccs_topology_build (positions not given) and
+// ccs_surface_update instead of ccs_surface_build.
+ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, int method, Built &b, ccs_error *err,
+                 bool update = false) {
     static const double esharp[3] = {10.0, 12.5, 1000.0}, vsharp[3] = {10.0, 11.0, 1e6};
     std::vector<int> pairs(c.creases);
-    if (perturb && pairs.size() >= 2) pairs.erase(pairs.begin(), pairs.begin() + 2);
     std::vector<double> sh;
-    for (size_t i = 0; i < pairs.size() / 2; ++i) sh.push_back(esharp[i % 3]);
+    for (size_t i = 0; i < pairs.size() / 2; ++i) sh.push_back(c.semi ? c.csharp[i] : esharp[i % 3]);
+    std::vector<int> cv, sv;
+    std::vector<double> vs;
+    for (size_t i = 0; i < c.corners.size(); ++i) {
+        bool inf = !c.semi || infinite(c.vsharp[i]);
+        if (inf && cf == CORNERS_AS_CORNERS) {
+            cv.push_back(c.corners[i]);
+        } else {
+            sv.push_back(c.corners[i]);
+            vs.push_back(inf ? vsharp[i % 3] : c.vsharp[i]);
+        }
+    }
+    if (perturb) {
+        bool done = false;
+        for (size_t i = 0; c.semi && i < sh.size() && !done; ++i)
+            if (sh[i] > 0 && !infinite(sh[i])) { sh[i] += sh[i] < 9 ? 0.25 : -0.25; done = true; }
+        for (size_t i = 0; c.semi && i < vs.size() && !done; ++i)
+            if (vs[i] > 0 && !infinite(vs[i])) { vs[i] += vs[i] < 9 ? 0.25 : -0.25; done = true; }
+        if (!done && pairs.size() >= 2) { pairs.erase(pairs.begin(), pairs.begin() + 2); sh.erase(sh.begin()); }
+    }
     if (with_zero) {
         pairs.insert(pairs.end(), c.zero_tags.begin(), c.zero_tags.end());
         sh.resize(pairs.size() / 2, 0.0);
     }
-    std::vector<double> vs;
-    for (size_t i = 0; i < c.corners.size(); ++i) vs.push_back(vsharp[i % 3]);
     ccs_mesh m;
     std::memset(&m, 0, sizeof m);
     m.vertex_count = c.nv; m.positions = &c.pos[0];
@@ -373,21 +503,30 @@ ccs_status build(const Case &c, bool ec, CornerForm cf, bool with_zero, Built &b
     m.crease_count = (int)sh.size();
     m.crease_vertices = pairs.empty() ? 0 : &pairs[0];
     m.crease_sharpness = sh.empty() ? 0 : &sh[0];
-    if (cf == CORNERS_AS_CORNERS) {
-        m.corner_count = (int)c.corners.size();
-        m.corner_vertices = c.corners.empty() ? 0 : &c.corners[0];
-    } else {
-        m.sharp_vertex_count = (int)c.corners.size();
-        m.sharp_vertices = c.corners.empty() ? 0 : &c.corners[0];
-        m.vertex_sharpness = vs.empty() ? 0 : &vs[0];
-    }
+    m.corner_count = (int)cv.size();
+    m.corner_vertices = cv.empty() ? 0 : &cv[0];
+    m.sharp_vertex_count = (int)sv.size();
+    m.sharp_vertices = sv.empty() ? 0 : &sv[0];
+    m.vertex_sharpness = vs.empty() ? 0 : &vs[0];
+    m.crease_method = method;
     ccs_scheme cc = {ccs_rule_catmull_clark, 0};
     size_t bound = 0;
     std::memset(err, 0, sizeof *err);
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
     if (st != ccs_status_ok) return st;
     b.mem.assign(bound / 8 + 1, 0.0);
-    return ccs_surface_build(&m, &cc, &b.mem[0], bound, &b.s, err);
+    if (!update) return ccs_surface_build(&m, &cc, &b.mem[0], bound, &b.s, err);
+    m.positions = 0;
+    size_t sb = ccs_topology_scratch_bytes(&m), tb = 0, ub = 0;
+    std::vector<double> scratch(sb / 8 + 1);
+    st = ccs_topology_measure(&m, &cc, &scratch[0], sb, &tb, &ub, err);
+    if (st != ccs_status_ok) return st;
+    b.topo_mem.assign(tb / 8 + 1, 0.0);
+    ccs_topology *topo = 0;
+    st = ccs_topology_build(&m, &cc, &b.topo_mem[0], tb, &scratch[0], sb, &topo, err);
+    if (st != ccs_status_ok) return st;
+    b.mem.assign(ub / 8 + 1, 0.0);
+    return ccs_surface_update(topo, &c.pos[0], 0, &b.mem[0], ub, &b.s, err);
 }
 
 struct Eval {
@@ -417,16 +556,21 @@ const char *rule_name(Sdc::Crease::Rule r) {
 }
 
 // The ccsmooth variants that must equal the plain build bit for bit.
-void check_equal_variants(const Case &c, bool ec, const std::vector<ccs_sample> &smp, const Eval &ref,
+void check_equal_variants(const Case &c, bool ec, int method, const std::vector<ccs_sample> &smp, const Eval &ref,
                           const char *mode, int &bad) {
-    for (int variant = 0; variant < 2; ++variant) {
-        if (variant == 0 && c.corners.empty()) continue;
+    bool inf_corner = false;
+    for (size_t i = 0; i < c.corners.size(); ++i) inf_corner = inf_corner || !c.semi || infinite(c.vsharp[i]);
+    for (int variant = 0; variant < 3; ++variant) {
+        if (variant == 0 && !inf_corner) continue;
         if (variant == 1 && c.zero_tags.empty()) continue;
+        if (variant == 2 && !c.semi) continue;   // semi mode: topology + update
         Built b;
         ccs_error err;
         Eval e;
-        ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, b, &err);
-        const char *what = variant == 0 ? "corners as sharp_vertices" : "sharpness-0 tags";
+        ccs_status st = build(c, ec, variant == 0 ? CORNERS_AS_SHARP : CORNERS_AS_CORNERS, variant == 1, method, b,
+                              &err, variant == 2);
+        const char *what = variant == 0 ? "corners as sharp_vertices"
+                           : variant == 1 ? "sharpness-0 tags" : "topology + ccs_surface_update";
         if (st != ccs_status_ok || !evaluate(b, smp, e, &err)) {
             std::printf("  %s %s: %s: %s (%s)  FAIL\n", c.name.c_str(), mode, what, ccs_status_string(st), err.message);
             ++bad;
@@ -442,9 +586,9 @@ void check_equal_variants(const Case &c, bool ec, const std::vector<ccs_sample> 
 // level L + 1 of the full refinement: equal when the one-ring mesh
 // subdivides as the whole mesh does around the dart. Returns the largest
 // difference / diagonal.
-double check_darts_next_level(const Case &c, bool ec, int level, const std::vector<int> &darts,
+double check_darts_next_level(const Case &c, bool ec, int method, int level, const std::vector<int> &darts,
                               const std::vector<RingLimit> &limits, double diag, int &bad) {
-    Far::TopologyRefiner *ref = make_osd(c, ec);
+    Far::TopologyRefiner *ref = make_osd(c, ec, method);
     std::vector<Pt> refined, lp, ldu, ldv;
     ccs_osd::refine_and_limit(*ref, level + 1, c.nv, &c.pos[0], refined, lp, ldu, ldv);
     double worst = 0;
@@ -461,20 +605,23 @@ double check_darts_next_level(const Case &c, bool ec, int level, const std::vect
     return worst;
 }
 
-void run_case(const Case &c, bool ec, int level) {
-    const char *mode = ec ? "edge+corner" : "edge-only";
+void run_case(const Case &c, bool ec, int level, int method = ccs_crease_uniform) {
+    const char *mode = !c.semi ? (ec ? "edge+corner" : "edge-only")
+                       : method == ccs_crease_chaikin ? (ec ? "edge+corner chaikin" : "edge-only chaikin")
+                                                      : (ec ? "edge+corner uniform" : "edge-only uniform");
     double diag = diagonal(c);
     Built b;
     ccs_error err;
-    ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, b, &err);
-    ++g_runs;
+    ccs_status st = build(c, ec, CORNERS_AS_CORNERS, false, method, b, &err);
+    Stats &S = g_stats[c.semi ? 1 : 0];
+    ++S.runs;
     if (st != ccs_status_ok) {
         std::printf("%-30s %-11s ccs_surface_build: %s (%s)  FAIL\n", c.name.c_str(), mode, ccs_status_string(st),
                     err.message);
         ++failures;
         return;
     }
-    Far::TopologyRefiner *ref = make_osd(c, ec);
+    Far::TopologyRefiner *ref = make_osd(c, ec, method);
     if (!ref) { std::printf("%s: OpenSubdiv refiner failed  FAIL\n", c.name.c_str()); ++failures; return; }
     std::vector<Pt> refined, lp, ldu, ldv;
     ccs_osd::refine_and_limit(*ref, level, c.nv, &c.pos[0], refined, lp, ldu, ldv);
@@ -485,14 +632,22 @@ void run_case(const Case &c, bool ec, int level) {
     }
     const Far::TopologyLevel &ll = ref->GetLevel(level);
     // one sample per used vertex; at a crease vertex in the face that starts
-    // the span Sdc's crease tangents describe
+    // the span Sdc's crease tangents describe. Deep levels (semi mode) keep
+    // every vertex that is not smooth, regular and interior, and of the
+    // others every stride-th (index order mixes the whole surface), to keep
+    // the number of points near max_points.
+    const int max_points = 60000;
+    int nll = ll.GetNumVertices(), stride = std::max(1, (nll + max_points - 1) / max_points);
     std::vector<int> idx;
     std::vector<ccs_sample> smp;
     std::vector<char> exact_tangents;
-    for (int i = 0; i < ll.GetNumVertices(); ++i) {
+    for (int i = 0; i < nll; ++i) {
         Far::ConstIndexArray vf = ll.GetVertexFaces(i);
         if (vf.size() == 0) continue;
         Sdc::Crease::Rule rule = ll.GetVertexRule(i);
+        if (stride > 1 && i % stride && rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) &&
+            vf.size() == 4)
+            continue;
         int face = 0, span = 0;
         bool exact = rule == Sdc::Crease::RULE_SMOOTH && !ll.IsVertexBoundary(i) && vf.size() == 4;
         if (rule == Sdc::Crease::RULE_CREASE && crease_span(ll, i, face, span)) exact = span == 2;
@@ -551,8 +706,8 @@ void run_case(const Case &c, bool ec, int level) {
                 double on[3];
                 cross3(ldu[i].p, ldv[i].p, on);
                 double sa = rl.normal_ok ? line_angle(rl.normal, on) : 10;
-                g_worst_selfcheck = std::max(g_worst_selfcheck, dev);
-                g_worst_selfcheck_n = std::max(g_worst_selfcheck_n, sa);
+                S.worst_selfcheck = std::max(S.worst_selfcheck, dev);
+                S.worst_selfcheck_n = std::max(S.worst_selfcheck_n, sa);
                 if (!(dev <= pos_tol) || !(sa <= nrm_tol)) {
                     std::printf("  %s %s: self-check vertex %d: 1-ring limit %.3g from Limit, normal %.3g rad from "
                                 "du x dv  FAIL\n", c.name.c_str(), mode, i, dev, sa);
@@ -578,56 +733,79 @@ void run_case(const Case &c, bool ec, int level) {
                             ep, ang, exact ? "" : " (not checked)");
         }
     }
-    check_equal_variants(c, ec, smp, e, mode, bad);
-    double next_level = dart_ids.empty() ? 0 : check_darts_next_level(c, ec, level, dart_ids, dart_limits, diag, bad);
-    g_worst_next_level = std::max(g_worst_next_level, next_level);
+    check_equal_variants(c, ec, method, smp, e, mode, bad);
+    double next_level =
+        dart_ids.empty() ? 0 : check_darts_next_level(c, ec, method, level, dart_ids, dart_limits, diag, bad);
+    S.worst_next_level = std::max(S.worst_next_level, next_level);
     failures += bad;
-    g_points += n;
-    g_darts += darts;
-    g_selfchecks += selfchecks;
-    g_worst_p = std::max(g_worst_p, worst_p);
-    g_worst_n = std::max(g_worst_n, worst_n);
-    g_worst_n_unchecked = std::max(g_worst_n_unchecked, worst_nu);
-    g_worst_dart_osd = std::max(g_worst_dart_osd, worst_dart_osd);
-    g_worst_dart_n = std::max(g_worst_dart_n, worst_n_dart_ring);
+    S.points += n;
+    S.darts += darts;
+    S.selfchecks += selfchecks;
+    S.worst_p = std::max(S.worst_p, worst_p);
+    S.worst_n = std::max(S.worst_n, worst_n);
+    S.worst_n_unchecked = std::max(S.worst_n_unchecked, worst_nu);
+    S.worst_dart_osd = std::max(S.worst_dart_osd, worst_dart_osd);
+    S.worst_dart_n = std::max(S.worst_dart_n, worst_n_dart_ring);
     char dart_note[320] = "";
     if (darts)
         std::snprintf(dart_note, sizeof dart_note, "; %d darts (limit at L+2^%d, last move %.1e): OSD Limit off by %.2e, level L+1 agrees to %.1e; "
                       "normal vs 1-ring %.1e rad, vs OSD %.1e rad",
                       darts, max_sq, worst_move, worst_dart_osd, next_level, worst_n_dart_ring, worst_n_dart);
-    std::printf("%-30s %-11s L=%d %6d points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
-                c.name.c_str(), mode, level, n, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
+    char of[48] = "";
+    if (stride > 1) std::snprintf(of, sizeof of, " of %d", nll);
+    std::printf("%-30s %-11s L=%d %6d%s points: max |dP|/diag %.2e, normal angle %.2e rad (elsewhere %.2e, not checked)%s%s\n",
+                c.name.c_str(), mode, level, n, of, worst_p, worst_n, worst_nu, dart_note, bad ? "  FAIL" : "");
     delete ref;
 }
 
 // --------------------------------------------------------------- mesh files
 
-// `t crease` pairs and `t corner` vertices of an OBJ file; their values are
-// ignored: every tag is made infinitely sharp.
+// `t crease` pairs and `t corner` vertices of an OBJ file, with their values
+// (used in semi mode only; the infinitely sharp case ignores them).
 bool read_tags(const std::string &path, Case &c, unsigned &flags) {
     std::vector<float> csharp, vsharp;
-    return ccs_osd::read_sharpness_tags(path, c.creases, csharp, c.corners, vsharp, flags);
+    if (!ccs_osd::read_sharpness_tags(path, c.creases, csharp, c.corners, vsharp, flags)) return false;
+    c.csharp.assign(csharp.begin(), csharp.end());
+    c.vsharp.assign(vsharp.begin(), vsharp.end());
+    return true;
 }
 
 // Keeps the crease tags on edges of the mesh, each edge once, and each
-// corner once. Returns the number of tags dropped.
+// corner once, with the value of the last tag (a later tag replaces an
+// earlier one, as in OpenSubdiv). Returns the number of tags dropped.
 int clean_tags(Case &c, const bc_mesh &m) {
-    std::set<std::pair<int, int> > seen;
+    std::map<std::pair<int, int>, size_t> seen;  // edge -> its slot in keep
     std::vector<int> keep;
+    std::vector<double> keep_sh;
     int dropped = 0;
     for (size_t i = 0; i + 1 < c.creases.size(); i += 2) {
         int a = c.creases[i], b = c.creases[i + 1];
         std::pair<int, int> key(std::min(a, b), std::max(a, b));
-        if (a < 0 || b < 0 || a >= c.nv || b >= c.nv || bc_find_edge(&m, a, b) < 0 || !seen.insert(key).second) {
+        if (a < 0 || b < 0 || a >= c.nv || b >= c.nv || bc_find_edge(&m, a, b) < 0) {
             ++dropped;
             continue;
         }
+        std::map<std::pair<int, int>, size_t>::iterator it = seen.find(key);
+        if (it != seen.end()) {
+            ++dropped;
+            keep_sh[it->second] = c.csharp[i / 2];
+            continue;
+        }
+        seen[key] = keep_sh.size();
         keep.push_back(a);
         keep.push_back(b);
+        keep_sh.push_back(c.csharp[i / 2]);
     }
     c.creases.swap(keep);
-    std::sort(c.corners.begin(), c.corners.end());
-    c.corners.erase(std::unique(c.corners.begin(), c.corners.end()), c.corners.end());
+    c.csharp.swap(keep_sh);
+    std::map<int, double> corner;
+    for (size_t i = 0; i < c.corners.size(); ++i) corner[c.corners[i]] = c.vsharp[i];
+    c.corners.clear();
+    c.vsharp.clear();
+    for (std::map<int, double>::iterator it = corner.begin(); it != corner.end(); ++it) {
+        c.corners.push_back(it->first);
+        c.vsharp.push_back(it->second);
+    }
     return dropped;
 }
 
@@ -672,6 +850,19 @@ int run_files() {
         if (dropped) std::printf("%-30s note: %d crease tags on no edge or repeated, dropped\n", c.name.c_str(), dropped);
         for (int ec = 0; ec < 2; ++ec) run_case(c, ec == 0, total > 1000 ? 2 : 3);
         ++meshes;
+        if (!has_semi(c)) continue;
+        // the same tags with their values, both crease methods
+        c.semi = true;
+        int L = semi_level(c);
+        double faces_at_L = total * std::pow(4.0, L - 1);
+        if (faces_at_L > max_faces_at_L) {
+            std::printf("%-30s semi-sharp L=%d skipped (%.3g faces at level L)\n", c.name.c_str(), L, faces_at_L);
+            ++g_semi_skipped;
+            continue;
+        }
+        for (int method = 0; method < 2; ++method)
+            for (int ec = 0; ec < (closed(c) ? 1 : 2); ++ec) run_case(c, ec == 0, L, method);
+        ++g_semi_meshes;
     }
     return meshes;
 }
@@ -692,9 +883,13 @@ struct Disk {
         return (k * (s + 1) + i) * (s + 1) + j;
     }
     int at(int k, int i, int j) const { return id[key(k, i, j)]; }
-    // spoke k from ring a to ring b made a crease
-    void spoke(int k, int a, int b) {
-        for (int i = a; i < b; ++i) { c.creases.push_back(at(k, i, 0)); c.creases.push_back(at(k, i + 1, 0)); }
+    // spoke k from ring a to ring b made a crease (of sharpness sh in semi
+    // mode)
+    void spoke(int k, int a, int b, double sh = -1) {
+        for (int i = a; i < b; ++i) {
+            c.creases.push_back(at(k, i, 0)); c.creases.push_back(at(k, i + 1, 0));
+            if (sh >= 0) c.csharp.push_back(fl(sh));
+        }
     }
 };
 
@@ -767,6 +962,8 @@ Case make_cube(const std::string &name) {
 }
 
 void add_edge(Case &c, int a, int b) { c.creases.push_back(a); c.creases.push_back(b); }
+void add_edge(Case &c, int a, int b, double sh) { add_edge(c, a, b); c.csharp.push_back(fl(sh)); }
+void add_vertex(Case &c, int v, double sh) { c.corners.push_back(v); c.vsharp.push_back(fl(sh)); }
 
 std::vector<Case> synthetic() {
     std::vector<Case> out;
@@ -876,12 +1073,242 @@ std::vector<Case> synthetic() {
     return out;
 }
 
+// The same surface under another numbering: vertices and faces permuted
+// (a fixed pseudo-random order) and each face's vertex list rotated. Sdc
+// sums a vertex's float sharpness values in an order that starts from its
+// lowest-numbered face, so the sums change with the numbering.
+Case renumbered(const Case &c, unsigned seed, const std::string &name) {
+    Case r(c);
+    r.name = name;
+    std::vector<int> vperm(c.nv), fperm(c.sizes.size());
+    for (int i = 0; i < c.nv; ++i) vperm[i] = i;
+    for (size_t f = 0; f < fperm.size(); ++f) fperm[f] = (int)f;
+    unsigned x = seed;
+    for (int i = c.nv - 1; i > 0; --i) { x = x * 1103515245u + 12345u; std::swap(vperm[i], vperm[(x >> 8) % (i + 1)]); }
+    for (int i = (int)fperm.size() - 1; i > 0; --i) { x = x * 1103515245u + 12345u; std::swap(fperm[i], fperm[(x >> 8) % (i + 1)]); }
+    std::vector<int> offs(c.sizes.size() + 1, 0);
+    for (size_t f = 0; f < c.sizes.size(); ++f) offs[f + 1] = offs[f] + c.sizes[f];
+    for (int i = 0; i < c.nv; ++i)
+        for (int k = 0; k < 3; ++k) r.pos[3 * vperm[i] + k] = c.pos[3 * i + k];
+    r.sizes.clear();
+    r.verts.clear();
+    for (size_t q = 0; q < fperm.size(); ++q) {   // new face q is old face fperm[q]
+        int f = fperm[q], n = c.sizes[f], rot = (int)(q % n);
+        r.sizes.push_back(n);
+        for (int k = 0; k < n; ++k) r.verts.push_back(vperm[c.verts[offs[f] + (k + rot) % n]]);
+    }
+    for (size_t i = 0; i < r.creases.size(); ++i) r.creases[i] = vperm[c.creases[i]];
+    for (size_t i = 0; i < r.corners.size(); ++i) r.corners[i] = vperm[c.corners[i]];
+    for (size_t i = 0; i < r.zero_tags.size(); ++i) r.zero_tags[i] = vperm[c.zero_tags[i]];
+    return r;
+}
+
+// Semi-sharp cases (semi mode; 10 = infinitely sharp). Chaikin equals
+// uniform along a line of one value, so several cases vary it.
+std::vector<Case> synthetic_semi() {
+    std::vector<Case> out;
+    static const double vals[4] = {0.5, 1.0, 2.5, 5.0};
+    for (int q = 0; q < 4; ++q) {   // lines (boundary to boundary) and single edges
+        char name[64];
+        int g = vals[q] > 3 ? 2 : 3;   // smaller disks where L is deep
+        std::snprintf(name, sizeof name, "syn_semi_line_%g", vals[q]);
+        Disk d = make_disk(4, g, name);
+        d.spoke(0, 0, g, vals[q]); d.spoke(2, 0, g, vals[q]);
+        out.push_back(d.c);
+        std::snprintf(name, sizeof name, "syn_semi_edge_%g", vals[q]);
+        Disk e = make_disk(4, g, name);
+        e.spoke(1, g - 2, g - 1, vals[q]);
+        out.push_back(e.c);
+    }
+    {   // deep: 6 levels before patches (L = 8: 2.6e5 faces in OpenSubdiv)
+        Disk d = make_disk(4, 1, "syn_semi_line_5.5");
+        d.spoke(0, 0, 1, 5.5); d.spoke(2, 0, 1, 4.75);
+        out.push_back(d.c);
+    }
+    {   // a line whose value varies along it
+        Disk d = make_disk(4, 3, "syn_semi_line_varying");
+        d.spoke(0, 0, 1, 2.25); d.spoke(0, 1, 2, 1); d.spoke(0, 2, 3, 0.5);
+        d.spoke(2, 0, 1, 1.5); d.spoke(2, 1, 2, 2.25); d.spoke(2, 2, 3, 0.75);
+        out.push_back(d.c);
+    }
+    {   // vertex sharpness: interior valence 4 and 5, on an infinitely sharp
+        // crease (and at its valence-5 crossing), on a semi-sharp crease
+        Disk d = make_disk(4, 3, "syn_semi_vertex_v4");
+        add_vertex(d.c, d.at(1, 1, 1), 1.5); add_vertex(d.c, d.at(3, 1, 2), 0.5);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 3, "syn_semi_vertex_v5");
+        add_vertex(e.c, e.at(0, 0, 0), 1.5);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_vertex_on_crease");
+        f.spoke(0, 0, 3, 10); f.spoke(2, 0, 3, 10);
+        add_vertex(f.c, f.at(0, 1, 0), 1.5); add_vertex(f.c, f.at(0, 0, 0), 2.5);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 3, "syn_semi_vertex_on_semi");
+        g.spoke(0, 0, 3, 2.5); g.spoke(2, 0, 3, 2.5);
+        add_vertex(g.c, g.at(0, 1, 0), 1.5);
+        out.push_back(g.c);
+    }
+    {   // semi-sharp edges ending on an infinitely sharp crease line, on one
+        // side only: along a spoke (corner rule there until it decays), a
+        // single edge, at valence 5 (the side of 3 faces), across a regular
+        // crease vertex
+        Disk d = make_disk(4, 3, "syn_semi_meets_crease");
+        d.spoke(1, 0, 3, 2.5); d.spoke(0, 0, 3, 10); d.spoke(2, 0, 3, 10);
+        out.push_back(d.c);
+        Disk e = make_disk(4, 3, "syn_semi_edge_on_crease");
+        e.spoke(1, 0, 1, 0.5); e.spoke(0, 0, 3, 10); e.spoke(2, 0, 3, 10);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_meets_crease_v5");
+        f.spoke(3, 0, 2, 1.5); f.spoke(0, 0, 3, 10); f.spoke(2, 0, 3, 10);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 3, "syn_semi_across_crease");
+        add_edge(g.c, g.at(0, 1, 0), g.at(0, 1, 1), 1.5); g.spoke(0, 0, 3, 10); g.spoke(2, 0, 3, 10);
+        out.push_back(g.c);
+        // a semi-sharp path from one infinitely sharp line to another
+        Disk h = make_disk(4, 3, "syn_semi_bridge");
+        add_edge(h.c, h.at(0, 1, 0), h.at(0, 1, 1), 2.25); add_edge(h.c, h.at(0, 1, 1), h.at(0, 0, 1), 0.75);
+        h.spoke(0, 0, 3, 10); h.spoke(1, 0, 3, 10);
+        out.push_back(h.c);
+        // semi-sharp edges on both sides of an infinitely sharp line (a
+        // vertex the line cuts in two: Chaikin's mean takes both sides'
+        // edges), with a vertex sharpness there; at valence 5 (2 | 3)
+        Disk k = make_disk(4, 3, "syn_semi_both_sides");
+        k.spoke(1, 0, 2, 0.75); k.spoke(3, 0, 2, 2.25); k.spoke(0, 0, 3, 10); k.spoke(2, 0, 3, 10);
+        add_vertex(k.c, k.at(0, 0, 0), 1.25);
+        out.push_back(k.c);
+        Disk l = make_disk(5, 3, "syn_semi_both_sides_v5");
+        l.spoke(1, 0, 1, 1.5); l.spoke(3, 0, 2, 0.5); l.spoke(4, 0, 1, 2.75); l.spoke(0, 0, 3, 10); l.spoke(2, 0, 3, 10);
+        out.push_back(l.c);
+    }
+    {   // semi-sharp continuing an infinitely sharp crease (a dart once it
+        // decays), and across the end of one (a dart)
+        Disk d = make_disk(4, 3, "syn_semi_continues_crease");
+        d.spoke(0, 0, 1, 2.5); d.spoke(0, 1, 3, 10);
+        out.push_back(d.c);
+        Disk e = make_disk(4, 3, "syn_semi_at_dart");
+        add_edge(e.c, e.at(0, 2, 0), e.at(0, 2, 1), 1); e.spoke(0, 0, 2, 10);
+        out.push_back(e.c);
+        Disk f = make_disk(5, 3, "syn_semi_at_dart_v5");   // the dart at the EV
+        f.spoke(2, 0, 2, 1.5); f.spoke(0, 0, 2, 10);
+        out.push_back(f.c);
+    }
+    {   // next to the boundary: a spoke into it, an interior edge ending on
+        // it, a tag on a boundary edge (no effect), a boundary corner's
+        // vertex sharpness (kept in edge-only mode)
+        Disk d = make_disk(4, 3, "syn_semi_boundary");
+        d.spoke(1, 0, 3, 2.5);
+        add_edge(d.c, d.at(3, 2, 1), d.at(3, 3, 1), 1.5);
+        add_edge(d.c, d.at(0, 3, 1), d.at(0, 3, 2), 0.5);
+        add_vertex(d.c, d.at(0, 3, 3), 1.5);
+        add_vertex(d.c, d.at(2, 3, 1), 2.5);   // boundary vertex of 2 faces
+        out.push_back(d.c);
+    }
+    {   // extraordinary vertices: lines through valence 5 and 3, segments
+        // from valence 6, three semi-sharp spokes at valence 5 (a corner
+        // until they decay)
+        Disk d = make_disk(5, 3, "syn_semi_line_v5");
+        d.spoke(0, 0, 3, 2.5); d.spoke(2, 0, 3, 2.5);
+        out.push_back(d.c);
+        Disk e = make_disk(3, 3, "syn_semi_line_v3");
+        e.spoke(0, 0, 3, 1.5); e.spoke(1, 0, 3, 1.5);
+        out.push_back(e.c);
+        Disk f = make_disk(6, 3, "syn_semi_segments_v6");
+        f.spoke(0, 0, 2, 2.5); f.spoke(3, 0, 1, 0.5);
+        out.push_back(f.c);
+        Disk g = make_disk(5, 3, "syn_semi_corner_v5");
+        g.spoke(0, 0, 3, 1); g.spoke(1, 0, 3, 1); g.spoke(3, 0, 3, 1);
+        out.push_back(g.c);
+    }
+    {   // Chaikin: several values at one vertex (dyadic: exact sums; five
+        // non-dyadic: float sums in OpenSubdiv's order), mixed with an
+        // infinitely sharp edge, a value that grows (0.75 next to 5:
+        // 0.8125)
+        Disk d = make_disk(5, 3, "syn_chaikin_mixed_v5");
+        d.spoke(0, 0, 2, 0.5); d.spoke(1, 0, 2, 1.5); d.spoke(2, 0, 1, 2.25); d.spoke(3, 0, 3, 3);
+        out.push_back(d.c);
+        Disk e = make_disk(5, 2, "syn_chaikin_nondyadic_v5");
+        static const double nd[5] = {0.3, 1.7, 2.9, 0.9, 2.2};
+        for (int k = 0; k < 5; ++k) e.spoke(k, 0, 1, nd[k]);
+        out.push_back(e.c);
+        // non-dyadic values on both sides of an infinitely sharp line (the
+        // sum spans the two copies of the cut vertex) and at a dart
+        Disk h = make_disk(6, 3, "syn_chaikin_nondyadic_cut_v6");
+        h.spoke(1, 0, 1, 0.3); h.spoke(2, 0, 2, 1.7); h.spoke(4, 0, 1, 2.9); h.spoke(5, 0, 2, 0.9);
+        h.spoke(0, 0, 3, 10); h.spoke(3, 0, 3, 10);
+        out.push_back(h.c);
+        Disk k = make_disk(5, 3, "syn_chaikin_nondyadic_dart_v5");
+        k.spoke(1, 0, 1, 2.2); k.spoke(2, 0, 2, 0.7); k.spoke(3, 0, 1, 1.3); k.spoke(4, 0, 1, 2.6);
+        k.spoke(0, 0, 2, 10);
+        out.push_back(k.c);
+        Disk l = make_disk(4, 3, "syn_chaikin_nondyadic_cut_v4");   // off the centre too
+        l.spoke(1, 0, 1, 0.7); l.spoke(3, 0, 1, 1.9); l.spoke(0, 0, 3, 10); l.spoke(2, 0, 3, 10);
+        add_edge(l.c, l.at(0, 1, 0), l.at(0, 1, 1), 2.3); add_edge(l.c, l.at(3, 1, 0), l.at(3, 1, 1), 0.6);
+        add_edge(l.c, l.at(3, 0, 1), l.at(3, 1, 1), 1.1);
+        out.push_back(l.c);
+        Disk f = make_disk(4, 3, "syn_chaikin_with_crease");
+        f.spoke(1, 0, 2, 0.75); f.spoke(2, 0, 2, 2.25); f.spoke(3, 0, 1, 1.25); f.spoke(0, 0, 3, 10);
+        out.push_back(f.c);
+        Disk g = make_disk(4, 2, "syn_chaikin_grows");
+        g.spoke(0, 0, 1, 0.75); g.spoke(2, 0, 1, 5);
+        out.push_back(g.c);
+    }
+    {   // closed: a loop and a crossing open line on a torus (4 semi-sharp
+        // edges at the crossing), a cube corner of three values and a
+        // sharp vertex of valence 3; a prism with a pentagon and triangles
+        Torus t = make_torus(8, 6, "syn_semi_torus");
+        for (int j = 0; j < 6; ++j) add_edge(t.c, t.at(2, j), t.at(2, j + 1), 2.5);
+        for (int i = 1; i < 5; ++i) add_edge(t.c, t.at(i, 1), t.at(i + 1, 1), 1.5);
+        t.c.semi = true;
+        out.push_back(t.c);
+        Case p;   // a pentagonal prism: n-gons at level 0 (and a triangle cap)
+        p.name = "syn_semi_prism";
+        p.nv = 11;
+        const double pi = 3.14159265358979323846;
+        for (int z = 0; z < 2; ++z)
+            for (int k = 0; k < 5; ++k) {
+                p.pos.push_back(std::cos(2 * pi * k / 5) * (1 + 0.1 * z));
+                p.pos.push_back(std::sin(2 * pi * k / 5));
+                p.pos.push_back(1.5 * z + 0.05 * k);
+            }
+        p.pos.push_back(0.1); p.pos.push_back(0.2); p.pos.push_back(2.3);   // apex over the top
+        p.sizes.push_back(5);
+        for (int k = 4; k >= 0; --k) p.verts.push_back(k);   // bottom, facing down
+        for (int k = 0; k < 5; ++k) {
+            int q[4] = {k, (k + 1) % 5, 5 + (k + 1) % 5, 5 + k};
+            p.sizes.push_back(4);
+            p.verts.insert(p.verts.end(), q, q + 4);
+        }
+        for (int k = 0; k < 4; ++k) {   // the top: four triangles to the apex, one quad
+            int t[3] = {5 + k, 5 + k + 1, 10};
+            p.sizes.push_back(3);
+            p.verts.insert(p.verts.end(), t, t + 3);
+        }
+        p.sizes.push_back(3);
+        { int t[3] = {9, 5, 10}; p.verts.insert(p.verts.end(), t, t + 3); }
+        add_edge(p, 0, 1, 1.5); add_edge(p, 1, 6, 0.5); add_edge(p, 6, 10, 2.25); add_edge(p, 7, 8, 10);
+        add_vertex(p, 3, 2.25); add_vertex(p, 10, 0.75);
+        out.push_back(p);
+        Case c = make_cube("syn_semi_cube");
+        add_edge(c, 0, 1, 0.5); add_edge(c, 0, 3, 1.5); add_edge(c, 0, 4, 2.25);
+        add_vertex(c, 6, 1.5);
+        c.semi = true;
+        out.push_back(c);
+    }
+    for (size_t i = 0, n = out.size(); i < n; ++i)   // the non-dyadic sums under two other numberings
+        if (out[i].name.find("nondyadic") != std::string::npos)
+            for (unsigned seed = 1; seed <= 2; ++seed)
+                out.push_back(renumbered(out[i], seed, out[i].name + (seed == 1 ? "_renum1" : "_renum2")));
+    for (size_t i = 0; i < out.size(); ++i) out[i].semi = true;
+    return out;
+}
+
 // ------------------------------------------------------------------ errors
 
 // One bad tag on a 4 x 4 grid must give `want`, naming edge (a, b) or
 // vertex v.
 void expect_error(const char *what, const std::vector<int> &pairs, const std::vector<double> &esh,
-                  const std::vector<int> &sv, const std::vector<double> &vsh, ccs_status want, int a, int b, int v) {
+                  const std::vector<int> &sv, const std::vector<double> &vsh, ccs_status want, int a, int b, int v,
+                  int method = ccs_crease_uniform) {
     Disk d = make_disk(4, 2, "grid");
     ccs_mesh m;
     std::memset(&m, 0, sizeof m);
@@ -893,15 +1320,17 @@ void expect_error(const char *what, const std::vector<int> &pairs, const std::ve
     m.sharp_vertex_count = (int)vsh.size();
     m.sharp_vertices = sv.empty() ? 0 : &sv[0];
     m.vertex_sharpness = vsh.empty() ? 0 : &vsh[0];
+    m.crease_method = method;
     ccs_scheme cc = {ccs_rule_catmull_clark, 0};
     size_t bound = 0;
     ccs_error err;
     std::memset(&err, 0, sizeof err);
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
+    bool built = st == ccs_status_ok;   // memory_bound has no ccs_error
     std::vector<double> mem(bound / 8 + 1);
     ccs_surface *s = 0;
-    if (st == ccs_status_ok) st = ccs_surface_build(&m, &cc, &mem[0], bound, &s, &err);
-    bool ok = st == want && err.status == want;
+    if (built) st = ccs_surface_build(&m, &cc, &mem[0], bound, &s, &err);
+    bool ok = st == want && (!built || err.status == want);
     if (a >= 0) ok = ok && ((err.edge_v0 == a && err.edge_v1 == b) || (err.edge_v0 == b && err.edge_v1 == a));
     if (v >= 0) ok = ok && err.vertex == v;
     if (!ok) ++failures;
@@ -935,7 +1364,9 @@ void check_errors() {
     }
     std::vector<double> semi(2, 10.0);
     semi[1] = 0.5;
-    expect_error("semi-sharp crease", pair2, semi, none_i, none_d, ccs_status_semi_sharp_not_supported, a, e, -1);
+    expect_error("semi-sharp crease (valid)", pair2, semi, none_i, none_d, ccs_status_ok, -1, -1, -1);
+    expect_error("chaikin (valid)", pair2, semi, none_i, none_d, ccs_status_ok, -1, -1, -1, ccs_crease_chaikin);
+    expect_error("crease_method 2", pair2, semi, none_i, none_d, ccs_status_invalid_argument, -1, -1, -1, 2);
     std::vector<int> sv(2, c);
     std::vector<double> vs(2, 10.0);
     expect_error("repeated sharp vertex", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, c);
@@ -943,7 +1374,7 @@ void check_errors() {
     vs[1] = -2.0;
     expect_error("negative vertex sharpness", none_i, none_d, sv, vs, ccs_status_invalid_crease, -1, -1, e);
     vs[1] = 3.0;
-    expect_error("semi-sharp vertex", none_i, none_d, sv, vs, ccs_status_semi_sharp_not_supported, -1, -1, e);
+    expect_error("semi-sharp vertex (valid)", none_i, none_d, sv, vs, ccs_status_ok, -1, -1, -1);
 }
 
 }  // namespace
@@ -961,12 +1392,29 @@ int main(int argc, char **argv) {
     std::vector<Case> syn = synthetic();
     for (size_t i = 0; i < syn.size(); ++i)
         for (int ec = 0; ec < 2; ++ec) run_case(syn[i], ec == 0, 3);
-    std::printf("test_osd_creases: %d meshes + %d synthetic cases, %d runs (both boundary modes), %d points (%d darts): "
-                "max |dP|/diag %.2e, max normal angle %.2e rad (%.2e where not checked), at darts against the 1-ring "
-                "%.2e rad; OSD Limit at darts off by up to %.2e of the diagonal; 1-ring at %d smooth vertices within "
-                "%.2e of Limit and %.2e rad of its tangents, at darts across levels %.2e; %d failures\n",
-                meshes, (int)syn.size(), g_runs, g_points, g_darts, g_worst_p, g_worst_n, g_worst_n_unchecked,
-                g_worst_dart_n, g_worst_dart_osd, g_selfchecks, g_worst_selfcheck, g_worst_selfcheck_n,
-                g_worst_next_level, failures);
-    return failures || (!quick && meshes < 10) ? 1 : 0;
+    std::vector<Case> semi = synthetic_semi();
+    for (size_t i = 0; i < semi.size(); ++i)
+        for (int method = 0; method < 2; ++method)
+            for (int ec = 0; ec < (closed(semi[i]) ? 1 : 2); ++ec)
+                run_case(semi[i], ec == 0, semi_level(semi[i]), method);
+    for (int k = 0; k < 2; ++k) {
+        const Stats &S = g_stats[k];
+        char what[160];
+        if (k == 0)
+            std::snprintf(what, sizeof what, "%d meshes + %d synthetic cases, %d runs (both boundary modes)", meshes,
+                          (int)syn.size(), S.runs);
+        else
+            std::snprintf(what, sizeof what, "%d meshes (%d skipped) + %d synthetic cases, %d runs (both crease "
+                          "methods and, unless closed, boundary modes)", g_semi_meshes, g_semi_skipped,
+                          (int)semi.size(), S.runs);
+        std::printf("test_osd_creases%s: %s, %d points (%d darts): max |dP|/diag %.2e, max normal angle %.2e rad "
+                    "(%.2e where not checked), at darts against the 1-ring %.2e rad; OSD Limit at darts off by up to "
+                    "%.2e of the diagonal; 1-ring at %d smooth vertices within %.2e of Limit and %.2e rad of its "
+                    "tangents, at darts across levels %.2e\n",
+                    k ? " semi-sharp" : "", what, S.points, S.darts, S.worst_p, S.worst_n, S.worst_n_unchecked,
+                    S.worst_dart_n, S.worst_dart_osd, S.selfchecks, S.worst_selfcheck, S.worst_selfcheck_n,
+                    S.worst_next_level);
+    }
+    std::printf("test_osd_creases: %d failures\n", failures);
+    return failures || (!quick && (meshes < 10 || g_semi_meshes < 10)) ? 1 : 0;
 }
