@@ -17,7 +17,9 @@
  *     equals it to rounding (1e-13 of the size);
  *   - crease errors: not an edge, repeated edge or vertex, negative or NaN
  *     sharpness (invalid_crease, naming the edge), NULL arrays
- *     (invalid_argument); a semi-sharp vertex builds.
+ *     (invalid_argument); a semi-sharp vertex builds;
+ *   - the update, set and grid checks also on two semi-sharp cases
+ *     (Chaikin; a third of the creases and the sharp vertices semi-sharp).
  * OpenSubdiv is the oracle in tests/osd/test_osd_creases.cpp. */
 #include "unit_util.h"
 
@@ -30,6 +32,8 @@ typedef struct cfg {
     int nc, cv[2 * MAXC];     /* crease edges */
     int ns, sv[8];            /* sharp vertices */
     int darts;                /* has dart ends (no cut equivalent) */
+    double semi;              /* > 0: every third crease and the sharp
+                                 vertices semi-sharp (this value), Chaikin */
 } cfg;
 
 static int gid(int i, int j) { return j * (G + 1) + i; }
@@ -58,7 +62,7 @@ static void add(cfg *c, int a, int b) { c->cv[2 * c->nc] = a; c->cv[2 * c->nc + 
 static int make_cfgs(cfg *c)
 {
     int n = 0, h = G / 2;
-    memset(c, 0, sizeof(cfg) * 12);
+    memset(c, 0, sizeof(cfg) * 14);
     c[n].name = "line";
     for (int i = 0; i < G; ++i) add(&c[n], gid(i, h), gid(i + 1, h));
     ++n;
@@ -92,6 +96,15 @@ static int make_cfgs(cfg *c)
     c[n].name = "cube face loop";  c[n].cube = 1; add(&c[n], 0, 1); add(&c[n], 1, 2); add(&c[n], 2, 3); add(&c[n], 3, 0); ++n;
     c[n].name = "cube edge (valence-3 darts)"; c[n].cube = 1; add(&c[n], 0, 1); c[n].darts = 1; ++n;
     c[n].name = "cube path (dart, valence-3 crease)"; c[n].cube = 1; add(&c[n], 0, 1); add(&c[n], 1, 2); c[n].darts = 1; ++n;
+    /* Semi-sharp (their surfaces: test_crease_oracle): here the same paths
+     * as the others, 3 steps deep. */
+    c[n].name = "line + sharp vertices, semi-sharp 2.5";
+    for (int i = 0; i < G; ++i) add(&c[n], gid(i, h), gid(i + 1, h));
+    c[n].ns = 2; c[n].sv[0] = gid(3, h); c[n].sv[1] = gid(5, 2); c[n].semi = 2.5; c[n].darts = 1;
+    ++n;
+    c[n].name = "cube path, semi-sharp 1.5"; c[n].cube = 1; add(&c[n], 0, 1); add(&c[n], 1, 2); add(&c[n], 2, 3);
+    c[n].semi = 1.5; c[n].darts = 1;
+    ++n;
     return n;
 }
 
@@ -109,8 +122,9 @@ static ccs_mesh creased(const cfg *c, const uu_mesh *m, int boundary, double *sh
 {
     ccs_mesh cm = uu_ccs_mesh(m);
     cm.boundary = boundary;
-    for (int i = 0; i < c->nc; ++i) sharp[i] = i % 3 ? 10.0 : 12.5;  /* >= 10 is infinite */
-    for (int i = 0; i < c->ns; ++i) vsharp[i] = 10.0;
+    for (int i = 0; i < c->nc; ++i) sharp[i] = c->semi > 0 && i % 3 == 0 ? c->semi : i % 3 ? 10.0 : 12.5;  /* >= 10 is infinite */
+    for (int i = 0; i < c->ns; ++i) vsharp[i] = c->semi > 0 ? c->semi : 10.0;
+    if (c->semi > 0) cm.crease_method = ccs_crease_chaikin;
     cm.crease_count = c->nc; cm.crease_vertices = c->cv; cm.crease_sharpness = sharp;
     cm.sharp_vertex_count = c->ns; cm.sharp_vertices = c->sv; cm.vertex_sharpness = vsharp;
     return cm;
@@ -439,7 +453,7 @@ static void check_errors(void)
 
 int main(void)
 {
-    cfg cfgs[12];
+    cfg cfgs[14];
     int n = make_cfgs(cfgs);
     for (int bmode = 0; bmode < 2; ++bmode) {
         printf("boundary %s\n", bmode ? "edge-only" : "edge-and-corner");
@@ -456,7 +470,7 @@ int main(void)
             if (!s) { uu_mesh_free(&m); continue; }
             if (!c->darts) check_cut(c, &m, bmode, s);
             if (i == 0) check_bspline(&m, s, 1, G - 1);  /* the full line */
-            if (c->darts) {
+            if (c->darts && !c->semi) {
                 /* Darts: vertices with exactly one sharp edge, inside. */
                 int *cnt = calloc((size_t)m.nv, sizeof(int)), *dart = calloc((size_t)m.nv, sizeof(int));
                 for (int e = 0; e < c->nc; ++e) { cnt[c->cv[2 * e]]++; cnt[c->cv[2 * e + 1]]++; }
@@ -468,6 +482,7 @@ int main(void)
                 free(cnt); free(dart);
             }
             check_update_and_set(c, bmode);
+            if (c->semi > 0) printf("  %-38s %d steps: update, sample set and grid checked\n", c->name, ccs_surface_isolation_level(s));
             free(mem);
             uu_mesh_free(&m);
         }
