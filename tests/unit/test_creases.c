@@ -19,7 +19,9 @@
  *     sharpness (invalid_crease, naming the edge), NULL arrays
  *     (invalid_argument); a semi-sharp vertex builds;
  *   - the update, set and grid checks also on two semi-sharp cases
- *     (Chaikin; a third of the creases and the sharp vertices semi-sharp).
+ *     (Chaikin; a third of the creases and the sharp vertices semi-sharp),
+ *     and their locality: faces whose corners touch no semi-sharp value
+ *     keep the surface they have without those values.
  * OpenSubdiv is the oracle in tests/osd/test_osd_creases.cpp. */
 #include "unit_util.h"
 
@@ -374,6 +376,49 @@ static void check_update_and_set(const cfg *c, int boundary)
     uu_mesh_free(&a); uu_mesh_free(&b);
 }
 
+/* Locality of semi-sharp values (the premise of refining only near them):
+ * the limit over a face none of whose corners has a semi-sharp edge or
+ * vertex sharpness equals the limit without those values (plain
+ * Catmull-Clark: the extra steps change nothing there); over faces that
+ * touch them it differs. */
+static void check_semi_locality(const cfg *c, int boundary)
+{
+    uu_mesh m;
+    base_mesh(c, &m, 0.0);
+    double sharp[MAXC], vsharp[8], sharp0[MAXC], vsharp0[8];
+    ccs_mesh cm = creased(c, &m, boundary, sharp, vsharp), c0 = creased(c, &m, boundary, sharp0, vsharp0);
+    unsigned char *touched = calloc((size_t)m.nv, 1);
+    for (int i = 0; i < c->nc; ++i)
+        if (sharp[i] < 10) { sharp0[i] = 0; touched[c->cv[2 * i]] = touched[c->cv[2 * i + 1]] = 1; }
+    for (int i = 0; i < c->ns; ++i)
+        if (vsharp[i] < 10) { vsharp0[i] = 0; touched[c->sv[i]] = 1; }
+    void *ma, *mb;
+    ccs_error err;
+    ccs_surface *sa = build(&cm, &ma, &err), *sb = build(&c0, &mb, &err);
+    CHECK(sa && sb);
+    double far = 0, near = 0;
+    for (int f = 0; f < m.nf && sa && sb; ++f) {
+        int t = 0;
+        for (int k = 0; k < 4; ++k) t |= touched[m.verts[4 * f + k]];
+        for (int q = 0; q < 49; ++q) {
+            ccs_sample one = {f, (q % 7) / 6.0, (q / 7) / 6.0};
+            double pa[3], pb[3];
+            ccs_outputs oa = {0}, ob = {0};
+            oa.P = pa; ob.P = pb;
+            ccs_surface_evaluate(sa, &one, 1, &oa, NULL);
+            ccs_surface_evaluate(sb, &one, 1, &ob, NULL);
+            double d = uu_dist(pa, pb);
+            if (t) near = fmax(near, d); else far = fmax(far, d);
+        }
+    }
+    double size = uu_bbox_diag(&m);
+    printf("  %-38s faces off the semi-sharp values: %.2g of the size; on them: %.2g\n", c->name, far / size, near / size);
+    CHECK_MSG(far <= 1e-13 * size, "%s: a face off the semi-sharp values moved by %.3g", c->name, far);
+    CHECK_MSG(near >= 1e-4 * size, "%s: the semi-sharp values moved nothing (%.3g)", c->name, near);
+    free(ma); free(mb); free(touched);
+    uu_mesh_free(&m);
+}
+
 static void check_errors(void)
 {
     uu_mesh m;
@@ -482,6 +527,7 @@ int main(void)
                 free(cnt); free(dart);
             }
             check_update_and_set(c, bmode);
+            if (c->semi > 0 && !c->cube) check_semi_locality(c, bmode);
             if (c->semi > 0) printf("  %-38s %d steps: update, sample set and grid checked\n", c->name, ccs_surface_isolation_level(s));
             free(mem);
             uu_mesh_free(&m);
