@@ -117,6 +117,32 @@ inline bool contains(const std::string &hay, const std::string &needle)
     return hay.find(needle) != std::string::npos;
 }
 
+/* Runs the glTF validator script (validate_gltf.js) on outputs and prints
+ * its report: 77 when node or the validator is not installed (a skip), 1
+ * when it fails, finds nothing to validate or a file has errors or
+ * warnings (said on stdout), else 0. */
+inline int validate_outputs(const std::string &script, const std::vector<std::string> &outputs)
+{
+    if (run({"node", "--version"}).status != 0) {
+        std::printf("SKIP: node not found (install nodejs, then: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    std::vector<std::string> argv = {"node", script};
+    argv.insert(argv.end(), outputs.begin(), outputs.end());
+    RunResult v = run(argv);
+    std::fputs(v.out.c_str(), stdout);
+    if (v.status == 77) {
+        std::printf("SKIP: gltf-validator not installed (run: npm ci --prefix tests/cli)\n");
+        return 77;
+    }
+    size_t clean = 0;
+    for (const std::string &f : outputs)
+        if (contains(v.out, f + ": errors 0, warnings 0,")) ++clean;
+    std::printf("validated %zu files: %zu with 0 errors and 0 warnings (validator exit %d)\n", outputs.size(), clean,
+                v.status);
+    return v.status == 0 && !outputs.empty() && clean == outputs.size() ? 0 : 1;
+}
+
 inline std::string data_mesh(const std::string &name)
 {
     return std::string(CCS_DATA_DIR) + "/meshes/" + name + ".obj";

@@ -475,25 +475,9 @@ void test_combinations(const TempDir &dir)
 
 int validate(const std::string &script)
 {
-    if (run({"node", "--version"}).status != 0) {
-        std::printf("SKIP: node not found (install nodejs, then: npm ci --prefix tests/cli)\n");
-        return 77;
-    }
-    std::vector<std::string> argv = {"node", script};
-    argv.insert(argv.end(), g_outputs.begin(), g_outputs.end());
-    RunResult v = run(argv);
-    std::fputs(v.out.c_str(), stdout);
-    if (v.status == 77) {
-        std::printf("SKIP: gltf-validator not installed (run: npm ci --prefix tests/cli)\n");
-        return 77;
-    }
-    CHECK_MSG(v.status == 0, "validator exit %d", v.status);
-    size_t clean = 0;
-    for (const std::string &f : g_outputs)
-        if (contains(v.out, f + ": errors 0, warnings 0,")) ++clean;
-    CHECK_MSG(clean == g_outputs.size(), "%zu of %zu files clean", clean, g_outputs.size());
-    std::printf("validated %zu files: %zu with 0 errors and 0 warnings\n", g_outputs.size(), clean);
-    return 0;
+    int r = validate_outputs(script, g_outputs);
+    CHECK_MSG(r != 1, "the glTF validator found problems (above)");
+    return r;
 }
 
 }  // namespace
