@@ -17,13 +17,15 @@ struct ccs_cl_context {
     cl_program program;
     cl_kernel kernel;
     cl_kernel kernel_f64; /* CPU devices with fp64: writes double outputs itself, else NULL */
-    cl_kernel k_csr, k_gemv, k_ring, k_fan;  /* the device update (ccs_update.cl) */
+    /* The device update (ccs_update.cl): [0] over float levels, [1] over
+     * double ones (fp64 only, as k_widen and k_narrow). */
+    cl_kernel k_csr, k_ring, k_level[2], k_gemv[2], k_fan[2], k_widen, k_narrow;
     size_t max_alloc;     /* effective cap on one buffer */
     size_t local_size;    /* work-group size of the launches */
     cl_ulong global_mem;
     int from_cache;
     int is_cpu;           /* a CPU device (prefetching kernel) */
-    int fp64;             /* the device has doubles (the update's fan normals use them) */
+    int fp64;             /* the device has doubles (the update's levels and normals use them) */
     int direct;           /* CPU device: outputs go straight to the caller's arrays, unless
                              $CCSMOOTH_CL_COPY_OUTPUTS=1 (the GPU path: device buffers, host copy) */
     char name[512];

@@ -11,7 +11,11 @@
  *     own fill (fill_kernels.h) with unit positions;
  *   - the normals, which are not linear (ccs_ring_normals from c, and
  *     ccs_fan_normals from tangent rows probed the same way).
- * Everything the device computes is float32, as the evaluation is. */
+ * The surface the device writes is float32, as the evaluation reads it.
+ * Past CCS_CL_FLOAT_LEVELS isolation steps, where the device has doubles,
+ * the steps, the patch level's points and the matrices' sums are double:
+ * at level L the differences of points that make the tangents near fan
+ * and extraordinary points are 2^-L of their size. */
 #include "cl_internal.h"
 #include "topology.h"
 #include "fill_kernels.h"
@@ -21,10 +25,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Up to this many isolation steps the levels are float; beyond (semi-sharp
+ * values refine up to 10), double where the device has it. test_cl_update:
+ * normals at fan and extraordinary points within 2.3e-4 rad of the CPU
+ * update's so, 1.8e-3 at 8 steps with float levels throughout. */
+#define CCS_CL_FLOAT_LEVELS 4
+
 /* ---- host arrays of the map ---------------------------------------------- */
 
 typedef struct ivec { int *v; size_t n, cap; int bad; } ivec;
-typedef struct fvec { float *v; size_t n, cap; int bad; } fvec;
+typedef struct dvec { double *v; size_t n, cap; int bad; } dvec;
 
 static void ipush(ivec *a, long long x)
 {
@@ -38,20 +48,6 @@ static void ipush(ivec *a, long long x)
     if (x < INT32_MIN || x > INT32_MAX) a->bad = 1;
     a->v[a->n++] = (int)x;
 }
-
-static void fpush(fvec *a, double x)
-{
-    if (a->bad) return;
-    if (a->n == a->cap) {
-        size_t cap = a->cap ? 2 * a->cap : 256;
-        float *v = realloc(a->v, sizeof(float) * cap);
-        if (!v) { a->bad = 1; return; }
-        a->v = v; a->cap = cap;
-    }
-    a->v[a->n++] = (float)x;
-}
-
-typedef struct dvec { double *v; size_t n, cap; int bad; } dvec;
 
 static void dpush(dvec *a, double x)
 {
@@ -67,14 +63,14 @@ static void dpush(dvec *a, double x)
 
 /* Sparse rows: row r writes 3 floats at out[r], its entries are
  * start[r] .. start[r+1]-1. */
-typedef struct csr { ivec out, start, col; fvec w; } csr;
+typedef struct csr { ivec out, start, col; dvec w; } csr;
 
 static void row_begin(csr *c, long long out)
 {
     if (!c->start.n) ipush(&c->start, 0);
     ipush(&c->out, out);
 }
-static void row_add(csr *c, int col, double w) { ipush(&c->col, col); fpush(&c->w, w); }
+static void row_add(csr *c, int col, double w) { ipush(&c->col, col); dpush(&c->w, w); }
 static void row_end(csr *c) { ipush(&c->start, (long long)c->col.n); }
 static int csr_bad(const csr *c) { return c->out.bad || c->start.bad || c->col.bad || c->w.bad; }
 static void csr_free(csr *c) { free(c->out.v); free(c->start.v); free(c->col.v); free(c->w.v); }
@@ -180,7 +176,7 @@ typedef struct kind {
 /* EV patch data of valence n (CCS_EV_DOUBLES(n) / 3 rows, K columns) from
  * its table: net(1) = W1, net(m) = Phi45 Lambda^(m-2) Proj, I points and
  * c = Proj G, as ccs__fill_ev computes them. */
-static void ev_matrix(const ccs_table *t, int n, fvec *m)
+static void ev_matrix(const ccs_table *t, int n, dvec *m)
 {
     int K = CCS_NET_SIZE(n), rows = CCS_EV_DOUBLES(n) / 3;
     const double *lambda = ccs__table_data(t), *proj = lambda + K, *phi45 = proj + (size_t)K * K,
@@ -202,7 +198,7 @@ static void ev_matrix(const ccs_table *t, int n, fvec *m)
             } else if (at >= CCS_EV_COEF) {
                 v = proj[(size_t)((at - CCS_EV_COEF) / 3) * K + q];
             }
-            fpush(m, v);
+            dpush(m, v);
         }
     }
 }
@@ -245,7 +241,7 @@ static void dart_rows_scale(double *rows, int n, int cols)
     }
 }
 
-static int fan_matrices(kind *kd, fvec *m, dvec *tv)
+static int fan_matrices(kind *kd, dvec *m, dvec *tv)
 {
     int k = kd->n, cols = CCSK_FAN_NET(k), rows = CCSK_FAN_NORMALS_AT(k) / 3;
     double *pos = calloc(3 * (size_t)cols, sizeof(double)), *rec = malloc(sizeof(double) * CCSK_FAN_DOUBLES(k));
@@ -284,7 +280,7 @@ static int fan_matrices(kind *kd, fvec *m, dvec *tv)
     kd->rows = rows;
     kd->cols = cols;
     kd->mat = m->n;
-    for (size_t i = 0; i < (size_t)rows * cols; ++i) fpush(m, cm[i]);
+    for (size_t i = 0; i < (size_t)rows * cols; ++i) dpush(m, cm[i]);
     kd->tan = tv->n;
     for (size_t i = (size_t)rows * cols; i < (size_t)(rows + 2 * k) * cols; ++i) dpush(tv, cm[i]);
     free(pos); free(rec); free(work); free(cm); free(ids);
@@ -315,7 +311,11 @@ struct ccs_cl_topology {
     int v0, *dups;                /* level-0 count, and the input vertex each
                                      copy made at creases repeats */
     unsigned char *tmpl;          /* the surface's static part (host copy) */
+    int wide;                     /* levels in double (CCS_CL_FLOAT_LEVELS) */
     cl_mem pos[CCS_MAX_LEVELS];   /* positions of levels 0 .. levels-1 */
+    cl_mem in32, patch;           /* wide: the frame's float positions, and
+                                     the patch level's points in double */
+    int patch_v;                  /* the patch level's point count */
     dcsr lev[CCS_MAX_LEVELS], extra;
     cl_mem ids, mat, gjobs, rings, fans, tan;
     int nkinds;
@@ -344,20 +344,26 @@ static cl_mem put(ccs_cl_topology *t, const void *host, size_t bytes, cl_mem_fla
     return m;
 }
 
-static void put_csr(ccs_cl_topology *t, const csr *c, dcsr *d, ccs_cl_error *err, ccs_cl_status *st)
+/* Weights as double when dbl, else float. */
+static void put_csr(ccs_cl_topology *t, const csr *c, int dbl, dcsr *d, ccs_cl_error *err, ccs_cl_status *st)
 {
     d->rows = (unsigned)c->out.n;
     d->out = put(t, c->out.v, sizeof(int) * c->out.n, CL_MEM_READ_ONLY, err, st);
     d->start = put(t, c->start.v, sizeof(int) * c->start.n, CL_MEM_READ_ONLY, err, st);
     d->col = put(t, c->col.v, sizeof(int) * c->col.n, CL_MEM_READ_ONLY, err, st);
-    d->w = put(t, c->w.v, sizeof(float) * c->w.n, CL_MEM_READ_ONLY, err, st);
+    if (dbl) { d->w = put(t, c->w.v, sizeof(double) * c->w.n, CL_MEM_READ_ONLY, err, st); return; }
+    float *wf = malloc(sizeof(float) * (c->w.n ? c->w.n : 1));
+    if (!wf && *st == ccs_cl_status_ok) *st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
+    for (size_t i = 0; wf && i < c->w.n; ++i) wf[i] = (float)c->w.v[i];
+    d->w = put(t, wf, sizeof(float) * c->w.n, CL_MEM_READ_ONLY, err, st);
+    free(wf);
 }
 
 void ccs_cl_topology_release(ccs_cl_topology *t)
 {
     if (!t) return;
     cl_mem all[] = {t->extra.out, t->extra.start, t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings,
-                    t->fans, t->tan};
+                    t->fans, t->tan, t->in32, t->patch};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
     for (int l = 0; l < CCS_MAX_LEVELS; ++l) {
         cl_mem lv[] = {t->pos[l], t->lev[l].out, t->lev[l].start, t->lev[l].col, t->lev[l].w};
@@ -401,7 +407,7 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
     ccs_cl_topology *t = calloc(1, sizeof *t);
     csr lev[CCS_MAX_LEVELS], extra;
-    fvec mat;
+    dvec mat;
     dvec tanv;
     ivec gjobs, rings, fans;
     memset(lev, 0, sizeof lev); memset(&extra, 0, sizeof extra); memset(&mat, 0, sizeof mat);
@@ -492,13 +498,32 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory or 32-bit overflow (device update)");
         goto done;
     }
+    /* Past CCS_CL_FLOAT_LEVELS steps, where the device has fp64, the levels,
+     * the patch level's points and the matrices are double (ccs_update.cl
+     * says why). */
+    t->wide = c->fp64 && topo->levels > CCS_CL_FLOAT_LEVELS;
+    size_t acc = t->wide ? sizeof(double) : sizeof(float);
+    const ccs_tlevel *last = topo->levels ? &topo->lv[topo->levels - 1] : NULL;
+    t->patch_v = last ? last->V + last->E + last->F : t->v0;
     for (int l = 0; l < topo->levels; ++l) {
-        t->pos[l] = put(t, NULL, sizeof(float) * 3 * (size_t)(l ? t->level_v[l] : t->v0), CL_MEM_READ_WRITE, err, &st);
-        put_csr(t, &lev[l], &t->lev[l], err, &st);
+        t->pos[l] = put(t, NULL, acc * 3 * (size_t)(l ? t->level_v[l] : t->v0), CL_MEM_READ_WRITE, err, &st);
+        put_csr(t, &lev[l], t->wide, &t->lev[l], err, &st);
     }
-    put_csr(t, &extra, &t->extra, err, &st);
+    if (t->wide) {
+        t->in32 = put(t, NULL, sizeof(float) * 3 * (size_t)t->v0, CL_MEM_READ_WRITE, err, &st);
+        t->patch = put(t, NULL, sizeof(double) * 3 * (size_t)t->patch_v, CL_MEM_READ_WRITE, err, &st);
+    }
+    put_csr(t, &extra, 0, &t->extra, err, &st);
     t->ids = put(t, ids, sizeof(int) * id_count(topo), CL_MEM_READ_ONLY, err, &st);
-    t->mat = put(t, mat.v, sizeof(float) * mat.n, CL_MEM_READ_ONLY, err, &st);
+    if (t->wide) {
+        t->mat = put(t, mat.v, sizeof(double) * mat.n, CL_MEM_READ_ONLY, err, &st);
+    } else {
+        float *mf = malloc(sizeof(float) * (mat.n ? mat.n : 1));
+        if (!mf && st == ccs_cl_status_ok) st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
+        for (size_t i = 0; mf && i < mat.n; ++i) mf[i] = (float)mat.v[i];
+        t->mat = put(t, mf, sizeof(float) * mat.n, CL_MEM_READ_ONLY, err, &st);
+        free(mf);
+    }
     t->gjobs = put(t, gjobs.v, sizeof(int) * gjobs.n, CL_MEM_READ_ONLY, err, &st);
     t->rings = put(t, rings.v, sizeof(int) * rings.n, CL_MEM_READ_ONLY, err, &st);
     t->fans = put(t, fans.v, sizeof(int) * fans.n, CL_MEM_READ_ONLY, err, &st);
@@ -527,10 +552,9 @@ done:
 
 /* ---- a frame -------------------------------------------------------------- */
 
-static cl_int run_csr(ccs_cl_topology *t, const dcsr *d, cl_mem in, cl_mem out)
+static cl_int run_csr(ccs_cl_topology *t, cl_kernel k, const dcsr *d, cl_mem in, cl_mem out)
 {
     if (!d->rows) return CL_SUCCESS;
-    cl_kernel k = t->c->k_csr;
     cl_int e = clSetKernelArg(k, 0, sizeof(cl_mem), &d->out);
     e |= clSetKernelArg(k, 1, sizeof(cl_mem), &d->start);
     e |= clSetKernelArg(k, 2, sizeof(cl_mem), &d->col);
@@ -543,10 +567,22 @@ static cl_int run_csr(ccs_cl_topology *t, const dcsr *d, cl_mem in, cl_mem out)
     return clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
 }
 
-static cl_int run_pieces(ccs_cl_topology *t, cl_mem data)
+/* out[i] = in[i], n reals, in the other precision (ccs_widen, ccs_narrow). */
+static cl_int run_convert(ccs_cl_topology *t, cl_kernel k, cl_mem in, cl_mem out, size_t n)
+{
+    if (!n) return CL_SUCCESS;
+    cl_uint nu = (cl_uint)n;
+    cl_int e = clSetKernelArg(k, 0, sizeof(cl_mem), &in);
+    e |= clSetKernelArg(k, 1, sizeof(cl_mem), &out);
+    e |= clSetKernelArg(k, 2, sizeof nu, &nu);
+    return e == CL_SUCCESS ? clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &n, NULL, 0, NULL, NULL) : e;
+}
+
+/* pos: the patch level's points (t->patch when wide, else data). */
+static cl_int run_pieces(ccs_cl_topology *t, cl_mem pos, cl_mem data)
 {
     cl_int e = CL_SUCCESS;
-    cl_kernel k = t->c->k_gemv;
+    cl_kernel k = t->c->k_gemv[t->wide];
     for (int i = 0; i < t->nkinds && e == CL_SUCCESS; ++i) {
         const kind *kd = t->kinds + i;
         if (!kd->count) continue;
@@ -558,9 +594,10 @@ static cl_int run_pieces(ccs_cl_topology *t, cl_mem data)
         e |= clSetKernelArg(k, 3, sizeof m, &m);
         e |= clSetKernelArg(k, 4, sizeof rows, &rows);
         e |= clSetKernelArg(k, 5, sizeof cols, &cols);
-        e |= clSetKernelArg(k, 6, sizeof(cl_mem), &data);
-        e |= clSetKernelArg(k, 7, sizeof j0, &j0);
-        e |= clSetKernelArg(k, 8, sizeof nj, &nj);
+        e |= clSetKernelArg(k, 6, sizeof(cl_mem), &pos);
+        e |= clSetKernelArg(k, 7, sizeof(cl_mem), &data);
+        e |= clSetKernelArg(k, 8, sizeof j0, &j0);
+        e |= clSetKernelArg(k, 9, sizeof nj, &nj);
         size_t g[2] = {(size_t)rows, (size_t)nj};
         if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 2, NULL, g, NULL, 0, NULL, NULL);
     }
@@ -573,12 +610,13 @@ static cl_int run_pieces(ccs_cl_topology *t, cl_mem data)
         if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
     }
     if (e == CL_SUCCESS && t->nfans) {
-        k = t->c->k_fan;
+        k = t->c->k_fan[t->wide];
         e = clSetKernelArg(k, 0, sizeof(cl_mem), &t->fans);
         e |= clSetKernelArg(k, 1, sizeof(cl_mem), &t->ids);
         e |= clSetKernelArg(k, 2, sizeof(cl_mem), &t->tan);
-        e |= clSetKernelArg(k, 3, sizeof(cl_mem), &data);
-        e |= clSetKernelArg(k, 4, sizeof(cl_uint), &t->nfans);
+        e |= clSetKernelArg(k, 3, sizeof(cl_mem), &pos);
+        e |= clSetKernelArg(k, 4, sizeof(cl_mem), &data);
+        e |= clSetKernelArg(k, 5, sizeof(cl_uint), &t->nfans);
         size_t g = t->nfans;
         if (e == CL_SUCCESS) e = clEnqueueNDRangeKernel(t->c->queue, k, 1, NULL, &g, NULL, 0, NULL, NULL);
     }
@@ -625,13 +663,18 @@ static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t st
     }
     cl_mem data = s->data;
     size_t bytes = sizeof(float) * 3 * (size_t)t->v0;
-    cl_int e = bytes ? clEnqueueWriteBuffer(t->c->queue, t->levels ? t->pos[0] : data, CL_TRUE, 0, bytes, t->stage, 0,
-                                            NULL, NULL)
-                     : CL_SUCCESS;
+    /* Float positions in; when wide, widened for the levels and the patch
+     * level kept in double beside its float copy in data. */
+    int wide = t->wide;
+    cl_mem in = !t->levels ? data : wide ? t->in32 : t->pos[0];
+    cl_mem patch = wide ? t->patch : data;
+    cl_int e = bytes ? clEnqueueWriteBuffer(t->c->queue, in, CL_TRUE, 0, bytes, t->stage, 0, NULL, NULL) : CL_SUCCESS;
+    if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_widen, in, t->pos[0], 3 * (size_t)t->v0);
     for (int l = 0; l < t->levels && e == CL_SUCCESS; ++l)
-        e = run_csr(t, &t->lev[l], t->pos[l], l + 1 < t->levels ? t->pos[l + 1] : data);
-    if (e == CL_SUCCESS) e = run_csr(t, &t->extra, data, data);
-    if (e == CL_SUCCESS) e = run_pieces(t, data);
+        e = run_csr(t, t->c->k_level[wide], &t->lev[l], t->pos[l], l + 1 < t->levels ? t->pos[l + 1] : patch);
+    if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_narrow, patch, data, 3 * (size_t)t->patch_v);
+    if (e == CL_SUCCESS) e = run_csr(t, t->c->k_csr, &t->extra, data, data);
+    if (e == CL_SUCCESS) e = run_pieces(t, patch, data);
     if (e == CL_SUCCESS) e = clFinish(t->c->queue);
     if (e != CL_SUCCESS) {
         if (!*inout) ccs_cl_surface_release(s);

@@ -45,7 +45,7 @@ static double d3(const double *a, const double *b)
     return n3(d);
 }
 
-typedef struct stats { int meshes, configs, samples, creased, semi, semi_deep; double eP, eD, eN; } stats;
+typedef struct stats { int meshes, configs, samples, creased, semi, deepest; double eP, eD, eN; } stats;
 
 static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_mesh *mesh,
                     const ccs_scheme *sch, stats *z);
@@ -70,15 +70,6 @@ static int run(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const cc
     }
     double *vsharp = NULL;
     if (creased == 2) {
-        /* Past 4 steps the device's float points at the last level are too
-         * close for its normals at fan and extraordinary points to hold the
-         * 2^(L-2) bound below (one-face corners of catmark_single_crease at
-         * 6 steps: 0.035 rad); docs/opencl.md says so. */
-        double top = 0;
-        for (int i = 0; i < o->crease_count; ++i) if (sharp[i] < 10 && sharp[i] > top) top = sharp[i];
-        for (int i = 0; i < o->corner_count; ++i)
-            if (o->corner_sharpness[i] < 10 && o->corner_sharpness[i] > top) top = o->corner_sharpness[i];
-        if (top > 4) { free(sharp); z->semi_deep++; return 0; }
         cm.crease_method = o->crease_method == 1 ? ccs_crease_chaikin : ccs_crease_uniform;
         vsharp = malloc(sizeof(double) * (size_t)(o->corner_count + 1));
         for (int i = 0; i < o->corner_count; ++i) vsharp[i] = o->corner_sharpness[i] > 0 ? o->corner_sharpness[i] : 0.0;
@@ -139,10 +130,11 @@ static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, con
         CHECK_MSG(ccs_cl_evaluate(ds, q, n, &dout, NULL, &ce) == ccs_cl_status_ok, "%s: evaluate: %s", name, ce.message);
         double s1 = 1e-5 * diag * pow(4.0, L + 1);
         /* Normals at extraordinary and fan points come from the level-L
-         * points nearest them, which the device holds in float: their
-         * spacing halves with every level (semi-sharp values refine up to
-         * 10), so the angle's rounding grows as 2^L. */
-        double tN = 1e-3 * (L > 2 ? ldexp(1.0, L - 2) : 1.0);
+         * points nearest them, 2^-L apart (semi-sharp values refine up to
+         * 10 steps): the device keeps the levels in double where it has
+         * fp64 (PoCL does), so their bound does not grow with L. */
+        double tN = 1e-3;
+        if (L > z->deepest) z->deepest = L;
         int bad = 0;
         for (size_t i = 0; i < n && bad < 3; ++i) {
             double eP = d3(dev + 3 * i, ref + 3 * i) / diag;
@@ -266,8 +258,7 @@ int main(void)
     CHECK(z.meshes >= 40);
     printf("%d configurations with the files' creases, infinitely sharp\n", z.creased);
     CHECK(z.creased >= 60);
-    printf("%d configurations with the files' semi-sharp creases as written (%d left out: more than 4 steps)\n", z.semi,
-           z.semi_deep);
+    printf("%d configurations with the files' semi-sharp creases as written (up to %d levels)\n", z.semi, z.deepest);
     CHECK(z.semi >= 30);
 
     /* A device surface of another device topology is refused. */
