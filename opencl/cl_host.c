@@ -389,8 +389,11 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     /* ... and, with fp64, a second kernel that stores double outputs. */
     cl_device_fp_config dfp = 0;
     clGetDeviceInfo(c->device, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof dfp, &dfp, NULL);
-    c->fp64 = dfp != 0;
-    cl_device_fp_config fp64 = c->is_cpu ? dfp : 0;
+    /* $CCSMOOTH_CL_NO_FP64=1: as if the device had no doubles (the update's
+     * float-only path, as on GPUs without fp64; tests). */
+    const char *nofp64 = getenv("CCSMOOTH_CL_NO_FP64");
+    c->fp64 = dfp != 0 && !(nofp64 && strcmp(nofp64, "1") == 0);
+    cl_device_fp_config fp64 = c->is_cpu && c->fp64 ? dfp : 0;
     snprintf(c->options, sizeof c->options, "%s%s%s%s%s%s", base_options, c->is_cpu ? " -DCCSK_CPU_DEVICE" : "",
              fp64 ? " -DCCSK_F64_OUTPUTS" : "", c->fp64 ? " -DCCSK_HAS_FP64" : "", o.build_options ? " " : "",
              o.build_options ? o.build_options : "");

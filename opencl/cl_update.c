@@ -229,7 +229,8 @@ static int dart_swaps(int k, double *work)
 }
 
 /* Tangent rows scaled by a power of two (exact) to unit size: a dart's
- * plane rows are up to 1e150 (ccsk_fan_dart_plane), beyond float. */
+ * plane rows are up to 1e150 (ccsk_fan_dart_plane), beyond float; a
+ * sector's Sv row less its Su part can be far below unit. */
 static void dart_rows_scale(double *rows, int n, int cols)
 {
     for (int r = 0; r < n; ++r) {
@@ -276,7 +277,18 @@ static int fan_matrices(kind *kd, dvec *m, dvec *tv)
             cm[(size_t)(rows + 2 * i + 1) * cols + q] = ldexp(sv[0], 39);
         }
     }
-    if (dart) dart_rows_scale(cm + (size_t)rows * cols, 2 * k, cols);
+    if (!dart)
+        for (int i = 0; i < k; ++i) {
+            /* Sv's row less its part along Su's: the cross product is the
+             * same, but where the two are nearly parallel for any
+             * positions (one-face fan vertices) what is left is the small
+             * difference, which float sums would lose against Sv. */
+            double *ru = cm + (size_t)(rows + 2 * i) * cols, *rv = ru + cols, uu = 0.0, uv = 0.0;
+            for (int q = 0; q < cols; ++q) { uu += ru[q] * ru[q]; uv += ru[q] * rv[q]; }
+            if (uu > 0)
+                for (int q = 0; q < cols; ++q) rv[q] -= uv / uu * ru[q];
+        }
+    dart_rows_scale(cm + (size_t)rows * cols, 2 * k, cols);
     kd->rows = rows;
     kd->cols = cols;
     kd->mat = m->n;

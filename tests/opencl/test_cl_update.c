@@ -45,6 +45,8 @@ static double d3(const double *a, const double *b)
     return n3(d);
 }
 
+static int g_float_only;  /* the context runs as if without fp64 */
+
 typedef struct stats { int meshes, configs, samples, creased, semi, deepest; double eP, eD, eN; } stats;
 
 static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, const ccs_mesh *mesh,
@@ -134,6 +136,9 @@ static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, con
          * 10 steps): the device keeps the levels in double where it has
          * fp64 (PoCL does), so their bound does not grow with L. */
         double tN = 1e-3;
+        /* Without fp64 the levels stay float: about a bit a level past 4
+         * (1.8e-3 rad measured at 8 levels). */
+        if (g_float_only && L > 4) tN = ldexp(1e-3, L - 4);
         if (L > z->deepest) z->deepest = L;
         int bad = 0;
         for (size_t i = 0; i < n && bad < 3; ++i) {
@@ -193,6 +198,44 @@ static int run_mesh(ccs_cl_context *ctx, const char *name, const ccs_obj *o, con
 
 static int by_name(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
+/* Every file in both boundary modes under the first `rules` rules (the
+ * boundary modes from edge-only down to `modes` of them), then the creased
+ * files again with their creases (after the others, so that their random
+ * positions stay those of earlier runs). */
+static void run_files(ccs_cl_context *ctx, const char *dir, char **names, int nn, int rules, int modes, stats *z)
+{
+    const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
+    for (int i = 0; i < nn; ++i) {
+        char path[2048], msg[256];
+        ccs_obj o;
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        if (ccs_obj_load(path, &o, msg, sizeof msg)) continue;
+        int any = 0;
+        for (int b = 2 - modes; b < 2; ++b)
+            for (int r = 0; r < rules; ++r)
+                any |= run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
+                           0, z);
+        z->meshes += any;
+        ccs_obj_free(&o);
+    }
+    for (int i = 0; i < nn; ++i) {
+        char path[2048], msg[256];
+        ccs_obj o;
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        if (ccs_obj_load(path, &o, msg, sizeof msg) == 0) {
+            int semi = 0;
+            for (int c = 0; c < o.crease_count; ++c) semi |= o.crease_sharpness[c] > 0 && o.crease_sharpness[c] < 10;
+            for (int c = 0; c < o.corner_count; ++c) semi |= o.corner_sharpness[c] > 0 && o.corner_sharpness[c] < 10;
+            for (int pass = 1; pass <= 1 + semi; ++pass)
+                for (int b = 2 - modes; b < 2 && o.crease_count; ++b)
+                    for (int r = 0; r < rules; ++r)
+                        run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
+                            pass, z);
+            ccs_obj_free(&o);
+        }
+    }
+}
+
 int main(void)
 {
     ccs_cl_context *ctx = NULL;
@@ -219,40 +262,8 @@ int main(void)
     if (d) closedir(d);
     qsort(names, (size_t)nn, sizeof names[0], by_name);
 
-    const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
     stats z = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    for (int i = 0; i < nn; ++i) {
-        char path[2048], msg[256];
-        ccs_obj o;
-        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        if (ccs_obj_load(path, &o, msg, sizeof msg)) { free(names[i]); continue; }
-        int any = 0;
-        for (int b = 0; b < 2; ++b)
-            for (int r = 0; r < 3; ++r)
-                any |= run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
-                           0, &z);
-        z.meshes += any;
-        ccs_obj_free(&o);
-    }
-    /* Then the creased files again with their creases (after the others, so
-     * that their random positions stay those of earlier runs). */
-    for (int i = 0; i < nn; ++i) {
-        char path[2048], msg[256];
-        ccs_obj o;
-        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        if (ccs_obj_load(path, &o, msg, sizeof msg) == 0) {
-            int semi = 0;
-            for (int c = 0; c < o.crease_count; ++c) semi |= o.crease_sharpness[c] > 0 && o.crease_sharpness[c] < 10;
-            for (int c = 0; c < o.corner_count; ++c) semi |= o.corner_sharpness[c] > 0 && o.corner_sharpness[c] < 10;
-            for (int pass = 1; pass <= 1 + semi; ++pass)
-                for (int b = 0; b < 2 && o.crease_count; ++b)
-                    for (int r = 0; r < 3; ++r)
-                        run(ctx, names[i], &o, &schemes[r], b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner,
-                            pass, &z);
-            ccs_obj_free(&o);
-        }
-        free(names[i]);
-    }
+    run_files(ctx, dir, names, nn, 3, 2, &z);
     printf("%d meshes, %d configurations, %d samples: max P error %.3g diag, max Su/Sv error %.3g of tolerance, "
            "max N error %.3g\n", z.meshes, z.configs, z.samples, z.eP, z.eD, z.eN);
     CHECK(z.meshes >= 40);
@@ -260,6 +271,26 @@ int main(void)
     CHECK(z.creased >= 60);
     printf("%d configurations with the files' semi-sharp creases as written (up to %d levels)\n", z.semi, z.deepest);
     CHECK(z.semi >= 30);
+
+    /* The float-only path (a device without fp64, as many GPUs have):
+     * plain Catmull-Clark and edge-only boundaries (one-face fan vertices),
+     * every file and its creases. */
+    setenv("CCSMOOTH_CL_NO_FP64", "1", 1);
+    ccs_cl_context *fctx = NULL;
+    cs = ccs_cl_context_create(NULL, &fctx, &ce);
+    unsetenv("CCSMOOTH_CL_NO_FP64");
+    CHECK_MSG(cs == ccs_cl_status_ok, "float-only context: %s", ce.message);
+    if (cs == ccs_cl_status_ok) {
+        stats zf = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        g_float_only = 1;
+        run_files(fctx, dir, names, nn, 1, 1, &zf);
+        g_float_only = 0;
+        printf("float-only path: %d configurations, %d samples: max P error %.3g diag, max Su/Sv error %.3g of "
+               "tolerance, max N error %.3g (up to %d levels)\n", zf.configs, zf.samples, zf.eP, zf.eD, zf.eN, zf.deepest);
+        CHECK(zf.configs >= 60);
+        ccs_cl_context_destroy(fctx);
+    }
+    for (int i = 0; i < nn; ++i) free(names[i]);
 
     /* A device surface of another device topology is refused. */
     {
