@@ -78,6 +78,33 @@ std::string LoadedMesh::edge_location(int a, int b, bool crease) const
     return face_location(face_with_edge(obj_, a, b));
 }
 
+// Why a semi-sharp mesh is large: its largest value refines the whole mesh
+// ceil(s) steps (docs/creases.md, "Cost"), 4 times the patches a step.
+std::string LoadedMesh::semi_sharp_hint() const
+{
+    double top = 0;
+    std::string where;
+    for (size_t i = 0; i < tags_.crease_sharpness.size(); ++i) {
+        double x = tags_.crease_sharpness[i];
+        if (x < CCS_SHARPNESS_INFINITE && x > top) { top = x; where = path_ + ":" + std::to_string(tags_.crease_lines[i]); }
+    }
+    for (size_t i = 0; i < tags_.vertex_sharpness.size(); ++i) {
+        double x = tags_.vertex_sharpness[i];
+        if (x < CCS_SHARPNESS_INFINITE && x > top) {
+            top = x;
+            where = "vertex " + std::to_string(tags_.sharp_vertices[i] + 1) + " (" + vertex_location(tags_.sharp_vertices[i]) + ")";
+        }
+    }
+    if (top <= 0) return "";
+    int steps = 0;  // as the library counts them (in float)
+    while (steps < 10 && static_cast<float>(steps) < static_cast<float>(top)) ++steps;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", top);
+    return std::string("; the semi-sharp value ") + value + " at " + where + " refines the whole mesh " +
+           std::to_string(steps) + " steps (4^" + std::to_string(steps) + " patches a face): lower it, or mark the crease "
+           "infinitely sharp (10)";
+}
+
 bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
                        ccs_status *status_out)
 {
@@ -125,7 +152,7 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
         memory_ = std::malloc(bound ? bound : 1);
         if (!memory_) {
             if (status_out) *status_out = ccs_status_mesh_too_large;
-            err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)";
+            err = path_ + ": out of memory (" + std::to_string(bound) + " bytes)" + semi_sharp_hint();
             return false;
         }
         advise_huge_pages(memory_, bound);  // the build touches what it uses once

@@ -53,6 +53,9 @@ public:
     // An edge's: with `crease`, the line of its crease tag (the library
     // refused that crease), else of a face using it.
     std::string edge_location(int a, int b, bool crease) const;
+    // For an out-of-memory message: the largest semi-sharp value, where it
+    // is and the steps it costs ("" when there is none).
+    std::string semi_sharp_hint() const;
 
     // Warnings about OBJ tags the tool does not honour (or overrides), one
     // per line, empty when none.

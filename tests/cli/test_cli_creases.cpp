@@ -677,6 +677,32 @@ void test_semi_sharp(const TempDir &dir)
               "cube corner: %.3g off at sharpness 1.5, %.3g at 0, %.3g at 10", off[1], off[0], off[2]);
 }
 
+// A mesh whose semi-sharp value needs more memory than there is: the error
+// says which value it is, where, and what it costs (a malloc refused under
+// a 512 MB address-space limit, whatever the machine's overcommit).
+void test_semi_sharp_memory(const TempDir &dir)
+{
+    const int n = 60;
+    std::string obj;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) obj += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            int a = j * (n + 1) + i + 1;
+            obj += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + n + 2) + " " +
+                   std::to_string(a + n + 1) + "\n";
+        }
+    const int c = 30 * (n + 1) + 31, line = (n + 1) * (n + 1) + n * n + 1;
+    obj += "t crease 2/1/0 " + std::to_string(c - 1) + " " + std::to_string(c) + " 6.5\n";
+    const std::string path = dir / "semi_big.obj", glb = dir / "semi_big.glb";
+    write_file(path, obj);
+    RunResult r = run({"sh", "-c", "ulimit -v 524288 && exec \"$0\" tessellate \"$1\" -o \"$2\"", g_tool, path, glb});
+    const std::string want = "the semi-sharp value 6.5 at " + path + ":" + std::to_string(line) +
+                             " refines the whole mesh 7 steps (4^7 patches a face)";
+    CHECK_MSG(r.status != 0 && contains(r.err, "out of memory") && contains(r.err, want) && !file_exists(glb),
+              "semi-sharp out of memory: exit %d: %s", r.status, r.err.c_str());
+}
+
 int validate(const std::string &script)
 {
     int r = validate_outputs(script, g_outputs);
@@ -698,6 +724,7 @@ int main(int argc, char **argv)
     test_dart(dir);
     test_sharp_cube(dir);
     test_semi_sharp(dir);
+    test_semi_sharp_memory(dir);
     if (argc > 2 && validate(argv[2]) == 77) return tu_failures ? 1 : 77;
     return TEST_RESULT();
 }
