@@ -696,6 +696,11 @@ void test_semi_sharp_memory(const TempDir &dir)
     obj += "t crease 2/1/0 " + std::to_string(c - 1) + " " + std::to_string(c) + " 6.5\n";
     const std::string path = dir / "semi_big.obj", glb = dir / "semi_big.glb";
     write_file(path, obj);
+    // A sanitizer build cannot start under the limit (its shadow memory).
+    if (run({"sh", "-c", "ulimit -v 524288 && exec \"$0\" --version", g_tool}).status != 0) {
+        std::printf("  semi-sharp out of memory: not checked (the tool does not start under a 512 MB limit)\n");
+        return;
+    }
     RunResult r = run({"sh", "-c", "ulimit -v 524288 && exec \"$0\" tessellate \"$1\" -o \"$2\"", g_tool, path, glb});
     const std::string want = "the semi-sharp value 6.5 at " + path + ":" + std::to_string(line) +
                              " refines the whole mesh 7 steps (4^7 patches a face)";
