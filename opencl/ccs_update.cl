@@ -28,9 +28,10 @@ __kernel void ccs_narrow(__global const double *in, __global float *out, unsigne
 }
 #endif
 
-/* The isolation steps, the pieces' matrices and the fan normals, over the
- * points of the levels in CCSK_T: float, and double where the device has
- * it, which the host takes past CCS_CL_FLOAT_LEVELS steps (a level-L
+/* The isolation steps (and, as float, boundary patches' grids and ring
+ * copies), the pieces' matrices and the fan normals, over the points of
+ * the levels in CCSK_T: float, and double where the device has it, which
+ * the host takes past CCS_CL_FLOAT_LEVELS steps (a level-L
  * point's neighbours are 2^-L apart, and the tangents and eigen
  * coefficients near fan and extraordinary points are their differences,
  * which float leaves with about 24 - L bits). */
@@ -46,23 +47,6 @@ __kernel void ccs_narrow(__global const double *in, __global float *out, unsigne
 #undef CCSK_T
 #undef CCSK_NAME
 #endif
-
-/* out[o + x] = sum over e of w[e] in[3 col[e] + x], one row per work-item
- * (boundary patches' grids; ring copies). */
-__kernel void ccs_csr(__global const int *row_out, __global const int *start, __global const int *col,
-                      __global const float *w, __global const float *in, __global float *out, unsigned rows)
-{
-    size_t r = get_global_id(0);
-    if (r >= rows) return;
-    float x = 0.0f, y = 0.0f, z = 0.0f;
-    for (int e = start[r]; e < start[r + 1]; ++e) {
-        __global const float *p = in + 3 * col[e];
-        float we = w[e];
-        x += we * p[0]; y += we * p[1]; z += we * p[2];
-    }
-    int o = row_out[r];
-    out[o] = x; out[o + 1] = y; out[o + 2] = z;
-}
 
 /* An extraordinary vertex's ring record: the limit point c_0 and the unit
  * normal c_1 x c_2 from its first patch's coefficients (ccs__ev_corner).

@@ -329,9 +329,9 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
     if (!c) return;
     if (c->kernel) clReleaseKernel(c->kernel);
     if (c->kernel_f64) clReleaseKernel(c->kernel_f64);
-    cl_kernel uk[10] = {c->k_csr, c->k_ring, c->k_level[0], c->k_gemv[0], c->k_fan[0],
+    cl_kernel uk[9] = {c->k_ring, c->k_level[0], c->k_gemv[0], c->k_fan[0],
                        c->k_level[1], c->k_gemv[1], c->k_fan[1], c->k_widen, c->k_narrow};
-    for (int u = 0; u < 10; ++u) if (uk[u]) clReleaseKernel(uk[u]);
+    for (int u = 0; u < 9; ++u) if (uk[u]) clReleaseKernel(uk[u]);
     if (c->program) clReleaseProgram(c->program);
     if (c->queue) clReleaseCommandQueue(c->queue);
     if (c->ctx) clReleaseContext(c->ctx);
@@ -401,12 +401,11 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
     if (bs != ccs_cl_status_ok) { ccs_cl_context_destroy(c); return bs; }
     c->kernel = clCreateKernel(c->program, "ccs_eval", &st);
     if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel"); }
-    static const char *const upd[10] = {"ccs_csr", "ccs_ring_normals", "ccs_csr_level_f", "ccs_gemv_f",
-                                        "ccs_fan_normals_f", "ccs_csr_level_d", "ccs_gemv_d", "ccs_fan_normals_d",
-                                        "ccs_widen", "ccs_narrow"};
-    cl_kernel *uk[10] = {&c->k_csr, &c->k_ring, &c->k_level[0], &c->k_gemv[0], &c->k_fan[0],
-                         &c->k_level[1], &c->k_gemv[1], &c->k_fan[1], &c->k_widen, &c->k_narrow};
-    for (int u = 0; u < (c->fp64 ? 10 : 5); ++u) {
+    static const char *const upd[9] = {"ccs_ring_normals", "ccs_csr_level_f", "ccs_gemv_f", "ccs_fan_normals_f",
+                                       "ccs_csr_level_d", "ccs_gemv_d", "ccs_fan_normals_d", "ccs_widen", "ccs_narrow"};
+    cl_kernel *uk[9] = {&c->k_ring, &c->k_level[0], &c->k_gemv[0], &c->k_fan[0],
+                        &c->k_level[1], &c->k_gemv[1], &c->k_fan[1], &c->k_widen, &c->k_narrow};
+    for (int u = 0; u < (c->fp64 ? 9 : 4); ++u) {
         *uk[u] = clCreateKernel(c->program, upd[u], &st);
         if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel (update)"); }
     }

@@ -19,7 +19,7 @@ struct ccs_cl_context {
     cl_kernel kernel_f64; /* CPU devices with fp64: writes double outputs itself, else NULL */
     /* The device update (ccs_update.cl): [0] over float levels, [1] over
      * double ones (fp64 only, as k_widen and k_narrow). */
-    cl_kernel k_csr, k_ring, k_level[2], k_gemv[2], k_fan[2], k_widen, k_narrow;
+    cl_kernel k_ring, k_level[2], k_gemv[2], k_fan[2], k_widen, k_narrow;
     size_t max_alloc;     /* effective cap on one buffer */
     size_t local_size;    /* work-group size of the launches */
     cl_ulong global_mem;

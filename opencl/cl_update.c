@@ -3,7 +3,7 @@
  * applies the topology's linear map itself, as OpenSubdiv's GPU evaluators
  * run stencils. At upload the host writes that map from the topology
  * (topology.h) in three forms, run by opencl/ccs_update.cl:
- *   - sparse rows (ccs_csr): each isolation step's points, by the rules of
+ *   - sparse rows (ccs_csr_level): each isolation step's points, by the rules of
  *     ccs__refine_positions; boundary regular grids and ring copies;
  *   - one dense matrix per kind of piece times the piece's gathered points
  *     (ccs_gemv): an extraordinary patch's nets, I points and c from its
@@ -356,6 +356,18 @@ static cl_mem put(ccs_cl_topology *t, const void *host, size_t bytes, cl_mem_fla
     return m;
 }
 
+/* A read-only buffer of the reals in v: double when dbl, else float. */
+static cl_mem put_reals(ccs_cl_topology *t, const dvec *v, int dbl, ccs_cl_error *err, ccs_cl_status *st)
+{
+    if (dbl) return put(t, v->v, sizeof(double) * v->n, CL_MEM_READ_ONLY, err, st);
+    float *f = malloc(sizeof(float) * (v->n ? v->n : 1));
+    if (!f && *st == ccs_cl_status_ok) *st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
+    for (size_t i = 0; f && i < v->n; ++i) f[i] = (float)v->v[i];
+    cl_mem m = f ? put(t, f, sizeof(float) * v->n, CL_MEM_READ_ONLY, err, st) : NULL;
+    free(f);
+    return m;
+}
+
 /* Weights as double when dbl, else float. */
 static void put_csr(ccs_cl_topology *t, const csr *c, int dbl, dcsr *d, ccs_cl_error *err, ccs_cl_status *st)
 {
@@ -363,12 +375,7 @@ static void put_csr(ccs_cl_topology *t, const csr *c, int dbl, dcsr *d, ccs_cl_e
     d->out = put(t, c->out.v, sizeof(int) * c->out.n, CL_MEM_READ_ONLY, err, st);
     d->start = put(t, c->start.v, sizeof(int) * c->start.n, CL_MEM_READ_ONLY, err, st);
     d->col = put(t, c->col.v, sizeof(int) * c->col.n, CL_MEM_READ_ONLY, err, st);
-    if (dbl) { d->w = put(t, c->w.v, sizeof(double) * c->w.n, CL_MEM_READ_ONLY, err, st); return; }
-    float *wf = malloc(sizeof(float) * (c->w.n ? c->w.n : 1));
-    if (!wf && *st == ccs_cl_status_ok) *st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
-    for (size_t i = 0; wf && i < c->w.n; ++i) wf[i] = (float)c->w.v[i];
-    d->w = put(t, wf, sizeof(float) * c->w.n, CL_MEM_READ_ONLY, err, st);
-    free(wf);
+    d->w = put_reals(t, &c->w, dbl, err, st);
 }
 
 void ccs_cl_topology_release(ccs_cl_topology *t)
@@ -527,30 +534,14 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     }
     put_csr(t, &extra, 0, &t->extra, err, &st);
     t->ids = put(t, ids, sizeof(int) * id_count(topo), CL_MEM_READ_ONLY, err, &st);
-    if (t->wide) {
-        t->mat = put(t, mat.v, sizeof(double) * mat.n, CL_MEM_READ_ONLY, err, &st);
-    } else {
-        float *mf = malloc(sizeof(float) * (mat.n ? mat.n : 1));
-        if (!mf && st == ccs_cl_status_ok) st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
-        for (size_t i = 0; mf && i < mat.n; ++i) mf[i] = (float)mat.v[i];
-        t->mat = put(t, mf, sizeof(float) * mat.n, CL_MEM_READ_ONLY, err, &st);
-        free(mf);
-    }
+    t->mat = put_reals(t, &mat, t->wide, err, &st);
     t->gjobs = put(t, gjobs.v, sizeof(int) * gjobs.n, CL_MEM_READ_ONLY, err, &st);
     t->rings = put(t, rings.v, sizeof(int) * rings.n, CL_MEM_READ_ONLY, err, &st);
     t->fans = put(t, fans.v, sizeof(int) * fans.n, CL_MEM_READ_ONLY, err, &st);
     /* Tangent rows in double where the device has it: at some fan
      * vertices (one face, smooth boundary) the two tangents are nearly
      * parallel, and their cross product needs more than float's digits. */
-    if (c->fp64) {
-        t->tan = put(t, tanv.v, sizeof(double) * tanv.n, CL_MEM_READ_ONLY, err, &st);
-    } else {
-        float *tf = malloc(sizeof(float) * (tanv.n ? tanv.n : 1));
-        if (!tf && st == ccs_cl_status_ok) st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)");
-        for (size_t i = 0; tf && i < tanv.n; ++i) tf[i] = (float)tanv.v[i];
-        t->tan = put(t, tf, sizeof(float) * tanv.n, CL_MEM_READ_ONLY, err, &st);
-        free(tf);
-    }
+    t->tan = put_reals(t, &tanv, c->fp64, err, &st);
     t->nrings = (unsigned)(rings.n / 2);
     t->nfans = (unsigned)(fans.n / 4);
 done:
@@ -685,7 +676,7 @@ static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t st
     for (int l = 0; l < t->levels && e == CL_SUCCESS; ++l)
         e = run_csr(t, t->c->k_level[wide], &t->lev[l], t->pos[l], l + 1 < t->levels ? t->pos[l + 1] : patch);
     if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_narrow, patch, data, 3 * (size_t)t->patch_v);
-    if (e == CL_SUCCESS) e = run_csr(t, t->c->k_csr, &t->extra, data, data);
+    if (e == CL_SUCCESS) e = run_csr(t, t->c->k_level[0], &t->extra, data, data);
     if (e == CL_SUCCESS) e = run_pieces(t, patch, data);
     if (e == CL_SUCCESS) e = clFinish(t->c->queue);
     if (e != CL_SUCCESS) {

@@ -2,7 +2,9 @@
  * CCSK_NAME (opencl/ccs_update.cl includes this twice: float, double).
  * No include guard. */
 
-/* One isolation step: out[o + x] = sum over e of w[e] in[3 col[e] + x]. */
+/* Sparse rows, one per work-item: out[o + x] = sum over e of w[e]
+ * in[3 col[e] + x], o = row_out[r] (an isolation step; as float also the
+ * boundary grids and ring copies, in the surface's data). */
 __kernel void CCSK_NAME(ccs_csr_level)(__global const int *row_out, __global const int *start,
                                        __global const int *col, __global const CCSK_T *w,
                                        __global const CCSK_T *in, __global CCSK_T *out, unsigned rows)
