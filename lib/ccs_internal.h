@@ -237,9 +237,10 @@ typedef struct ccs_hemesh {
     /* Semi-sharp values still to decay (mesh_sharp.c), NULL when none:
      * per half-edge (0 on smooth and boundary edges) and per vertex. */
     float *hsharp, *vsharp;
-    const int *mate;     /* mate_count: the other copy of a vertex that one
-                            crease cuts in two, else -1 (level-0 numbers,
-                            which vertex points keep) */
+    const int *mate;     /* mate_count: the next copy of a vertex that
+                            creases cut apart (a cycle over the input vertex
+                            and its copies), else -1 (level-0 numbers, which
+                            vertex points keep) */
     int mate_count, chaikin;
     int semi_levels;     /* steps until every semi-sharp value is 0 */
 } ccs_hemesh;
@@ -293,6 +294,10 @@ typedef struct ccs_crease_scratch {
     float *hsharp, *vsharp;  /* H, vertex_count + 2 crease_count */
     int *mate;               /* vertex_count + 2 crease_count */
 } ccs_crease_scratch;
+/* Once every corner is flagged: semi-sharp vertex values where they change
+ * nothing (corners, vertices of no face) are dropped, and the steps
+ * recounted (none left: no semi-sharp data). */
+void ccs__semi_settle(ccs_hemesh *m);
 ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_finder *ef, ccs_crease_scratch *cs,
                             ccs_error *err);
 

@@ -106,7 +106,7 @@ static ccs_status mark_vertices(const ccs_mesh *mesh, ccs_hemesh *m, unsigned ch
 }
 
 /* What the semi-sharp rules (mesh_sharp.c) need of the cut mesh: the
- * copies' vertex sharpness, the mates of vertices one crease cuts in two,
+ * copies' vertex sharpness, the mates (the copies of one input vertex),
  * and how many steps the largest value takes to decay; none of it when no
  * semi-sharp value is left. */
 static void semi_sharp(const ccs_mesh *mesh, ccs_hemesh *m, ccs_crease_scratch *cs)
@@ -120,19 +120,31 @@ static void semi_sharp(const ccs_mesh *mesh, ccs_hemesh *m, ccs_crease_scratch *
     m->semi_levels = 0;
     while ((float)m->semi_levels < top) ++m->semi_levels;
     if (!m->semi_levels) { m->hsharp = m->vsharp = NULL; return; }
-    /* A vertex with one copy (and no corner: then it has two sharp edges,
-     * the crease through it) and that copy are mates. */
+    /* An input vertex and its copies are mates: a cycle, each copy put
+     * after the input vertex (two: each other's). */
     int *mate = cs->mate;
     for (int v = 0; v < V + D; ++v) mate[v] = -1;
     for (int d = 0; d < D; ++d) {
         int o = cs->dup_src[d];
-        mate[o] = mate[o] == -1 ? V + d : -2;
+        mate[V + d] = mate[o] == -1 ? o : mate[o];
+        mate[o] = V + d;
     }
-    for (int v = 0; v < V; ++v)
-        if (mate[v] == -2 || (m->vflags[v] & CCS_VF_CORNER)) mate[v] = -1;
-    for (int d = 0; d < D; ++d) mate[V + d] = mate[cs->dup_src[d]] == V + d ? cs->dup_src[d] : -1;
     m->mate = mate;
     m->mate_count = V + D;
+}
+
+void ccs__semi_settle(ccs_hemesh *m)
+{
+    if (!m->hsharp) return;
+    float top = 0.0f;
+    for (int v = 0; v < m->V; ++v) {
+        if ((m->vflags[v] & CCS_VF_CORNER) || m->valence[v] == 0) m->vsharp[v] = 0.0f;
+        if (m->vsharp[v] > top) top = m->vsharp[v];
+    }
+    for (int h = 0; h < m->H; ++h) if (m->hsharp[h] > top) top = m->hsharp[h];
+    m->semi_levels = 0;
+    while ((float)m->semi_levels < top) ++m->semi_levels;
+    if (!m->semi_levels) { m->hsharp = m->vsharp = NULL; m->mate = NULL; m->mate_count = 0; }
 }
 
 ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_finder *ef, ccs_crease_scratch *cs,

@@ -6,9 +6,10 @@
  * of an edge alike) and per vertex. A vertex's sharp edges are those values
  * plus its infinitely sharp ones, which the cut turned into its fan's
  * boundary: two on a boundary or a crease, one at a dart (both fan sides
- * are the same edge). A vertex split by one crease through it has a mate,
- * the copy on the other side: Sdc sees one vertex, so both copies count
- * the semi-sharp edges of both sides. Sharpness is single precision, as in
+ * are the same edge). The copies of a vertex that creases cut apart are
+ * mates, linked in a cycle: Sdc sees one vertex, so every copy counts the
+ * semi-sharp edges of all (the child values under Chaikin; the masks too
+ * where one crease cuts it in two). Sharpness is single precision, as in
  * Sdc; positions and weights double. */
 #include "ccs_internal.h"
 
@@ -20,18 +21,22 @@ static int mate_of(const ccs_hemesh *m, int v) { return m->mate && v < m->mate_c
 
 /* Semi-sharp values at v's vertex in OpenSubdiv's order (float sums of
  * three or more depend on it): s[i], and the half-edge leaving v (-1: one
- * of the mate's). A boundary vertex starts at its boundary edge (out_he);
- * a vertex that is interior before the cut (a dart, or two mates, whose
- * fans joined are its cycle of edges) at the edge leaving it in its
- * lowest-numbered face, at every level (child faces keep their parents'
- * order). Both mates thus sum the same floats in the same order. */
+ * of a mate's). A boundary vertex starts at its boundary edge (out_he);
+ * a dart or a vertex with mates (whose fans joined are its edges) at the
+ * edge leaving it in its lowest-numbered face, at every level (child faces
+ * keep their parents' order). All mates thus sum the same floats in the
+ * same order (Sdc's for two; for a corner that creases cut into three or
+ * more, or a boundary vertex that one cuts, Sdc's order around the uncut
+ * vertex may differ, which only the last bit of a Chaikin mean can show).
+ * ccs__check_level_count keeps the mates' valences within SEMI_CAP. */
 static int group_semis(const ccs_hemesh *m, int v, float *s, int *he)
 {
-    int hs[SEMI_CAP], cnt = 0, mate = mate_of(m, v), u[2] = {v, mate};
-    for (int pass = 0; pass < 2 && u[pass] >= 0; ++pass) {
-        int h = m->out_he[u[pass]], n = m->valence[u[pass]];
-        for (int j = 0; j < n && h >= 0; ++j, h = m->twin[ccs__prev(m, h)]) hs[cnt++] = h;
-    }
+    int hs[SEMI_CAP], cnt = 0, mate = mate_of(m, v), u = v;
+    do {
+        int h = m->out_he[u], n = m->valence[u];
+        for (int j = 0; j < n && h >= 0 && cnt < SEMI_CAP; ++j, h = m->twin[ccs__prev(m, h)]) hs[cnt++] = h;
+        u = mate_of(m, u);
+    } while (u >= 0 && u != v);
     int start = 0;
     if (!(m->vflags[v] & CCS_VF_BOUNDARY) || ccs__smooth_dart(m->vflags[v]) || mate >= 0)
         for (int i = 1; i < cnt; ++i)
@@ -141,13 +146,12 @@ int ccs__sharp_vertex_mask(const ccs_hemesh *m, const float *child_h, const floa
     for (int j = 0; j < n; ++j) { ends[j] = ccs__dest(m, fan[j]); faces[j] = m->face_of[fan[j]]; }
     ends[n] = open ? m->vert[fan[n]] : v;
     int inf = (f & CCS_VF_BOUNDARY) ? (ccs__smooth_dart(f) ? 1 : 2) : 0;
-    /* Fan index of each own semi-sharp edge; the children's halves at v. */
-    for (int i = 0, j = 0; i < k; ++i) {
+    /* Fan index of each own semi-sharp edge (in Sdc's order, which need
+     * not be the fan's); the children's halves at v. */
+    for (int i = 0; i < k; ++i) {
         own_j[i] = -1;
-        if (he[i] >= 0) {
-            while (fan[j] != he[i]) ++j;
-            own_j[i] = j;
-        }
+        for (int j = 0; he[i] >= 0 && j < n; ++j)
+            if (fan[j] == he[i]) { own_j[i] = j; break; }
         cs[i] = 0.0f;
     }
     if (child_h) {

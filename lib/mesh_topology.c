@@ -244,5 +244,6 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
             mesh->boundary == ccs_boundary_edge_and_corner)
             m->vflags[v] |= CCS_VF_CORNER;
     }
+    ccs__semi_settle(m);
     return ccs_status_ok;
 }

@@ -109,15 +109,21 @@ int ccs__level_count(const ccs_hemesh *m0)
 
 ccs_status ccs__check_level_count(const ccs_hemesh *m0, int L, ccs_error *err)
 {
-    /* The semi-sharp masks hold a vertex's fan on the stack (mesh_sharp.c);
-     * the layout would refuse such a valence anyway, after the steps. */
-    for (int v = 0; v < m0->V && m0->hsharp; ++v)
-        if (m0->valence[v] > CCS_VALENCE_HARD_CAP) {
+    /* The semi-sharp masks hold a vertex's fan on the stack, and its
+     * values those of all its copies (mesh_sharp.c); the layout would
+     * refuse such a valence anyway, after the steps. */
+    for (int v = 0; v < m0->V && m0->hsharp; ++v) {
+        int n = m0->valence[v];
+        for (int u = m0->mate && v < m0->mate_count ? m0->mate[v] : -1; u >= 0 && u != v && n <= CCS_VALENCE_HARD_CAP;
+             u = m0->mate[u])
+            n += m0->valence[u];
+        if (n > CCS_VALENCE_HARD_CAP) {
             int iv = v < m0->V - m0->dups ? v : m0->dup_src[v - (m0->V - m0->dups)];
             ccs__set_error(err, ccs_status_valence_too_high, -1, iv, -1, -1,
-                           "vertex %d has valence %d, above the limit %d", iv, m0->valence[v], CCS_VALENCE_HARD_CAP);
+                           "vertex %d has valence %d, above the limit %d", iv, n, CCS_VALENCE_HARD_CAP);
             return ccs_status_valence_too_high;
         }
+    }
     /* Half-edges grow 4x a step and vertices stay below them. */
     if (L > 2 && ((unsigned long long)m0->H << (2 * L)) > (unsigned long long)INT_MAX / 2) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
@@ -132,11 +138,11 @@ int ccs__semi_levels_of(const ccs_mesh *mesh)
     float top = 0.0f;
     for (int i = 0; i < mesh->crease_count; ++i) {
         double s = mesh->crease_sharpness[i];
-        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s > top) top = (float)s;
+        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s < 10.0f && (float)s > top) top = (float)s;
     }
     for (int i = 0; i < mesh->sharp_vertex_count; ++i) {
         double s = mesh->vertex_sharpness[i];
-        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s > top) top = (float)s;
+        if (s > 0 && s < CCS_SHARPNESS_INFINITE && (float)s < 10.0f && (float)s > top) top = (float)s;
     }
     int L = 0;
     while (L < CCS_MAX_LEVELS && (float)L < top) ++L;

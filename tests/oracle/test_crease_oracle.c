@@ -407,6 +407,27 @@ static int make_cases(void)
     ++n;
     renumber(&g_cases[n], c, "float_sums_inf_line_shuf5", 5);
     ++n;
+    /* a dart's semi-sharp edges that Sdc's order (from the lowest face)
+     * lists against the fan's: the renumberings move that face */
+    c = make_disk(&g_cases[n++], 4, 2, "dart_two_semi_v4");
+    spoke(c, 0, 0, 2, 10.0f);
+    spoke(c, 1, 0, 2, 2.0f);
+    spoke(c, 3, 0, 1, 0.5f);
+    renumber(&g_cases[n], c, "dart_two_semi_v4_shuf6", 6);
+    ++n;
+    renumber(&g_cases[n], c, "dart_two_semi_v4_shuf7", 7);
+    ++n;
+    /* a corner that three infinitely sharp edges cut into three: Chaikin
+     * averages the semi-sharp edges of all its fans */
+    c = make_disk(&g_cases[n++], 6, 2, "corner3_semi_v6");
+    spoke(c, 0, 0, 2, 10.0f);
+    spoke(c, 2, 0, 2, 10.0f);
+    spoke(c, 4, 0, 2, 10.0f);
+    spoke(c, 1, 0, 2, 2.5f);
+    spoke(c, 3, 0, 1, 0.5f);
+    spoke(c, 5, 0, 2, 1.25f);
+    renumber(&g_cases[n], c, "corner3_semi_v6_shuf8", 8);
+    ++n;
     return n;
 }
 

@@ -1179,6 +1179,17 @@ std::vector<Case> synthetic_semi() {
         Disk l = make_disk(5, 3, "syn_semi_both_sides_v5");
         l.spoke(1, 0, 1, 1.5); l.spoke(3, 0, 2, 0.5); l.spoke(4, 0, 1, 2.75); l.spoke(0, 0, 3, 10); l.spoke(2, 0, 3, 10);
         out.push_back(l.c);
+        // a corner that three infinitely sharp lines cut into three fans:
+        // Chaikin's mean takes the semi-sharp edges of all of them; a dart
+        // with two semi-sharp edges (renumbered: Sdc's order from the
+        // lowest face against the fan's)
+        Disk m3 = make_disk(6, 3, "syn_nondyadic_corner3_v6");
+        m3.spoke(0, 0, 3, 10); m3.spoke(2, 0, 3, 10); m3.spoke(4, 0, 3, 10);
+        m3.spoke(1, 0, 3, 2.5); m3.spoke(3, 0, 1, 0.5); m3.spoke(5, 0, 2, 1.25);
+        out.push_back(m3.c);
+        Disk m4 = make_disk(4, 3, "syn_nondyadic_dart_two_v4");
+        m4.spoke(0, 0, 3, 10); m4.spoke(1, 0, 2, 2.0); m4.spoke(3, 0, 1, 0.5);
+        out.push_back(m4.c);
     }
     {   // semi-sharp continuing an infinitely sharp crease (a dart once it
         // decays), and across the end of one (a dart)
