@@ -83,13 +83,15 @@ void plan_creases(const ccs_obj &obj, const std::string &path, TagPlan &p)
     }
 
     // Sharpness 0 is smooth: dropped. The rest go to the library as in the
-    // file: semi-sharp (0 < s < 10) or infinitely sharp.
+    // file: semi-sharp (0 < s < 10) or infinitely sharp (read as the
+    // library does, in float: 9.99999999 is 10).
     size_t kept = 0;
     for (size_t e = 0; e < sharp.size(); ++e) {
         if (!(sharp[e] > 0)) {
             ++p.crease_smooth;
             continue;
         }
+        if (static_cast<float>(sharp[e]) >= 10.0f) sharp[e] = CCS_SHARPNESS_INFINITE;
         if (sharp[e] < CCS_SHARPNESS_INFINITE) {
             ++p.crease_semi_sharp;
             p.crease_semi_sharp_max = std::max(p.crease_semi_sharp_max, sharp[e]);
@@ -127,6 +129,7 @@ void plan_corners(const ccs_obj &obj, const std::string &path, TagPlan &p)
         sharp.push_back(s);
     }
     for (size_t k = 0; k < vertex.size(); ++k) {
+        if (static_cast<float>(sharp[k]) >= 10.0f) sharp[k] = CCS_SHARPNESS_INFINITE;  // as the library reads it
         if (!(sharp[k] > 0)) {
             ++p.smooth;
         } else if (sharp[k] >= CCS_SHARPNESS_INFINITE) {
