@@ -197,4 +197,17 @@ std::vector<int> infinite_crease_vertices(const TagPlan &p)
     return out;
 }
 
+UvCreases uv_creases(const TagPlan &p)
+{
+    UvCreases c;
+    c.crease_count = static_cast<int>(std::min(p.crease_vertices.size() / 2, p.crease_sharpness.size()));
+    c.crease_vertices = p.crease_vertices.empty() ? nullptr : p.crease_vertices.data();
+    c.crease_sharpness = p.crease_sharpness.empty() ? nullptr : p.crease_sharpness.data();
+    c.sharp_vertex_count = static_cast<int>(std::min(p.sharp_vertices.size(), p.vertex_sharpness.size()));
+    c.sharp_vertices = p.sharp_vertices.empty() ? nullptr : p.sharp_vertices.data();
+    c.vertex_sharpness = p.vertex_sharpness.empty() ? nullptr : p.vertex_sharpness.data();
+    c.crease_method = p.crease_method;
+    return c;
+}
+
 }  // namespace ccs_cli

@@ -12,6 +12,7 @@
 
 #include "ccsmooth.h"
 #include "obj_reader.h"
+#include "uv_surface.h"
 
 namespace ccs_cli {
 
@@ -69,6 +70,9 @@ TagPlan plan_tags(const ccs_obj &obj, const std::string &path, const BoundaryCho
 // surface is only C0 and the tessellator splits vertices by side. A
 // semi-sharp crease is smooth in the limit (tangent continuous).
 std::vector<int> infinite_crease_vertices(const TagPlan &p);
+// The plan's creases, semi-sharp vertices and crease method for the UV
+// surface (cli/uv_surface.h); points into p.
+UvCreases uv_creases(const TagPlan &p);
 
 }  // namespace ccs_cli
 

@@ -792,8 +792,11 @@ bool tessellate(const ccs_obj &obj, const SurfaceFuture &surface, const TessOpti
     if (opt.tex == TexMode::obj && obj.face_texcoords && opt.uv_interpolation != UvInterpolation::all) {
         auto build_uv = [&uvs, &uv_warning, &obj, &opt]() {
             static const std::vector<int> no_corners;
+            // The UVs follow the mesh's creases as the positions do.
+            UvCreases creases;
+            if (opt.tags) creases = uv_creases(*opt.tags);
             uvs.build(obj, opt.uv_interpolation, opt.tags ? opt.tags->boundary : ccs_boundary_edge_and_corner,
-                      opt.tags ? opt.tags->corners : no_corners, uv_warning);
+                      opt.tags ? opt.tags->corners : no_corners, uv_warning, opt.tags ? &creases : nullptr);
         };
         if (opt.threads != 1) {
             try {

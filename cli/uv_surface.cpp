@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <numeric>
+#include <unordered_map>
 
 namespace ccs_cli {
 
@@ -29,6 +30,32 @@ void unite(std::vector<int> &parent, int a, int b)
     if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
 }
 
+// Sharpness as Sdc reads it (float): semi-sharp, infinitely sharp.
+bool semi_sharp(float s) { return s > 0.0f && s < static_cast<float>(CCS_SHARPNESS_INFINITE); }
+bool inf_sharp(float s) { return s >= static_cast<float>(CCS_SHARPNESS_INFINITE); }
+
+// One subdivision step of the sharpness of the edges around one vertex
+// (their halves at it), by Sdc's rules (docs/creases.md, "Child sharpness"):
+// uniform s - 1; Chaikin 3/4 s + 1/4 the mean of the vertex's other
+// semi-sharp edges, - 1 (uniform with one of them or fewer than 2 edges).
+void subdivide_sharpness(std::vector<float> &s, bool chaikin)
+{
+    auto decrement = [](float x) { return x > 1.0f ? x - 1.0f : 0.0f; };
+    int count = 0;
+    float sum = 0.0f;
+    for (float x : s)
+        if (semi_sharp(x)) {
+            ++count;
+            sum += x;
+        }
+    for (float &x : s) {
+        if (x <= 0.0f) x = 0.0f;
+        else if (inf_sharp(x)) x = static_cast<float>(CCS_SHARPNESS_INFINITE);
+        else if (!chaikin || s.size() < 2 || count == 1) x = decrement(x);
+        else x = decrement(0.75f * x + 0.25f * ((sum - x) / static_cast<float>(count - 1)));
+    }
+}
+
 }  // namespace
 
 bool parse_uv_interpolation(const std::string &name, UvInterpolation *out)
@@ -46,7 +73,7 @@ const char *uv_interpolation_name(UvInterpolation mode) { return kNames[static_c
 UvSurface::~UvSurface() { std::free(memory_); }
 
 void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, const std::vector<int> &corners,
-                      std::string &warning)
+                      std::string &warning, const UvCreases *creases)
 {
     obj_ = &obj;
     mode_ = mode;
@@ -56,6 +83,10 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
     corner_uv_.clear();
     uv_pos_.clear();
     uv_corners_.clear();
+    uv_crease_vertices_.clear();
+    uv_crease_sharpness_.clear();
+    uv_sharp_vertices_.clear();
+    uv_vertex_sharpness_.clear();
     const int F = obj.face_count, V = obj.vertex_count;
     const int *fv = obj.face_vertices, *ft = obj.face_texcoords;
     face_at_.assign(static_cast<size_t>(F) + 1, 0);
@@ -74,6 +105,10 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
         corner_uv_.clear();
         uv_pos_.clear();
         uv_corners_.clear();
+        uv_crease_vertices_.clear();
+        uv_crease_sharpness_.clear();
+        uv_sharp_vertices_.clear();
+        uv_vertex_sharpness_.clear();
         std::free(memory_);
         memory_ = nullptr;
         surface_ = nullptr;
@@ -158,6 +193,56 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
     }
     const int U = static_cast<int>(uv_vertex_of.size());
 
+    // The control mesh's sharpness: edges by vertex pair, vertices (float,
+    // as Sdc reads them; a later entry replaces an earlier one).
+    std::unordered_map<uint64_t, float> edge_sharpness;
+    std::vector<float> vertex_sharp(static_cast<size_t>(V), 0.0f);
+    auto edge_key = [](int a, int b) {
+        return (static_cast<uint64_t>(static_cast<uint32_t>(std::min(a, b))) << 32) |
+               static_cast<uint32_t>(std::max(a, b));
+    };
+    const bool chaikin = creases && creases->crease_method == ccs_crease_chaikin;
+    if (creases) {
+        for (int k = 0; k < creases->crease_count; ++k) {
+            const int a = creases->crease_vertices[2 * k], b = creases->crease_vertices[2 * k + 1];
+            const float x = static_cast<float>(creases->crease_sharpness[k]);
+            if (a < 0 || a >= V || b < 0 || b >= V || a == b) continue;
+            if (x > 0.0f) edge_sharpness[edge_key(a, b)] = x;
+            else edge_sharpness.erase(edge_key(a, b));
+        }
+        for (int k = 0; k < creases->sharp_vertex_count; ++k) {
+            const int v = creases->sharp_vertices[k];
+            if (v >= 0 && v < V) vertex_sharp[static_cast<size_t>(v)] = std::max(0.0f, static_cast<float>(creases->vertex_sharpness[k]));
+        }
+    }
+    auto sharpness_of = [&](int a, int b) {
+        if (edge_sharpness.empty()) return 0.0f;
+        auto it = edge_sharpness.find(edge_key(a, b));
+        return it == edge_sharpness.end() ? 0.0f : it->second;
+    };
+    // The UV mesh's creases: each crease edge's UV edges (both directions
+    // of an interior UV edge are one edge).
+    uv_crease_vertices_.clear();
+    uv_crease_sharpness_.clear();
+    uv_sharp_vertices_.clear();
+    uv_vertex_sharpness_.clear();
+    if (!edge_sharpness.empty()) {
+        std::unordered_map<uint64_t, char> seen;
+        for (int c = 0; c < C; ++c) {
+            const int n = next(c);
+            const float x = sharpness_of(fv[c], fv[n]);
+            if (!(x > 0.0f)) continue;
+            const int p = corner_uv_[static_cast<size_t>(c)], q = corner_uv_[static_cast<size_t>(n)];
+            if (p == q || !seen.emplace(edge_key(p, q), 1).second) continue;
+            uv_crease_vertices_.push_back(p);
+            uv_crease_vertices_.push_back(q);
+            uv_crease_sharpness_.push_back(static_cast<double>(x));
+        }
+    }
+    std::vector<float> uv_vertex_sharp(static_cast<size_t>(U), 0.0f);
+    for (int u = 0; u < U; ++u) uv_vertex_sharp[static_cast<size_t>(u)] = vertex_sharp[static_cast<size_t>(uv_vertex_of[static_cast<size_t>(u)])];
+    int chaikin_apart = 0, chaikin_first = -1;
+
     // Which UV vertices are sharp: OpenSubdiv's tagging of face-varying
     // values (Vtr::FVarLevel::completeTopologyFromFaceValues; 3.5's results
     // are checked by tests/osd/test_osd_fvar), in terms of the UV mesh. Per control vertex, its corners in OpenSubdiv's order:
@@ -180,10 +265,13 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
     std::vector<char> tagged(static_cast<size_t>(V), 0);
     for (int v : corners)
         if (v >= 0 && v < V) tagged[static_cast<size_t>(v)] = 1;
+    for (int v = 0; v < V; ++v)
+        if (inf_sharp(vertex_sharp[static_cast<size_t>(v)])) tagged[static_cast<size_t>(v)] = 1;
     std::vector<char> uv_sharp(static_cast<size_t>(U), 0);
     const bool plus = mode == UvInterpolation::corners_plus1 || mode == UvInterpolation::corners_plus2;
     const bool plus2 = mode == UvInterpolation::corners_plus2;
-    std::vector<int> ring, sib, uniq, size, disjoint;
+    std::vector<int> ring, sib, uniq, size, disjoint, semi;
+    std::vector<float> around;
     for (int v = 0; v < V; ++v) {
         if (ring_start[static_cast<size_t>(v)] < 0) continue;
         ring.clear();
@@ -194,6 +282,9 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
             c = e;
         }
         const int n = static_cast<int>(ring.size());
+        // Sharpness of ring corner i's leading edge (between corner i-1's
+        // face and corner i's).
+        auto edge_sharp = [&](int i) { return sharpness_of(v, fv[next(ring[static_cast<size_t>(i)])]); };
         const bool is_open = open[static_cast<size_t>(v)] != 0, mismatch = seam[static_cast<size_t>(v)] != 0;
         // The control mesh's corners, and (but for none) its boundary
         // vertices of one face; with `boundaries` every UV boundary vertex.
@@ -233,21 +324,34 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
             };
             size.assign(static_cast<size_t>(values), 0);
             disjoint.assign(static_cast<size_t>(values), 0);
+            semi.assign(static_cast<size_t>(values), 0);  // semi-sharp edges inside each
             if (values == 1) {
                 // One value: a dart (one seam ends here, inside), else it
                 // is cut into separate fans (or meets the boundary): sharp.
+                // An infinitely sharp edge inside it cuts it too.
                 int cuts = 0;
-                for (int i = 0; i < n; ++i) cuts += !continuous(i) && !(is_open && i == 0);
+                bool inf_inside = false;
+                for (int i = 0; i < n; ++i) {
+                    cuts += !continuous(i) && !(is_open && i == 0);
+                    inf_inside |= continuous(i) && inf_sharp(edge_sharp(i));
+                }
                 size[0] = n;
-                disjoint[0] = is_open || cuts > 1;
+                disjoint[0] = is_open || cuts > 1 || inf_inside;
                 if (plus2 && !is_open) all_sharp = true;  // darts
             } else {
+                // Edges inside a value's span: a cut (a seam, or an
+                // infinitely sharp edge) makes it disjoint; semi-sharp ones
+                // are counted.
                 size[0] = 1;
-                if (!is_open && sib[static_cast<size_t>(n - 1)] == 0 && !continuous(0)) disjoint[0] = 1;
+                if (!is_open && sib[static_cast<size_t>(n - 1)] == 0) {
+                    if (!continuous(0) || inf_sharp(edge_sharp(0))) disjoint[0] = 1;
+                    else if (semi_sharp(edge_sharp(0))) ++semi[0];
+                }
                 for (int i = 1; i < n; ++i) {
                     const int s2 = sib[static_cast<size_t>(i)];
                     if (s2 == sib[static_cast<size_t>(i - 1)]) {
-                        if (!continuous(i)) ++disjoint[static_cast<size_t>(s2)];
+                        if (!continuous(i) || inf_sharp(edge_sharp(i))) ++disjoint[static_cast<size_t>(s2)];
+                        else if (semi_sharp(edge_sharp(i))) ++semi[static_cast<size_t>(s2)];
                     } else if (size[static_cast<size_t>(s2)] > 0) {
                         ++disjoint[static_cast<size_t>(s2)];
                     }
@@ -259,6 +363,59 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
                     if (disjoint[0] || disjoint[1]) all_sharp = true;
                     if (plus2 && (size[0] == 1 || size[1] == 1)) all_sharp = true;
                 }
+                if (plus && values == 2 && !all_sharp && !semi_sharp(vertex_sharp[static_cast<size_t>(v)]) &&
+                    (semi[0] > 0) != (semi[1] > 0)) {
+                    // Dependent sharpness: the value without semi-sharp
+                    // edges is sharp while the other is, and turns smooth
+                    // in the same step with its fractional weight; one step
+                    // later when an edge at the vertex (a seam) is still
+                    // semi-sharp then. Its UV vertex gets a vertex
+                    // sharpness that does the same: corner while it
+                    // exceeds 1, its fraction the weight in the last step.
+                    const int a = semi[0] > 0 ? 0 : 1, b = 1 - a;
+                    // Every edge at the vertex (Chaikin averages them all),
+                    // and which lie inside a's span.
+                    around.clear();
+                    std::vector<char> inside;
+                    for (int i = 0; i < n; ++i) {
+                        const bool boundary_edge = is_open && i == 0;
+                        around.push_back(boundary_edge ? static_cast<float>(CCS_SHARPNESS_INFINITE) : edge_sharp(i));
+                        const bool in = !boundary_edge && continuous(i) && sib[static_cast<size_t>(i)] == a &&
+                                        sib[static_cast<size_t>((i + n - 1) % n)] == a;
+                        inside.push_back(in ? 1 : 0);
+                    }
+                    if (is_open) {
+                        around.push_back(static_cast<float>(CCS_SHARPNESS_INFINITE));
+                        inside.push_back(0);
+                    }
+                    double dep = 0;
+                    for (int step = 1; step <= 16; ++step) {
+                        std::vector<float> child = around;
+                        subdivide_sharpness(child, chaikin);
+                        bool still = false, left = false;
+                        float sum = 0.0f;
+                        int count = 0;
+                        for (size_t e = 0; e < child.size(); ++e) {
+                            if (inside[e] && semi_sharp(child[e])) still = true;
+                            if (semi_sharp(child[e])) left = true;
+                            if (inside[e] && around[e] > 0.0f && child[e] <= 0.0f) {
+                                sum += around[e];
+                                ++count;
+                            }
+                        }
+                        if (!still) {
+                            const float w = count ? std::min(1.0f, sum / static_cast<float>(count)) : 0.0f;
+                            dep = left ? step : static_cast<double>(static_cast<float>(step - 1) + w);
+                            break;
+                        }
+                        around.swap(child);
+                    }
+                    for (int i = 0; i < n; ++i)
+                        if (sib[static_cast<size_t>(i)] == b) {
+                            float &x = uv_vertex_sharp[static_cast<size_t>(corner_uv_[static_cast<size_t>(ring[static_cast<size_t>(i)])])];
+                            x = std::max(x, static_cast<float>(dep));
+                        }
+                }
             }
             for (int i = 0; i < n; ++i) {
                 const size_t s2 = static_cast<size_t>(sib[static_cast<size_t>(i)]);
@@ -266,12 +423,65 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
                     disjoint[s2] != 0 || (size[s2] == 1 && mode != UvInterpolation::none);
             }
         }
+        if (chaikin && mismatch) {
+            // Chaikin over a UV vertex's own edges against OpenSubdiv's
+            // over all the vertex's: where they part, warn.
+            std::vector<float> all_edges, own;
+            std::vector<int> own_index;
+            bool any = false;
+            for (int i = 0; i < n; ++i) {
+                const bool boundary_edge = is_open && i == 0;
+                all_edges.push_back(boundary_edge ? static_cast<float>(CCS_SHARPNESS_INFINITE) : edge_sharp(i));
+                any |= semi_sharp(all_edges.back());
+            }
+            if (is_open) all_edges.push_back(static_cast<float>(CCS_SHARPNESS_INFINITE));
+            std::vector<int> done;
+            for (int j = 0; any && j < n; ++j) {
+                const int x = corner_uv_[static_cast<size_t>(ring[static_cast<size_t>(j)])];
+                if (std::find(done.begin(), done.end(), x) != done.end()) continue;
+                done.push_back(x);
+                own.clear();
+                own_index.clear();
+                for (int i = 0; i < n; ++i) {
+                    const int c = ring[static_cast<size_t>(i)];
+                    const int t = find_edge(fv[next(c)], v);
+                    if ((is_open && i == 0) || t < 0 || corner_uv_[static_cast<size_t>(c)] != x ||
+                        corner_uv_[static_cast<size_t>(next(t))] != x ||
+                        corner_uv_[static_cast<size_t>(next(c))] != corner_uv_[static_cast<size_t>(t)])
+                        continue;
+                    own.push_back(all_edges[static_cast<size_t>(i)]);
+                    own_index.push_back(i);
+                }
+                bool semi_inside = false;
+                for (float e : own) semi_inside |= semi_sharp(e);
+                if (!semi_inside) continue;
+                own.push_back(static_cast<float>(CCS_SHARPNESS_INFINITE));  // its UV boundary edges
+                own.push_back(static_cast<float>(CCS_SHARPNESS_INFINITE));
+                std::vector<float> osd = all_edges;
+                bool apart = false;
+                for (int step = 0; step < 16 && !apart; ++step) {
+                    subdivide_sharpness(osd, true);
+                    subdivide_sharpness(own, true);
+                    for (size_t k = 0; k < own_index.size(); ++k)
+                        apart |= own[k] != osd[static_cast<size_t>(own_index[k])];
+                }
+                if (apart) {
+                    if (chaikin_apart++ == 0) chaikin_first = x;
+                    break;
+                }
+            }
+        }
         for (int i = 0; i < n; ++i)
             if (all_sharp || sharp_at[static_cast<size_t>(i)])
                 uv_sharp[static_cast<size_t>(corner_uv_[static_cast<size_t>(ring[static_cast<size_t>(i)])])] = 1;
     }
-    for (int u = 0; u < U; ++u)
+    for (int u = 0; u < U; ++u) {
         if (uv_sharp[static_cast<size_t>(u)]) uv_corners_.push_back(u);
+        else if (uv_vertex_sharp[static_cast<size_t>(u)] > 0.0f) {
+            uv_sharp_vertices_.push_back(u);
+            uv_vertex_sharpness_.push_back(static_cast<double>(uv_vertex_sharp[static_cast<size_t>(u)]));
+        }
+    }
 
     ccs_mesh m;
     std::memset(&m, 0, sizeof m);
@@ -283,6 +493,13 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
     m.boundary = ccs_boundary_edge_only;
     m.corner_count = static_cast<int>(uv_corners_.size());
     m.corner_vertices = uv_corners_.empty() ? nullptr : uv_corners_.data();
+    m.crease_count = static_cast<int>(uv_crease_sharpness_.size());
+    m.crease_vertices = uv_crease_vertices_.empty() ? nullptr : uv_crease_vertices_.data();
+    m.crease_sharpness = uv_crease_sharpness_.empty() ? nullptr : uv_crease_sharpness_.data();
+    m.sharp_vertex_count = static_cast<int>(uv_sharp_vertices_.size());
+    m.sharp_vertices = uv_sharp_vertices_.empty() ? nullptr : uv_sharp_vertices_.data();
+    m.vertex_sharpness = uv_vertex_sharpness_.empty() ? nullptr : uv_vertex_sharpness_.data();
+    m.crease_method = creases ? creases->crease_method : ccs_crease_uniform;
     const ccs_scheme cc = {ccs_rule_catmull_clark, 1.0};
     size_t bound = 0;
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
@@ -312,8 +529,16 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
         return fail(std::string("the UV mesh is not supported") + where + ": " + ccs_status_string(st) +
                     (e.message[0] ? std::string(": ") + e.message : std::string()));
     }
+    if (chaikin_apart > 0) {
+        const int cv = uv_vertex_of[static_cast<size_t>(chaikin_first)];
+        warning = "--uv-interpolation " + std::string(uv_interpolation_name(mode)) + ": Chaikin creases at " +
+                  std::to_string(chaikin_apart) + (chaikin_apart == 1 ? " seam vertex" : " seam vertices") +
+                  " (first: vertex " + std::to_string(cv + 1) +
+                  ") are averaged over each UV region's own edges, OpenSubdiv's over all the vertex's: the UVs "
+                  "there differ from OpenSubdiv's";
+    }
     if (no_vt > 0)
-        warning = std::to_string(no_vt) + (no_vt == 1 ? " face has" : " faces have") +
+        warning += std::string(warning.empty() ? "" : "; ") + std::to_string(no_vt) + (no_vt == 1 ? " face has" : " faces have") +
                   " corners without vt: TEXCOORD_0 is (0,0) there, split from the neighbouring faces";
 }
 

@@ -33,16 +33,21 @@ if have_osd
 endif
 # test_osd_fvar: the CLI's face-varying UVs (cli/uv_surface.h,
 # --uv-interpolation) against PrimvarRefiner::LimitFaceVarying on every
-# catmark_fvar_* mesh and every FVarLinearInterpolation mode, and the
+# catmark_fvar_* mesh and the other creased meshes with vt, with and
+# without creases, every FVarLinearInterpolation mode, and the
 # tessellator's TEXCOORD_0 (seams, `all` = bilinear).
 if have_osd and build_cli
-  test('test_osd_fvar',
-    executable('test_osd_fvar', 'test_osd_fvar.cpp',
+  test_osd_fvar_exe = executable('test_osd_fvar', 'test_osd_fvar.cpp',
       cpp_args: test_c_args,
       include_directories: test_inc,
       dependencies: test_dep + [osd_dep, cli_core_dep],
-      override_options: ['cpp_std=c++17']),
+      override_options: ['cpp_std=c++17'])
+  test('test_osd_fvar', test_osd_fvar_exe,
     suite: ['opensubdiv', 'cli'], timeout: 300)
+  # test_osd_fvar_drops_creases: the UV surface built without the mesh's
+  # creases (the oracle keeps them), which must fail.
+  test('test_osd_fvar_drops_creases', test_osd_fvar_exe, args: ['--drop-uv-creases'],
+    should_fail: true, suite: ['opensubdiv', 'cli'], timeout: 300)
 endif
 
 # Creases (issue 18). test_osd_bf_crease: the crease oracle

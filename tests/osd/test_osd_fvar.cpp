@@ -13,15 +13,23 @@
 // (osd_common.h) and the UV surface evaluated there, from that face's side
 // (a point on a seam is checked once per side).
 //
-// Checked on every tests/data/meshes/catmark_fvar_*.obj, every mode, plus
+// Checked on every tests/data/meshes/catmark_fvar_*.obj and every other
+// mesh file with vt and creases or semi-sharp vertices, every mode, plus
 // built-in meshes for what those do not have (regions touching at one
 // vertex, darts, a 3-region vertex on the boundary, n-gons, triangles,
-// corner tags)
-// and 120 with random seams (FVAR_SEEDS=N: 2 N of them), and every pair of
-// modes must differ on some mesh (the comparison tells them apart):
-// max |uv_ccs - uv_osd| <= 1e-9. Creases (catmark_fvar_project0's) are
-// ignored by the CLI (with a warning), for positions and UVs alike, so the
-// oracle gets the mesh without them.
+// corner tags, creases ending at or crossing a seam) and 120 with random
+// seams (FVAR_SEEDS=N: 2 N of them), and every pair of modes must differ on
+// some mesh (the comparison tells them apart): max |uv_ccs - uv_osd| <=
+// 1e-12. Creases (edge and vertex sharpness, both crease methods) are given
+// to OpenSubdiv and the UV surface alike: the file's, the file's in the
+// other method, ones the test adds to each mesh, random ones on the random
+// meshes (level >= ceil(s), at most 6, so no semi-sharp value is left).
+// Not compared: darts inside a UV region (OpenSubdiv's Limit takes the
+// smooth mask there, docs/creases.md; counted and their distance printed)
+// and the cases where build() warns that Chaikin over a UV region's own
+// edges parts from OpenSubdiv's over all the vertex's (cli/uv_surface.h;
+// counted, and how many do differ). --drop-uv-creases: the UV surface
+// without the creases, which must fail (test_osd_fvar_drops_creases).
 //
 // Then the tessellator (ccs_cli::tessellate with TexMode::obj): its
 // TEXCOORD_0 are the UV surface's values (rounded to float, v flipped),
@@ -59,7 +67,7 @@ using namespace OpenSubdiv;
 using ccs_cli::UvInterpolation;
 
 static int failures = 0;
-static double tol = 1e-9;
+static double tol = 1e-12;
 
 #define CHECK(c, ...)                                  \
     do {                                               \
@@ -99,19 +107,71 @@ static const Sdc::Options::FVarLinearInterpolation kOsdMode[6] = {
 static double worst_by_mode[6] = {0, 0, 0, 0, 0, 0};
 static long long points_by_mode[6] = {0, 0, 0, 0, 0, 0};
 
+// Edge and vertex sharpness (control vertex indices) and the crease
+// method, for both OpenSubdiv and the UV surface.
+struct Sharp {
+    std::vector<int> cv;      // 2 per crease
+    std::vector<double> cs;   // 1 per crease
+    std::vector<int> vv;      // semi-sharp vertices (corners: their own list)
+    std::vector<double> vs;
+    int method = ccs_crease_uniform;
+    ccs_cli::UvCreases uv() const {
+        ccs_cli::UvCreases c;
+        c.crease_count = static_cast<int>(cs.size());
+        c.crease_vertices = cv.empty() ? 0 : &cv[0];
+        c.crease_sharpness = cs.empty() ? 0 : &cs[0];
+        c.sharp_vertex_count = static_cast<int>(vs.size());
+        c.sharp_vertices = vv.empty() ? 0 : &vv[0];
+        c.vertex_sharpness = vs.empty() ? 0 : &vs[0];
+        c.crease_method = method;
+        return c;
+    }
+    bool empty() const { return cs.empty() && vs.empty(); }
+};
+static Sharp sharp_of_plan(const ccs_cli::TagPlan &t)
+{
+    Sharp s;
+    s.cv = t.crease_vertices;
+    s.cs = t.crease_sharpness;
+    s.vv = t.sharp_vertices;
+    s.vs = t.vertex_sharpness;
+    s.method = t.crease_method;
+    return s;
+}
+// --drop-uv-creases: the UV surface without them, the oracle with them
+// (must fail).
+static bool drop_uv_creases = false;
+// Cases where the UV surface warns that Chaikin over a UV region's own
+// edges parts from OpenSubdiv's (cli/uv_surface.h): not checked against
+// the tolerance, counted, their worst difference shown.
+static int chaikin_warned = 0, chaikin_warned_differ = 0, crease_cases = 0;
+static double chaikin_warned_worst = 0;
+static long long crease_points = 0, dart_points = 0;
+static double dart_worst = 0;
+static double crease_worst = 0;
+
 // One mesh, one boundary interpolation, one mode: the worst |duv|.
 // osd_index: OpenSubdiv's mode, when it is not mode_index's (the test's
 // own sensitivity: how far the other modes are): no check then.
 static double compare(const std::string &name, const ccs_obj &o, int boundary, const std::vector<int> &corners,
-                      int mode_index, int level, int osd_index = -1)
+                      const Sharp &sharp, int mode_index, int level, int osd_index = -1)
 {
     const UvInterpolation mode = static_cast<UvInterpolation>(mode_index);
     const bool own = osd_index < 0 || osd_index == mode_index;
+    // OpenSubdiv's limit is the limit only once no semi-sharp value is
+    // left: at least ceil(s) levels.
+    for (double x : sharp.cs)
+        if (x < CCS_SHARPNESS_INFINITE) level = std::max(level, std::min(6, static_cast<int>(std::ceil(x))));
+    for (double x : sharp.vs)
+        if (x < CCS_SHARPNESS_INFINITE) level = std::max(level, std::min(6, static_cast<int>(std::ceil(x))));
     if (osd_index < 0) osd_index = mode_index;
     ccs_cli::UvSurface uvs;
     std::string warning;
-    uvs.build(o, mode, boundary, corners, warning);
-    CHECK(warning.empty(), "%s %s: %s", name.c_str(), ccs_cli::uv_interpolation_name(mode), warning.c_str());
+    const ccs_cli::UvCreases uvc = sharp.uv();
+    uvs.build(o, mode, boundary, corners, warning, drop_uv_creases ? 0 : &uvc);
+    const bool chaikin_apart = warning.find("Chaikin") != std::string::npos;
+    CHECK(warning.empty() || (chaikin_apart && sharp.method == ccs_crease_chaikin), "%s %s: %s", name.c_str(),
+          ccs_cli::uv_interpolation_name(mode), warning.c_str());
     CHECK(uvs.smooth() == (mode != UvInterpolation::all), "%s: smooth()", name.c_str());
 
     Sdc::Options opts;
@@ -119,15 +179,28 @@ static double compare(const std::string &name, const ccs_obj &o, int boundary, c
                                                                         : Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
     opts.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
     opts.SetFVarLinearInterpolation(kOsdMode[osd_index]);
-    std::vector<float> weights(corners.size() + 1, Sdc::Crease::SHARPNESS_INFINITE);
+    opts.SetCreasingMethod(sharp.method == ccs_crease_chaikin ? Sdc::Options::CREASE_CHAIKIN
+                                                              : Sdc::Options::CREASE_UNIFORM);
+    // Corners (infinitely sharp) and semi-sharp vertices; creases.
+    std::vector<int> vsharp = corners;
+    std::vector<float> weights(corners.size(), Sdc::Crease::SHARPNESS_INFINITE);
+    for (size_t i = 0; i < sharp.vv.size(); ++i) {
+        vsharp.push_back(sharp.vv[i]);
+        weights.push_back(static_cast<float>(sharp.vs[i]));
+    }
+    weights.push_back(0);
+    std::vector<float> cweights(sharp.cs.begin(), sharp.cs.end());
     Far::TopologyDescriptor desc;
     desc.numVertices = o.vertex_count;
     desc.numFaces = o.face_count;
     desc.numVertsPerFace = o.face_sizes;
     desc.vertIndicesPerFace = o.face_vertices;
-    desc.numCorners = static_cast<int>(corners.size());
-    desc.cornerVertexIndices = corners.empty() ? 0 : &corners[0];
+    desc.numCorners = static_cast<int>(vsharp.size());
+    desc.cornerVertexIndices = vsharp.empty() ? 0 : &vsharp[0];
     desc.cornerWeights = &weights[0];
+    desc.numCreases = static_cast<int>(cweights.size());
+    desc.creaseVertexIndexPairs = sharp.cv.empty() ? 0 : &sharp.cv[0];
+    desc.creaseWeights = cweights.empty() ? 0 : &cweights[0];
     Far::TopologyDescriptor::FVarChannel ch;
     ch.numValues = o.texcoord_count;
     ch.valueIndices = o.face_texcoords;
@@ -167,12 +240,18 @@ static double compare(const std::string &name, const ccs_obj &o, int boundary, c
     }
     std::vector<ccs_sample> smp;
     std::vector<int> value;
+    std::vector<char> dart;
     for (int f = 0; f < last.GetNumFaces(); ++f) {
-        Far::ConstIndexArray fvals = last.GetFaceFVarValues(f, 0);
+        Far::ConstIndexArray fvals = last.GetFaceFVarValues(f, 0), fverts = last.GetFaceVertices(f);
         for (int q = 0; q < fvals.size(); ++q) {
             ccs_sample s = {floc[f][q].ptex, floc[f][q].u, floc[f][q].v};
             smp.push_back(s);
             value.push_back(fvals[q]);
+            // A dart inside a UV region: OpenSubdiv's limit there is the
+            // smooth vertex's mask, not the limit of the dart's rules that
+            // ccsmooth evaluates (docs/creases.md), as for positions.
+            dart.push_back(mode != UvInterpolation::all && last.GetVertexRule(fverts[q]) == Sdc::Crease::RULE_DART &&
+                           last.DoesVertexFVarTopologyMatch(fverts[q], 0));
         }
     }
     std::vector<double> uv(2 * smp.size());
@@ -184,14 +263,31 @@ static double compare(const std::string &name, const ccs_obj &o, int boundary, c
     for (size_t i = 0; ok && i < smp.size(); ++i) {
         const Uv &w = lim[value[i]];
         double e = std::max(std::fabs(uv[2 * i] - w.p[0]), std::fabs(uv[2 * i + 1] - w.p[1]));
+        if (dart[i]) {
+            ++dart_points;
+            dart_worst = std::max(dart_worst, e);
+            continue;
+        }
         worst = std::max(worst, e);
-        if (own && !(e <= tol) && bad++ < (getenv("FVAR_DEBUG") ? 100000 : 4))
+        if (own && !chaikin_apart && !(e <= tol) && bad++ < (getenv("FVAR_DEBUG") ? 100000 : 4))
             std::printf("  %s %s: ptex %d (%.4g, %.4g): ccs (%.12g, %.12g) osd (%.12g, %.12g)\n", name.c_str(),
                         ccs_cli::uv_interpolation_name(mode), smp[i].face, smp[i].u, smp[i].v, uv[2 * i],
                         uv[2 * i + 1], w.p[0], w.p[1]);
     }
     CHECK(bad == 0, "%s %s: %d of %zu corners beyond %g (worst %.3g)", name.c_str(),
           ccs_cli::uv_interpolation_name(mode), bad, smp.size(), tol, worst);
+    if (own && chaikin_apart) {
+        ++chaikin_warned;
+        chaikin_warned_differ += worst > tol;
+        chaikin_warned_worst = std::max(chaikin_warned_worst, worst);
+        delete ref;
+        return worst;
+    }
+    if (own && !sharp.empty()) {
+        ++crease_cases;
+        crease_points += static_cast<long long>(smp.size());
+        crease_worst = std::max(crease_worst, worst);
+    }
     if (own) {
         worst_by_mode[mode_index] = std::max(worst_by_mode[mode_index], worst);
         points_by_mode[mode_index] += static_cast<long long>(smp.size());
@@ -208,11 +304,8 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
     opt.level = 3;
     opt.tex = ccs_cli::TexMode::obj;
     opt.uv_interpolation = mode;
-    // The surface below has no creases: nor may the tessellator's tags
-    // (it would split vertices along them by normal).
-    ccs_cli::TagPlan uncreased = tags;
-    uncreased.crease_vertices.clear();
-    opt.tags = &uncreased;
+    // The file's creases, for the positions and the UVs alike.
+    opt.tags = &tags;
     opt.record_triangle_uv = true;
     opt.threads = 1;
     // The positions do not matter here: a plain Catmull-Clark surface.
@@ -226,6 +319,13 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
     m.boundary = tags.boundary;
     m.corner_count = static_cast<int>(tags.corners.size());
     m.corner_vertices = tags.corners.empty() ? 0 : &tags.corners[0];
+    m.crease_count = static_cast<int>(tags.crease_sharpness.size());
+    m.crease_vertices = tags.crease_vertices.empty() ? 0 : &tags.crease_vertices[0];
+    m.crease_sharpness = tags.crease_sharpness.empty() ? 0 : &tags.crease_sharpness[0];
+    m.sharp_vertex_count = static_cast<int>(tags.sharp_vertices.size());
+    m.sharp_vertices = tags.sharp_vertices.empty() ? 0 : &tags.sharp_vertices[0];
+    m.vertex_sharpness = tags.vertex_sharpness.empty() ? 0 : &tags.vertex_sharpness[0];
+    m.crease_method = tags.crease_method;
     ccs_scheme cc = {ccs_rule_catmull_clark, 1};
     size_t bound = 0;
     ccs_surface_memory_bound(&m, &cc, &bound);
@@ -242,10 +342,12 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
         CHECK(false, "%s %s: tessellate: %s", name.c_str(), ccs_cli::uv_interpolation_name(mode), err.c_str());
         return;
     }
-    CHECK(tm.uv_warning.empty(), "%s: %s", name.c_str(), tm.uv_warning.c_str());
+    CHECK(tm.uv_warning.empty() || tm.uv_warning.find("Chaikin") != std::string::npos, "%s: %s", name.c_str(),
+          tm.uv_warning.c_str());
     ccs_cli::UvSurface uvs;
     std::string warning;
-    uvs.build(o, mode, tags.boundary, tags.corners, warning);
+    const ccs_cli::UvCreases uvc = ccs_cli::uv_creases(tags);
+    uvs.build(o, mode, tags.boundary, tags.corners, warning, &uvc);
     // Per triangle corner: its vertex's texcoord against the UV surface at
     // the corner's (face, u, v), and the bilinear value for `all`.
     const size_t T = tm.indices.size() / 3;
@@ -266,16 +368,19 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
     CHECK(worst <= 2e-7, "%s %s: TEXCOORD_0 differs from the UV surface by %.3g", name.c_str(),
           ccs_cli::uv_interpolation_name(mode), worst);
     // Seams kept, nothing else split: every point has as many output
-    // vertices as distinct TEXCOORD_0 among its triangle corners (no two
-    // vertices of a point alike), and the point of each control vertex as
-    // many as the distinct values (float) the UV surface takes there from
-    // its faces: one per UV vertex, but for UV vertices of equal values.
-    std::map<uint32_t, std::set<std::pair<float, float> > > by_point;
+    // vertices as distinct (TEXCOORD_0, NORMAL) among its triangle corners
+    // (no two vertices of a point alike; normals differ across infinitely
+    // sharp creases), and the point of each control vertex off those
+    // creases as many as the distinct values (float) the UV surface takes
+    // there from its faces: one per UV vertex, but for UV vertices of equal
+    // values.
+    std::map<uint32_t, std::set<std::vector<float> > > by_point;
     std::map<uint32_t, std::set<uint32_t> > verts_by_point;
     for (size_t i = 0; i < tm.indices.size(); ++i) {
         uint32_t x = tm.indices[i], p = tm.vertex_point[x];
         verts_by_point[p].insert(x);
-        by_point[p].insert(std::make_pair(tm.texcoord[2 * x], tm.texcoord[2 * x + 1]));
+        const float *nx = tm.normal_of_vertex(x);
+        by_point[p].insert(std::vector<float>{tm.texcoord[2 * x], tm.texcoord[2 * x + 1], nx[0], nx[1], nx[2]});
     }
     long long alike = 0, points_split = 0;
     for (std::map<uint32_t, std::set<uint32_t> >::const_iterator it = verts_by_point.begin();
@@ -283,7 +388,10 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
         if (it->second.size() != by_point[it->first].size()) ++alike;
         if (it->second.size() > 1) ++points_split;
     }
-    CHECK(alike == 0, "%s %s: %lld points with two vertices of equal TEXCOORD_0", name.c_str(),
+    // (Along infinitely sharp creases each side has a vertex, also where
+    // the normals agree, as at a crease's end: not counted then.)
+    CHECK(alike == 0 || !ccs_cli::infinite_crease_vertices(tags).empty(),
+          "%s %s: %lld points with two vertices of equal TEXCOORD_0", name.c_str(),
           ccs_cli::uv_interpolation_name(mode), alike);
     {
         // The point of each control vertex: the triangle corner at (0,0) of
@@ -320,10 +428,15 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
         std::vector<double> cuv(2 * cs.size());
         CHECK(uvs.evaluate(&cs[0], cs.size(), &cuv[0], err), "%s: %s", name.c_str(), err.c_str());
         for (size_t i = 0; i < cs.size(); ++i)
-            want[cv[i]].insert(std::make_pair(static_cast<float>(cuv[2 * i]), static_cast<float>(1.0 - cuv[2 * i + 1])));
+            // (to 1e-7: after semi-sharp steps a vertex's patches agree
+            // to rounding only, which float may round apart)
+            want[cv[i]].insert(std::make_pair(static_cast<float>(std::round(cuv[2 * i] * 1e7) / 1e7),
+                                              static_cast<float>(std::round((1.0 - cuv[2 * i + 1]) * 1e7) / 1e7)));
         long long wrong = 0, seams = 0;
+        std::vector<char> on_crease(o.vertex_count, 0);
+        for (int v : ccs_cli::infinite_crease_vertices(tags)) on_crease[v] = 1;
         for (int v = 0; v < o.vertex_count; ++v) {
-            if (point_of[v] < 0) continue;
+            if (point_of[v] < 0 || on_crease[v]) continue;
             size_t have = verts_by_point[static_cast<uint32_t>(point_of[v])].size();
             seams += want[v].size() > 1;
             if (have != want[v].size() && wrong++ < 3)
@@ -337,7 +450,7 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
             std::vector<std::set<int> > uv_at(o.vertex_count);
             for (int c = 0; c < face_at[o.face_count]; ++c) uv_at[o.face_vertices[c]].insert(uvs.corner_uv_vertex()[c]);
             long long fewer = 0;
-            for (int v = 0; v < o.vertex_count; ++v) fewer += uv_at[v].size() < want[v].size();
+            for (int v = 0; v < o.vertex_count; ++v) fewer += !on_crease[v] && uv_at[v].size() < want[v].size();
             CHECK(fewer == 0, "%s: %lld control vertices with more values than UV vertices", name.c_str(), fewer);
         }
     }
@@ -367,6 +480,53 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
 // Pairs of modes told apart by some mesh (|uv| differing by > 1e-6).
 static bool told_apart[6][6];
 
+// Sharpness added by the test to a mesh (its own tags dropped): every 4th
+// edge (in the order the faces first use them, from the second) and every
+// 7th vertex (from the fourth), kind 0 infinitely sharp, 1 semi-sharp 1.5,
+// 2 mixed (1.5, 2.5, 10 in turn; vertices 2.5); `scatter` picks edges and
+// sharpness pseudo-randomly instead (mostly smooth).
+static Sharp added_sharp(const ccs_obj &o, int kind, int method, unsigned scatter = 0)
+{
+    Sharp s;
+    s.method = method;
+    std::set<std::pair<int, int> > seen;
+    unsigned r = scatter * 2654435761u + 99u;
+    auto rnd = [&r]() { r = r * 1103515245u + 12345u; return (r >> 16) & 0x7fff; };
+    int e = 0;
+    for (int f = 0, at = 0; f < o.face_count; at += o.face_sizes[f++])
+        for (int k = 0; k < o.face_sizes[f]; ++k) {
+            int a = o.face_vertices[at + k], b = o.face_vertices[at + (k + 1) % o.face_sizes[f]];
+            if (!seen.insert(std::make_pair(std::min(a, b), std::max(a, b))).second) continue;
+            double x = 0;
+            if (scatter) {
+                unsigned q = rnd() % 12;
+                x = q < 8 ? 0 : (q < 9 ? 1.5 : (q < 10 ? 2.5 : (q < 11 ? 0.75 : 10)));
+            } else if (e++ % 4 == 1) {
+                x = kind == 0 ? 10 : (kind == 1 ? 1.5 : (e / 4) % 3 == 0 ? 1.5 : ((e / 4) % 3 == 1 ? 2.5 : 10));
+            }
+            if (x > 0) {
+                s.cv.push_back(a);
+                s.cv.push_back(b);
+                s.cs.push_back(x);
+            }
+        }
+    for (int v = 0; v < o.vertex_count; ++v) {
+        double x = 0;
+        if (scatter) {
+            unsigned q = rnd() % 16;
+            x = q == 0 ? 1.5 : (q == 1 ? 10 : 0);
+        } else if (v % 7 == 3) {
+            x = kind == 0 ? 10 : (kind == 1 ? 1.5 : 2.5);
+        }
+        if (x > 0) {
+            s.vv.push_back(v);
+            s.vs.push_back(x);
+        }
+    }
+    return s;
+}
+static const char *const kKind[3] = {"inf", "semi-1.5", "mixed"};
+
 static void run_mesh(const std::string &name, const ccs_obj &o)
 {
     const bool open = ccs_cli::boundary_edge_count(o) > 0;
@@ -382,9 +542,33 @@ static void run_mesh(const std::string &name, const ccs_obj &o)
             std::printf("  %s: %s\n", name.c_str(), tags.error.c_str());
             continue;
         }
+        // The file's own creases (and semi-sharp vertices), in its crease
+        // method and the other one.
+        const Sharp own = sharp_of_plan(tags);
         std::printf("%-28s boundary %-15s:", name.c_str(), b < 0 ? "(as tagged)" : ccs_cli::boundary_name(b));
         for (int m = 0; m < 6; ++m) std::printf(" %s %.2g", ccs_cli::uv_interpolation_name(static_cast<UvInterpolation>(m)),
-                                                compare(name, o, tags.boundary, tags.corners, m, 3));
+                                                compare(name, o, tags.boundary, tags.corners, own, m, 3));
+        std::printf("%s\n", own.empty() ? "" : own.method == ccs_crease_chaikin ? " (creases, chaikin)" : " (creases)");
+        if (!own.empty()) {
+            Sharp other = own;
+            other.method = 1 - own.method;
+            std::printf("  %-26s %s method:", name.c_str(), other.method == ccs_crease_chaikin ? "chaikin" : "uniform");
+            for (int m = 0; m < 6; ++m)
+                std::printf(" %.2g", compare(name + " (other method)", o, tags.boundary, tags.corners, other, m, 3));
+            std::printf("\n");
+        }
+        // Creases added by the test, both methods (the file's corner tags
+        // kept).
+        std::printf("  %-26s added:", name.c_str());
+        for (int kind = 0; kind < 3; ++kind)
+            for (int method = 0; method < 2; ++method) {
+                const Sharp add = added_sharp(o, kind, method);
+                double w = 0;
+                for (int m = 0; m < 6; ++m)
+                    w = std::max(w, compare(name + " +" + kKind[kind] + (method ? " chaikin" : ""), o, tags.boundary,
+                                            tags.corners, add, m, 3));
+                std::printf(" %s%s %.2g", kKind[kind], method ? "/chaikin" : "", w);
+            }
         std::printf("\n");
         if (b < 0) {
             for (int m = 0; m < 6; ++m) check_tessellator(name, o, tags, m);
@@ -392,7 +576,7 @@ static void run_mesh(const std::string &name, const ccs_obj &o)
             std::string same;
             for (int m = 0; m < 6; ++m)
                 for (int k = m + 1; k < 6; ++k) {
-                    if (compare(name, o, tags.boundary, tags.corners, m, 2, k) > 1e-6) {
+                    if (compare(name, o, tags.boundary, tags.corners, own, m, 2, k) > 1e-6) {
                         told_apart[m][k] = told_apart[k][m] = true;
                         ++apart;
                     } else {
@@ -582,31 +766,60 @@ static std::string random_obj(unsigned seed, bool prism)
 int main(int argc, char **argv)
 {
     // --fail-demo: a tolerance nothing meets; --osd-float-weights:
-    // OpenSubdiv's own float weights (fails at 1e-9: prints its figure).
+    // OpenSubdiv's own float weights (fails at 1e-12: prints its figure).
     if (argc > 1 && std::strcmp(argv[1], "--fail-demo") == 0) tol = 1e-18;
     if (argc > 1 && std::strcmp(argv[1], "--osd-float-weights") == 0) exact_weights = false;
+    if (argc > 1 && std::strcmp(argv[1], "--drop-uv-creases") == 0) drop_uv_creases = true;
     std::string dir = std::string(CCS_DATA_DIR) + "/meshes";
     std::vector<std::string> names;
     if (DIR *d = opendir(dir.c_str())) {
         while (dirent *e = readdir(d)) {
             std::string n = e->d_name;
-            if (n.compare(0, 12, "catmark_fvar") == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".obj") == 0)
-                names.push_back(n);
+            if (n.size() > 4 && n.compare(n.size() - 4, 4, ".obj") == 0) names.push_back(n);
         }
         closedir(d);
     }
     std::sort(names.begin(), names.end());
-    CHECK(names.size() >= 4, "only %zu catmark_fvar meshes", names.size());
+    // Every catmark_fvar_* mesh, and the other files with vt and creases
+    // or semi-sharp vertices.
+    int fvar_files = 0, creased_files = 0;
     for (size_t i = 0; i < names.size(); ++i) {
+        const bool fvar = names[i].compare(0, 12, "catmark_fvar") == 0;
         ccs_obj o;
         char err[256];
         if (ccs_obj_load((dir + "/" + names[i]).c_str(), &o, err, sizeof err) != 0) {
-            CHECK(false, "%s", err);
+            CHECK(!fvar, "%s", err);
             continue;
         }
-        run_mesh(names[i], o);
+        bool creased = false;
+        if (!fvar && o.face_texcoords) {
+            ccs_cli::TagPlan t = ccs_cli::plan_tags(o, names[i], ccs_cli::BoundaryChoice(), ccs_cli::boundary_edge_count(o) > 0);
+            creased = t.error.empty() && (!t.crease_sharpness.empty() || !t.sharp_vertices.empty());
+            // Only meshes the library builds (not valence 2, non-manifold).
+            ccs_mesh m;
+            std::memset(&m, 0, sizeof m);
+            m.vertex_count = o.vertex_count;
+            m.positions = o.positions;
+            m.face_count = o.face_count;
+            m.face_sizes = o.face_sizes;
+            m.face_vertices = o.face_vertices;
+            m.boundary = t.boundary;
+            ccs_scheme cc = {ccs_rule_catmull_clark, 1};
+            size_t bound = 0;
+            creased = creased && ccs_surface_memory_bound(&m, &cc, &bound) == ccs_status_ok;
+            std::vector<double> mem(creased ? bound / 8 + 1 : 1);
+            ccs_surface *sf = 0;
+            ccs_error e;
+            creased = creased && ccs_surface_build(&m, &cc, &mem[0], bound, &sf, &e) == ccs_status_ok;
+        }
+        if (fvar || creased) {
+            run_mesh(names[i], o);
+            ++(fvar ? fvar_files : creased_files);
+        }
         ccs_obj_free(&o);
     }
+    CHECK(fvar_files >= 4, "only %d catmark_fvar meshes", fvar_files);
+    CHECK(creased_files >= 10, "only %d creased meshes with vt", creased_files);
     struct Builtin { const char *name; std::string text; };
     const Builtin builtin[] = {
         {"grid_dart", grid_obj(chart_dart, "")},
@@ -618,6 +831,21 @@ int main(int argc, char **argv)
         {"prism", prism_obj("")},
         {"tri_fan", tri_fan_obj()},
         {"prism_corner", prism_obj("t corner 1/1/0 0 10\n")},
+        // A crease in one UV region ending at a 2-value seam vertex:
+        // infinitely sharp (a disjoint value: both sharp in corners-plus1
+        // and -plus2) and semi-sharp (the other value dependent on it).
+        {"grid_column_halfcrease_inf", grid_obj(chart_column, "t crease 2/1/0 10 11 10\nt crease 2/1/0 11 12 10\n")},
+        {"grid_column_halfcrease_semi", grid_obj(chart_column, "t crease 2/1/0 10 11 1.5\nt crease 2/1/0 11 12 1.5\n")},
+        {"grid_column_halfcrease_chaikin",
+         grid_obj(chart_column, "t creasemethod 0/0/1 chaikin\nt crease 2/1/0 10 11 2.5\nt crease 2/1/0 11 12 1.5\n")},
+        // ... and with the seam itself semi-sharp, longer: the dependent
+        // value turns smooth a step after the other.
+        {"grid_column_seam_semi",
+         grid_obj(chart_column, "t crease 2/1/0 7 12 2.5\nt crease 2/1/0 12 17 2.5\nt crease 2/1/0 12 11 1.5\n")},
+        // A crease across the seam, unequal under Chaikin: the UV surface
+        // warns (Chaikin averages the other region's edge in OpenSubdiv).
+        {"grid_column_cross_chaikin",
+         grid_obj(chart_column, "t creasemethod 0/0/1 chaikin\nt crease 2/1/0 11 12 1.5\nt crease 2/1/0 12 13 2.5\n")},
     };
     for (const Builtin &bi : builtin) {
         ccs_obj o;
@@ -646,14 +874,32 @@ int main(int argc, char **argv)
                 std::snprintf(name, sizeof name, "random_%s_%u", prism ? "prism" : "grid", seed);
                 for (int b = 0; b < 2; ++b)
                     for (int m = 0; m < 6; ++m) {
-                        worst = std::max(worst, compare(name, o, b, std::vector<int>(), m, 2));
+                        worst = std::max(worst, compare(name, o, b, std::vector<int>(), Sharp(), m, 2));
                         ++cases;
+                        // The same seams with random creases, both methods
+                        // (level 3: semi-sharp values up to 2.5 are gone).
+                        for (int method = 0; method < 2; ++method) {
+                            const int warned = chaikin_warned;
+                            const double w = compare(std::string(name) + " +creases", o, b, std::vector<int>(),
+                                                     added_sharp(o, 0, method, seed * 2 + prism + 1), m, 3);
+                            if (chaikin_warned == warned) worst = std::max(worst, w);
+                            ++cases;
+                        }
                     }
                 ccs_obj_free(&o);
             }
-        std::printf("random seams: %d cases (%d meshes x 2 boundary modes x 6 modes), worst |duv| %.3g%s\n", cases,
-                    cases / 12, worst, failures > before ? "  FAIL" : "");
+        std::printf("random seams: %d cases (%d meshes x 2 boundary modes x 6 modes x no creases and random ones in "
+                    "2 methods), worst |duv| %.3g%s\n",
+                    cases, cases / 36, worst, failures > before ? "  FAIL" : "");
     }
+    std::printf("with creases: %d cases, %lld corners compared, worst |uv_ccs - uv_osd| %.3g; %d cases warned (Chaikin "
+                "over a UV region's own edges; not compared), %d of them beyond %g, worst there %.3g\n",
+                crease_cases, crease_points, crease_worst, chaikin_warned, chaikin_warned_differ, tol,
+                chaikin_warned_worst);
+    std::printf("darts inside UV regions (OpenSubdiv's smooth limit mask there, not compared): %lld corners, "
+                "ccsmooth's limit of the dart rules %.3g from it\n",
+                dart_points, dart_worst);
+    CHECK(drop_uv_creases || chaikin_warned > 0, "no case of Chaikin over a UV region's edges parting from OpenSubdiv's");
     for (int m = 0; m < 6; ++m)
         std::printf("mode %-14s: %lld corners compared, worst |uv_ccs - uv_osd| %.3g\n",
                     ccs_cli::uv_interpolation_name(static_cast<UvInterpolation>(m)), points_by_mode[m],
