@@ -15,6 +15,7 @@ unit_tests = {
   'test_update': {'timeout': 300, 'deps': [threads_dep]},
   'test_sample_set': {'timeout': 300, 'deps': [threads_dep]},
   'test_creases': {'timeout': 120},
+  'test_semi_region': {'timeout': 300},
 }
 
 foreach name, opts : unit_tests
