@@ -51,6 +51,7 @@
 #define TOL_D 1e-12  /* relative */
 #define TOL_N 1e-12  /* rad */
 #define CTRL_MIN 1e-6
+#define TOL_GAP 1e-13  /* of the diagonal: two builds, rounding apart */
 
 /* ---- a case: mesh, edge and vertex values ------------------------------- */
 
@@ -361,6 +362,55 @@ static void compare(const ccs_surface *sm, const ccs_surface *ss, const topo *T,
     free(a); free(b); free(x); free(y); free(fx); free(fy);
 }
 
+/* The point at fraction t along half-edge i (its vertex to the next) as a
+ * ptex sample: a quad's edge k, or half of the edges of two n-gon
+ * sub-faces. */
+static ccs_sample edge_point(const ccs_surface *s, const topo *T, int i, double t)
+{
+    int f = T->cface[i], n = T->off[f + 1] - T->off[f], k = i - T->off[f];
+    ccs_sample r;
+    if (n == 4) {
+        double uv[2], al[2], in[2];
+        uu_edge_param(k, t, uv, al, in);
+        r.face = ccs_surface_ptex_first(s, f); r.u = uv[0]; r.v = uv[1];
+    } else if (t <= 0.5) {
+        r.face = ccs_surface_ptex_first(s, f) + k; r.u = 2 * t; r.v = 0;
+    } else {
+        r.face = ccs_surface_ptex_first(s, f) + (k + 1) % n; r.u = 0; r.v = 2 * (1 - t);
+    }
+    return r;
+}
+
+/* The border of B in a surface made of two (as a region refinement would
+ * make it): sa over the B faces, sb over the others. Largest |dP| between
+ * the two sides of B's border edges, over the diagonal; -1 when B has no
+ * border. */
+static double border_gap(const ccs_surface *sa, const ccs_surface *sb, const topo *T, const unsigned char *B,
+                         double diag)
+{
+    long n = 0, k = 0;
+    const int steps = 8;
+    for (int i = 0; i < T->nidx; ++i)
+        if (B[T->cface[i]] && T->twin[i] >= 0 && !B[T->cface[T->twin[i]]]) n += steps + 1;
+    if (!n) return -1;
+    ccs_sample *a = malloc(sizeof(ccs_sample) * n), *b = malloc(sizeof(ccs_sample) * n);
+    for (int i = 0; i < T->nidx; ++i)
+        if (B[T->cface[i]] && T->twin[i] >= 0 && !B[T->cface[T->twin[i]]])
+            for (int q = 0; q <= steps; ++q, ++k) {
+                a[k] = edge_point(sa, T, i, q / (double)steps);
+                b[k] = edge_point(sb, T, T->twin[i], 1 - q / (double)steps);
+            }
+    double *x = malloc(sizeof(double) * 3 * n), *y = malloc(sizeof(double) * 3 * n), gap = 0;
+    ccs_outputs ox = {0}, oy = {0};
+    ox.P = x; oy.P = y;
+    ccs_error err;
+    CHECK_MSG(CCS_SUCCEEDED(ccs_surface_evaluate(sa, a, (size_t)n, &ox, &err)), "border: %s", err.message);
+    CHECK_MSG(CCS_SUCCEEDED(ccs_surface_evaluate(sb, b, (size_t)n, &oy, &err)), "border: %s", err.message);
+    for (long q = 0; q < n; ++q) gap = fmax(gap, uu_dist(x + 3 * q, y + 3 * q) / diag);
+    free(a); free(b); free(x); free(y);
+    return gap;
+}
+
 /* A surface of the faces in S, or NULL. */
 typedef struct subsurf { uu_mesh m; tags t; int *fmap; void *mem; ccs_surface *s; int faces; } subsurf;
 
@@ -391,7 +441,8 @@ typedef struct summary {
     int ctrl_a_cases, ctrl_a_small;
     double ctrl_a_max, ctrl_a_min;
     int ctrl_b_cases;
-    double ctrl_b1_max, ctrl_b2_min, ctrl_b2_max;
+    double ctrl_b1_max, ctrl_b2_min, ctrl_b2_max, ctrl_b_gap_min, ctrl_b_gap_max;
+    double off[3], gap[3];  /* per rule: M against M0 off B; the composite's border */
 } summary;
 
 static const char *rule_name(int r) { return r == 0 ? "cc" : r == 1 ? "paper" : "tuned"; }
@@ -414,6 +465,31 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
     unsigned char *B = malloc((size_t)T->nf + 1), *S = malloc((size_t)T->nf + 1);
     region_B(c, T, r != 0, B);
     region_S(c, T, B, S);
+    /* M0: M without its semi-sharp values (what a region refinement leaves
+     * outside B); the composite of M on B and M0 elsewhere. */
+    tags t0 = tm;
+    double *cs0 = malloc(sizeof(double) * (tm.nc + 1)), *vs0 = malloc(sizeof(double) * (tm.ns + 1));
+    for (int k = 0; k < tm.nc; ++k) cs0[k] = is_semi(tm.cs[k]) ? 0.0 : tm.cs[k];
+    for (int k = 0; k < tm.ns; ++k) vs0[k] = is_semi(tm.vs[k]) ? 0.0 : tm.vs[k];
+    t0.cs = cs0; t0.vs = vs0;
+    ccs_mesh cm0 = with_tags(&c->m, &t0, boundary, method);
+    void *m0mem;
+    ccs_surface *s0 = build(&cm0, sch, &m0mem, what);
+    CHECK_MSG(s0 != NULL, "%s: M0 does not build", what);
+    double gap = -1, off = 0;
+    if (s0) {
+        unsigned char *nb = malloc((size_t)T->nf + 1);
+        int *ident = malloc(sizeof(int) * (T->nf + 1));
+        for (int f = 0; f < T->nf; ++f) { nb[f] = !B[f]; ident[f] = f; }
+        errs eo;
+        compare(sm, s0, T, nb, ident, diag, &eo);
+        off = eo.P;
+        gap = border_gap(sm, s0, T, B, diag);
+        free(nb); free(ident);
+        z->off[r] = fmax(z->off[r], off);
+        z->gap[r] = fmax(z->gap[r], gap);
+        CHECK_MSG(gap <= TOL_GAP, "%s: the composite (M on B, M0 elsewhere) opens by %.3g at B's border", what, gap);
+    }
     subsurf u = {0};
     int ok = subsurf_build(c, T, S, boundary, method, sch, &u, what);
     CHECK_MSG(ok, "%s: S does not build", what);
@@ -431,9 +507,10 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
         z->faces_S += u.faces; z->faces_M += T->nf;
         z->bytes_S += (double)ccs_surface_bytes(u.s); z->bytes_M += (double)ccs_surface_bytes(sm);
         ++z->configs;
-        printf("  %-58s B %4d S %4d M %4d  L %d/%d (4^L %d)  bytes S/M %.3f  P %.2g D %.2g N %.2g  same %ld/%ld",
+        printf("  %-58s B %4d S %4d M %4d  L %d/%d (4^L %d)  bytes S/M %.3f  P %.2g D %.2g N %.2g  same %ld/%ld"
+               "  off B %.2g  border %.2g",
                what, nb, u.faces, T->nf, LS, LM, 1 << (2 * LM), (double)ccs_surface_bytes(u.s) / (double)ccs_surface_bytes(sm),
-               e.P, e.D, e.N, e.identical, e.samples);
+               e.P, e.D, e.N, e.identical, e.samples, off, gap);
         /* (a) one ring face fewer, preferring one that shares only a vertex. */
         unsigned char *vb = calloc((size_t)T->nv + 1, 1);
         for (int f = 0; f < T->nf; ++f)
@@ -481,7 +558,11 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
                      * from a face it added is not in S'). */
                     for (int f = 0; f < T->nf; ++f) S1[f] &= B[f];
                     compare(sm, u3.s, T, S1, u3.fmap, diag, &e4);
-                    printf("  (b) no closure: B' %d S' %d: on B' %.2g, on B %.2g", nb - diff, u3.faces, e3.P, e4.P);
+                    double g1 = s0 ? border_gap(sm, s0, T, B1, diag) : -1;
+                    printf("  (b) no closure: B' %d S' %d: on B' %.2g, on B %.2g, border %.2g", nb - diff, u3.faces,
+                           e3.P, e4.P, g1);
+                    z->ctrl_b_gap_max = fmax(z->ctrl_b_gap_max, g1);
+                    if (z->ctrl_b_cases == 0 || g1 < z->ctrl_b_gap_min) z->ctrl_b_gap_min = g1;
                     ++z->ctrl_b_cases;
                     z->ctrl_b1_max = fmax(z->ctrl_b1_max, e3.P);
                     if (z->ctrl_b_cases == 1 || e4.P < z->ctrl_b2_min) z->ctrl_b2_min = e4.P;
@@ -494,7 +575,7 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
         printf("\n");
     }
     subsurf_free(&u);
-    free(B); free(S); free(mm);
+    free(B); free(S); free(mm); free(m0mem); free(cs0); free(vs0);
     tags_free(&tm);
 }
 
@@ -651,17 +732,18 @@ static int make_synthetic(rcase *out)
     for (int per = 0; per < 2; ++per) {
         const char *base = per ? "torus" : "grid";
         int h = per ? 0 : 5;  /* the crease's row */
-        for (int ev = 0; ev < 3; ++ev)
+        for (int ev = 0; ev < 4; ++ev)
             for (int k = 0; k < 2; ++k) {
                 char name[96];
                 lattice L;
                 snprintf(name, sizeof name, "%s crease %.1f%s", base, vals[k],
-                         ev == 1 ? " + EV3 beside" : ev == 2 ? " + EV5 beside" : "");
+                         ev == 1 ? " + EV3 beside" : ev == 2 ? " + EV5 beside" : ev == 3 ? " + EVs far" : "");
                 rcase *c = &out[n++];
                 lattice_init(&L, c, per, name);
                 for (int i = 3; i < 6; ++i) crease(c, lid(&L, i, h), lid(&L, i + 1, h), vals[k]);
                 if (ev == 1) flip(&L, c, 3, h + 1, 1);  /* valence 3 at (4, h+1), 5 at (3, h+1) */
                 if (ev == 2) flip(&L, c, 4, h + 1, 0);  /* valence 5 at (4, h+1), 3 at row h+2 */
+                if (ev == 3) flip(&L, c, 7, h + 3, 1);  /* outside S: valence 3 at (8, h+3), (8, h+4) */
                 lattice_positions(&L, c);
             }
         {   /* a semi-sharp vertex beside an EV */
@@ -736,13 +818,17 @@ int main(void)
            "  %ld samples on B faces, %ld bit-identical; max P %.3g of the diagonal, D %.3g relative, N %.3g rad;\n"
            "  faces S/M %ld/%ld (%.3f), surface bytes S/M %.3f;\n"
            "  (a) %d cases: one ring face out moves B by %.3g..%.3g of the diagonal, %d of them <= %.0e;\n"
-           "  (b) %d paper cases where the closure adds faces: without it %.3g on B' (its own claim), %.3g..%.3g on B\n",
+           "  (b) %d paper cases where the closure adds faces: without it %.3g on B' (its own claim), %.3g..%.3g on B,\n"
+           "      border of the composite %.3g..%.3g;\n"
+           "  composite (M on B, M0 without the semi-sharp values elsewhere): border cc %.3g paper %.3g tuned %.3g;\n"
+           "  M against M0 off B: cc %.3g paper %.3g tuned %.3g of the diagonal\n",
            files, ns, z.configs, z.skipped, z.levels_differ, z.samples, z.identical, z.P, z.D, z.N, z.faces_S,
            z.faces_M, (double)z.faces_S / (double)z.faces_M, z.bytes_S / z.bytes_M, z.ctrl_a_cases, z.ctrl_a_min,
-           z.ctrl_a_max, z.ctrl_a_small, CTRL_MIN, z.ctrl_b_cases, z.ctrl_b1_max, z.ctrl_b2_min, z.ctrl_b2_max);
+           z.ctrl_a_max, z.ctrl_a_small, CTRL_MIN, z.ctrl_b_cases, z.ctrl_b1_max, z.ctrl_b2_min, z.ctrl_b2_max, z.ctrl_b_gap_min,
+           z.ctrl_b_gap_max, z.gap[0], z.gap[1], z.gap[2], z.off[0], z.off[1], z.off[2]);
     CHECK(files >= 15);
     CHECK(z.configs >= 150);
     CHECK_MSG(z.ctrl_a_cases > 0 && z.ctrl_a_max > CTRL_MIN, "control (a): removing a ring face changed nothing");
-    CHECK_MSG(z.ctrl_b_cases > 0 && z.ctrl_b2_max > CTRL_MIN, "control (b): no case where the closure matters");
+    CHECK_MSG(z.ctrl_b_cases > 0 && z.ctrl_b_gap_max > CTRL_MIN, "control (b): no case where the closure matters");
     return TEST_RESULT();
 }
