@@ -27,12 +27,24 @@
  * the bounding-box diagonal, |dSu|, |dSv| over max(|Su|, |Sv|), the angle
  * between the normals; the flags equal. Printed with the face counts of S
  * and M, their levels (ccs_surface_isolation_level) and surface bytes.
+ * The composite a region refinement would make (M over B, M0 = M without
+ * its semi-sharp values over the other faces) must hold together at B's
+ * border: both sides of every border edge within 1e-13 of the diagonal
+ * (every rule). Printed, not checked beyond cc: M against M0 off B (0 to
+ * rounding under cc, the premise test_creases checks; under paper and
+ * tuned today's whole-mesh surface at extraordinary vertices outside S
+ * moves with the semi-sharp depth: 2.8e-4 and 3.6e-4 of the diagonal at
+ * s = 2.5, 0 at s = 1, so a region refinement would change it there).
  * Negative controls (the rule is not loose):
  *   (a) S less one ring face (one that shares only a vertex with the B
  *       faces where there is one) must move the B faces' surface by more
- *       than 1e-6 of the diagonal somewhere;
+ *       than 1e-6 of the diagonal somewhere (0 only where that face lies
+ *       behind infinitely sharp edges: catmark_cubes_infsharp);
  *   (b) under `paper`, where the closure adds faces: the rule without it
- *       (B', S' = ring(B')) is measured on B' (its own claim) and on B.
+ *       (B', S' = ring(B')). On B' its own claim holds (both surfaces are
+ *       refined to one depth, so S cannot see the closure); what the
+ *       closure is for shows at the composite's border, which opens by
+ *       more than 1e-6 somewhere without it (up to 5e-4 at depth >= 2).
  * Cases: every file of tests/data/meshes with semi-sharp tags (as written;
  * tags on no edge or repeated dropped, the last one kept, as
  * test_osd_creases does; both crease methods unless the file sets one),
@@ -489,6 +501,7 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
         z->off[r] = fmax(z->off[r], off);
         z->gap[r] = fmax(z->gap[r], gap);
         CHECK_MSG(gap <= TOL_GAP, "%s: the composite (M on B, M0 elsewhere) opens by %.3g at B's border", what, gap);
+        CHECK_MSG(r != 0 || off <= TOL_GAP, "%s: cc, off B: M and M0 differ by %.3g", what, off);
     }
     subsurf u = {0};
     int ok = subsurf_build(c, T, S, boundary, method, sch, &u, what);
