@@ -44,12 +44,17 @@ BUILD=${BUILD:-build}
 # does test_sample_set (5 s natively, 288 surfaces).
 # test_osd_bf_crease (25 s, 2.9 GB natively: refinement to level 8) runs
 # in the ASan stage; so do its two should_fail runs, whose expected failure
-# would hide a memcheck error.
+# would hide a memcheck error. Likewise in the ASan stage only, for their
+# time (natively, on 2 cores): crease_oracle (15 s, 8 M points),
+# test_osd_creases and its should_fail run (36 s and 13 s, 3 GB),
+# test_osd_fvar and its should_fail run (110 s and 50 s: 89 M corners),
+# test_semi_region (60 s, 456 configurations); memcheck's 30-75x would
+# take hours.
 # The opencl suite is left out whole: PoCL loads LLVM through ld.so, where
 # memcheck reports reads inside the dynamic loader (dl-load.c) that are not
 # ours.
 VALGRIND_SKIP_SUITES=${VALGRIND_SKIP_SUITES:-"opencl"}
-VALGRIND_SKIP=${VALGRIND_SKIP:-"test_derivatives test_continuity test_size_query test_limit_point test_threads test_tuned test_surface_curvature test_update test_sample_set patch_oracle mesh_oracle cli_tessellate cli_gltf_validator cli_curvature test_osd_limit cl_eval test_osd_bf_crease test_osd_bf_crease_fails test_osd_bf_crease_fails_blend"}
+VALGRIND_SKIP=${VALGRIND_SKIP:-"test_derivatives test_continuity test_size_query test_limit_point test_threads test_tuned test_surface_curvature test_update test_sample_set patch_oracle mesh_oracle cli_tessellate cli_gltf_validator cli_curvature test_osd_limit cl_eval test_osd_bf_crease test_osd_bf_crease_fails test_osd_bf_crease_fails_blend crease_oracle test_osd_creases test_osd_creases_fails test_osd_fvar test_osd_fvar_drops_creases test_semi_region"}
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}
 FAILED=""

@@ -297,6 +297,21 @@ static double compare(const std::string &name, const ccs_obj &o, int boundary, c
 }
 
 // The tessellator's TEXCOORD_0 for one mode.
+// The file's vertices and faces as a ccs_mesh with that boundary mode
+// (no tags).
+static ccs_mesh bare_mesh(const ccs_obj &o, int boundary)
+{
+    ccs_mesh m;
+    std::memset(&m, 0, sizeof m);
+    m.vertex_count = o.vertex_count;
+    m.positions = o.positions;
+    m.face_count = o.face_count;
+    m.face_sizes = o.face_sizes;
+    m.face_vertices = o.face_vertices;
+    m.boundary = boundary;
+    return m;
+}
+
 static void check_tessellator(const std::string &name, const ccs_obj &o, const ccs_cli::TagPlan &tags, int mode_index)
 {
     const UvInterpolation mode = static_cast<UvInterpolation>(mode_index);
@@ -309,14 +324,7 @@ static void check_tessellator(const std::string &name, const ccs_obj &o, const c
     opt.record_triangle_uv = true;
     opt.threads = 1;
     // The positions do not matter here: a plain Catmull-Clark surface.
-    ccs_mesh m;
-    std::memset(&m, 0, sizeof m);
-    m.vertex_count = o.vertex_count;
-    m.positions = o.positions;
-    m.face_count = o.face_count;
-    m.face_sizes = o.face_sizes;
-    m.face_vertices = o.face_vertices;
-    m.boundary = tags.boundary;
+    ccs_mesh m = bare_mesh(o, tags.boundary);
     m.corner_count = static_cast<int>(tags.corners.size());
     m.corner_vertices = tags.corners.empty() ? 0 : &tags.corners[0];
     m.crease_count = static_cast<int>(tags.crease_sharpness.size());
@@ -796,14 +804,7 @@ int main(int argc, char **argv)
             ccs_cli::TagPlan t = ccs_cli::plan_tags(o, names[i], ccs_cli::BoundaryChoice(), ccs_cli::boundary_edge_count(o) > 0);
             creased = t.error.empty() && (!t.crease_sharpness.empty() || !t.sharp_vertices.empty());
             // Only meshes the library builds (not valence 2, non-manifold).
-            ccs_mesh m;
-            std::memset(&m, 0, sizeof m);
-            m.vertex_count = o.vertex_count;
-            m.positions = o.positions;
-            m.face_count = o.face_count;
-            m.face_sizes = o.face_sizes;
-            m.face_vertices = o.face_vertices;
-            m.boundary = t.boundary;
+            ccs_mesh m = bare_mesh(o, t.boundary);
             ccs_scheme cc = {ccs_rule_catmull_clark, 1};
             size_t bound = 0;
             creased = creased && ccs_surface_memory_bound(&m, &cc, &bound) == ccs_status_ok;
