@@ -51,11 +51,18 @@ static int group_semis(const ccs_hemesh *m, int v, float *s, int *he)
 
 /* Sharpness of the half of edge sharpness s at a vertex with k semi-sharp
  * edges summing to sum: s - 1 (uniform); Chaikin: (3/4 s + 1/4 mean of the
- * others) - 1. */
+ * others) - 1. One float operation a statement: C99 rounds each assignment
+ * to float, so where float arithmetic runs wider (x87,
+ * FLT_EVAL_METHOD 2) the values still round as Sdc's do in IEEE single. */
 static float child_half(const ccs_hemesh *m, float s, int k, float sum)
 {
     float t = s;
-    if (m->chaikin && k > 1) t = 0.75f * s + 0.25f * ((sum - s) / (float)(k - 1));
+    if (m->chaikin && k > 1) {
+        float others = sum - s;
+        others = others / (float)(k - 1);
+        float a = 0.75f * s, b = 0.25f * others;
+        t = a + b;
+    }
     t -= 1.0f;
     return t > 0.0f ? t : 0.0f;
 }

@@ -375,11 +375,13 @@ static float child_edge_sharpness(const bc_mesh *m, int v, float s)
     }
     t = s;
     if (count > 1) {
-        float others = (sum - s) / (float)(count - 1);
-        if (bc_debug_flags & 1)
-            t = 0.5f * s + 0.5f * others;
-        else
-            t = 0.75f * s + 0.25f * others;
+        /* one float operation a statement: each assignment rounds to float
+         * (C99), also where float arithmetic runs wider (x87) */
+        float others = sum - s, a, b;
+        others = others / (float)(count - 1);
+        a = (bc_debug_flags & 1 ? 0.5f : 0.75f) * s;
+        b = (bc_debug_flags & 1 ? 0.5f : 0.25f) * others;
+        t = a + b;
     }
     t = t - 1.0f;
     return t > 0.0f ? t : 0.0f;
