@@ -629,12 +629,16 @@ static int load_file(const char *dir, const char *fname, rcase *c)
     memcpy(c->m.verts, o.face_vertices, sizeof(int) * (size_t)nidx);
     c->nc = o.crease_count;
     c->cv = malloc(sizeof(int) * (2 * c->nc + 2)); c->cs = malloc(sizeof(double) * (c->nc + 1));
-    memcpy(c->cv, o.crease_vertices, sizeof(int) * 2 * (size_t)c->nc);
-    memcpy(c->cs, o.crease_sharpness, sizeof(double) * (size_t)c->nc);
+    if (c->nc) {  /* memcpy's source may not be NULL, even for 0 bytes */
+        memcpy(c->cv, o.crease_vertices, sizeof(int) * 2 * (size_t)c->nc);
+        memcpy(c->cs, o.crease_sharpness, sizeof(double) * (size_t)c->nc);
+    }
     c->ns = o.corner_count;
     c->sv = malloc(sizeof(int) * (c->ns + 1)); c->vs = malloc(sizeof(double) * (c->ns + 1));
-    memcpy(c->sv, o.corner_vertices, sizeof(int) * (size_t)c->ns);
-    memcpy(c->vs, o.corner_sharpness, sizeof(double) * (size_t)c->ns);
+    if (c->ns) {
+        memcpy(c->sv, o.corner_vertices, sizeof(int) * (size_t)c->ns);
+        for (int i = 0; i < c->ns; ++i) c->vs[i] = o.corner_sharpness ? o.corner_sharpness[i] : CCS_SHARPNESS_INFINITE;
+    }
     c->method = o.crease_method;
     ccs_obj_free(&o);
     return 0;
