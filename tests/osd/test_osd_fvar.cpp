@@ -821,6 +821,12 @@ int main(int argc, char **argv)
     }
     CHECK(fvar_files >= 4, "only %d catmark_fvar meshes", fvar_files);
     CHECK(creased_files >= 10, "only %d creased meshes with vt", creased_files);
+    // --drop-uv-creases has only to fail (its should_fail run): the files'
+    // creases show it, and the rest would only add time (CI's ASan stage).
+    if (drop_uv_creases && failures) {
+        std::printf("test_osd_fvar --drop-uv-creases: %d failures on the files (expected)\n", failures);
+        return 1;
+    }
     struct Builtin { const char *name; std::string text; };
     const Builtin builtin[] = {
         {"grid_dart", grid_obj(chart_dart, "")},
