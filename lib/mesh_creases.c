@@ -106,20 +106,14 @@ static ccs_status mark_vertices(const ccs_mesh *mesh, ccs_hemesh *m, unsigned ch
 }
 
 /* What the semi-sharp rules (mesh_sharp.c) need of the cut mesh: the
- * copies' vertex sharpness, the mates (the copies of one input vertex),
- * and how many steps the largest value takes to decay; none of it when no
- * semi-sharp value is left. */
+ * copies' vertex sharpness and the mates (the copies of one input vertex).
+ * The steps are counted, and the arrays dropped when none is left, by
+ * ccs__semi_settle once every corner is flagged. */
 static void semi_sharp(const ccs_mesh *mesh, ccs_hemesh *m, ccs_crease_scratch *cs)
 {
     int V = mesh->vertex_count, D = m->dups;
-    float top = 0.0f;
     for (int d = 0; d < D; ++d) m->vsharp[V + d] = m->vsharp[cs->dup_src[d]];
-    for (int h = 0; h < m->H; ++h) if (m->hsharp[h] > top) top = m->hsharp[h];
-    for (int v = 0; v < V + D; ++v) if (m->vsharp[v] > top) top = m->vsharp[v];
     m->chaikin = mesh->crease_method == ccs_crease_chaikin;
-    m->semi_levels = 0;
-    while ((float)m->semi_levels < top) ++m->semi_levels;
-    if (!m->semi_levels) { m->hsharp = m->vsharp = NULL; return; }
     /* An input vertex and its copies are mates: a cycle, each copy put
      * after the input vertex (two: each other's). */
     int *mate = cs->mate;
