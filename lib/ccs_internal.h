@@ -243,6 +243,10 @@ typedef struct ccs_hemesh {
                             vertex points keep) */
     int mate_count, chaikin;
     int semi_levels;     /* steps until every semi-sharp value is 0 */
+    const int *twin0;    /* level 0 cut at creases: the twins before the cut
+                            (NULL: twin is uncut) */
+    const unsigned char *drop; /* per face: makes no patch (a region's union,
+                                  mesh_region.c); NULL: every face does */
 } ccs_hemesh;
 
 /* Vertex flags. twin[h] is -1 on a boundary half-edge. */
@@ -293,6 +297,7 @@ typedef struct ccs_crease_scratch {
     int *dup_src;            /* 2 crease_count */
     float *hsharp, *vsharp;  /* H, vertex_count + 2 crease_count */
     int *mate;               /* vertex_count + 2 crease_count */
+    int *twin0;              /* H */
 } ccs_crease_scratch;
 /* Once every corner is flagged: semi-sharp vertex values where they change
  * nothing (corners, vertices of no face) are dropped, and the steps
@@ -320,11 +325,57 @@ unsigned long long ccs__refine_bytes(unsigned long long V, unsigned long long E,
 void ccs__refine_positions_sharp(const ccs_hemesh *in, const float *child_h, const float *child_v,
                                  const int *edge_of, int E, const double *P, double *Q);
 
+/* ---- the region of semi-sharp values (mesh_region.c) --------------------- */
+
+/* S, the faces a semi-sharp mesh refines to the semi-sharp depth, as a
+ * mesh of its own (arrays in scratch; positions when the mesh has them). */
+typedef struct ccs_region {
+    unsigned char *inB;    /* per face of the mesh: in B (its patches come from S) */
+    unsigned char *ptexB;  /* the same per ptex face */
+    ccs_mesh mesh;         /* S */
+    int *fsrc;             /* per S face: the mesh's face */
+    int *vsrc;             /* per S vertex: the mesh's input vertex */
+    int *ptex_first;       /* per S face (+1): the mesh's first ptex face of it */
+} ccs_region;
+/* Scratch ccs__region_make and ccs__region_level0 take at most, for a mesh
+ * of V vertices, F faces, H corners, C creases, X sharp vertices, K
+ * corners and P ptex faces. */
+unsigned long long ccs__region_bytes(unsigned long long V, unsigned long long F, unsigned long long H,
+                                     unsigned long long C, unsigned long long X, unsigned long long K,
+                                     unsigned long long P, int positions);
+/* S of level 0 m0 (cut, with its semi-sharp values) of mesh: 1 and r
+ * filled, 0 where the whole mesh is its own region (B is every face, or S
+ * would not build), -1 when scratch ran out. closure: paper and tuned. */
+int ccs__region_make(const ccs_mesh *mesh, const ccs_hemesh *m0, const int *base_ptex, int closure, ccs_arena *a,
+                     ccs_region *r);
+/* S's level 0, with the mesh's ptex numbers. */
+ccs_status ccs__region_level0(ccs_region *r, const int *base_ptex, ccs_arena *a, ccs_hemesh *s0, ccs_error *err);
+/* The disjoint union U of the mesh refined (A) and S refined: A's vertices
+ * first; U->drop marks A's faces over B and S's elsewhere. */
+ccs_status ccs__mesh_union(const ccs_hemesh *A, const ccs_hemesh *S, const unsigned char *ptexB, ccs_arena *a,
+                           ccs_hemesh *U);
+unsigned long long ccs__union_bytes(unsigned long long V, unsigned long long F, unsigned long long H, int positions);
+
 /* ---- semi-sharp rules (mesh_sharp.c) ------------------------------------ */
 
 /* Levels one step needs at most (every semi-sharp value decays by at
  * least 1 a step, and they are below 10). */
 #define CCS_MAX_LEVELS 10
+/* What a build or topology refines (mesh_region.c): the mesh, L steps;
+ * with a region the mesh without its semi-sharp values to its isolation
+ * level L, S to LB steps, and their union. */
+typedef struct ccs_parts {
+    ccs_hemesh lv[CCS_MAX_LEVELS + 1], sv[CCS_MAX_LEVELS + 1], u;
+    int L, LB, region;
+    ccs_region rg;
+} ccs_parts;
+/* Level 0, its checks, and the region's S where there is one. */
+ccs_status ccs__parts_begin(const ccs_mesh *mesh, const ccs_scheme *scheme, int *base_ptex, ccs_arena *a,
+                            ccs_parts *p, ccs_error *err);
+/* The steps (and the union): *out the patch level, *depth its deepest
+ * steps. */
+ccs_status ccs__parts_refine(ccs_parts *p, const int *base_ptex, ccs_arena *a, const ccs_hemesh **out, int *depth);
+
 /* The next level's values (4 in->H half-edges, out_V vertices) from in's;
  * returns whether any is positive. */
 int ccs__sharp_children(const ccs_hemesh *in, float *hsharp, float *vsharp, int out_V);

@@ -167,6 +167,8 @@ ccs_status ccs__cut_creases(const ccs_mesh *mesh, ccs_hemesh *m, const ccs_edge_
         if (c + 2 * on_boundary >= 3) m->vflags[v] |= CCS_VF_CORNER;
         else if (c == 1 && !(m->vflags[v] & CCS_VF_CORNER)) m->vflags[v] |= CCS_VF_DART;
     }
+    memcpy(cs->twin0, m->twin, sizeof(int) * (size_t)H);
+    m->twin0 = cs->twin0;
     for (int h = 0; h < H; ++h)
         if (he[h] & HE_SHARP) m->twin[h] = -1;
 

@@ -132,6 +132,7 @@ ccs_status ccs__refine(const ccs_hemesh *in, const int *ptex_first, ccs_arena *a
     int V1 = V + E + F, F1 = H, H1 = 4 * H;
     out->V = V1; out->F = F1; out->H = H1;
     out->dups = 0; out->dup_src = NULL;
+    out->twin0 = NULL; out->drop = NULL;
     out->hsharp = out->vsharp = NULL;
     out->mate = in->mate; out->mate_count = in->mate_count; out->chaikin = in->chaikin;
     out->semi_levels = in->semi_levels > 0 ? in->semi_levels - 1 : 0;

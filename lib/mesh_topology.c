@@ -43,7 +43,7 @@ unsigned long long ccs__level0_bytes(unsigned long long V, unsigned long long F,
     unsigned long long b = A8(8 * 3 * W) + A8(4 * (F + 1)) + 2 * A8(4 * H) + 2 * A8(4 * W) + A8(W)
                          + A8(sizeof(ccs_ptexinfo) * F) + A8(4 * hash_size(H));
     /* he_marks, v_sharp, vert, dup_src */
-    if (sharp) b += A8(H) + A8(V) + A8(4 * H) + A8(4 * 2 * C) + A8(4 * H) + 2 * A8(4 * W);  /* ... hsharp, vsharp, mate */
+    if (sharp) b += A8(H) + A8(V) + A8(4 * H) + A8(4 * 2 * C) + A8(4 * H) + 2 * A8(4 * W) + A8(4 * H);  /* ... hsharp, vsharp, mate, twin0 */
     return b;
 }
 
@@ -113,6 +113,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     m->V = V; m->F = F; m->H = (int)H;
     m->dups = 0; m->dup_src = NULL;
     m->hsharp = m->vsharp = NULL; m->mate = NULL; m->mate_count = 0; m->chaikin = 0; m->semi_levels = 0;
+    m->twin0 = NULL; m->drop = NULL;
     m->pos = mesh->positions ? ccs__back(a, sizeof(double) * 3 * W) : NULL;
     m->face_start = ccs__back(a, sizeof(int) * ((size_t)F + 1));
     m->face_of = ccs__back(a, sizeof(int) * (size_t)H);
@@ -123,7 +124,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
     m->pinfo = ccs__back(a, sizeof(ccs_ptexinfo) * (size_t)F);
     size_t T = (size_t)hash_size((unsigned long long)H), mask = T - 1;
     int *table = ccs__back(a, sizeof(int) * T);
-    ccs_crease_scratch cs = {NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+    ccs_crease_scratch cs = {NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     int sharp = C || mesh->sharp_vertex_count;
     if (sharp) {
         cs.he_marks = ccs__back(a, (size_t)H);
@@ -133,6 +134,7 @@ ccs_status ccs__mesh_level0(const ccs_mesh *mesh, ccs_arena *a, ccs_hemesh *m,
         cs.hsharp = ccs__back(a, sizeof(float) * (size_t)H);
         cs.vsharp = ccs__back(a, sizeof(float) * W);
         cs.mate = ccs__back(a, sizeof(int) * W);
+        cs.twin0 = ccs__back(a, sizeof(int) * (size_t)H);
     }
     if (a->failed) return ccs_status_workspace_too_small;
     m->vert = fv;

@@ -41,6 +41,7 @@ core_sources = files(
   'mesh_topology.c',
   'mesh_creases.c',
   'mesh_refine.c',
+  'mesh_region.c',
   'mesh_sharp.c',
   'patch_gather.c',
   'patch_fill.c',

@@ -58,8 +58,11 @@ static inline const ccs_table *ccs__surface_table(const ccs_surface *s, int n)
 
 /* Counts and flags read from the face sizes only (surface_build.c);
  * positions must be given when need_positions is set. */
-typedef struct ccs_counts { size_t V, F, H, P, maxface, C; int all_quads, sharp, semi_levels; } ccs_counts;
+typedef struct ccs_counts { size_t V, F, H, P, maxface, C, X, K; int all_quads, sharp, semi_levels; } ccs_counts;
 ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c);
+/* What a semi-sharp region (mesh_region.c) may add to a bound from the
+ * counts whose deepest part takes L steps (0 without semi-sharp values). */
+unsigned long long ccs__region_bound(const ccs_counts *c, int L);
 
 /* ---- the static part of a surface (surface_layout.c) -------------------- */
 
@@ -94,7 +97,7 @@ int ccs__patch_of(const ccs_surface *s, const ccs_hemesh *m, int g);
 typedef struct ccs_layout {
     size_t ndata;         /* doubles of the data array (positions included) */
     int maxn, maxk;       /* largest EV valence (>= 4) and fan size (0: none) */
-    unsigned char *info;  /* per level-L face: kind | first << 2 | corner << 3,
+    unsigned char *info;  /* per level-L face (0: dropped): kind | first << 2 | corner << 3,
                              first: it writes its vertex's ring or fan
                              record; a regular one: PK_REGULAR | grid << 2,
                              grid: read through grid ids (nothing to fill) */

@@ -33,6 +33,7 @@ ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c
     c->C = (size_t)m->crease_count;
     c->sharp = m->crease_count > 0 || m->sharp_vertex_count > 0;
     c->semi_levels = ccs__semi_levels_of(m);
+    c->X = (size_t)m->sharp_vertex_count; c->K = (size_t)m->corner_count;
     c->H = c->P = c->maxface = 0;
     c->all_quads = 1;
     for (int f = 0; f < m->face_count; ++f) {
@@ -55,6 +56,26 @@ ccs_status ccs__read_counts(const ccs_mesh *m, int need_positions, ccs_counts *c
 static int has_static(const ccs_scheme *scheme, int n)
 {
     return n <= CCS_MAX_STATIC_VALENCE && ccs_static_table(scheme, n) != NULL;
+}
+
+unsigned long long ccs__region_bound(const ccs_counts *c, int L)
+{
+    if (!c->semi_levels) return 0;
+    /* The region's S and its level 0; the mesh's isolation steps (at most
+     * 2) besides S's L (S has at most H + 2C vertices); their union, and
+     * the layout's per-vertex and per-face scratch over it. */
+    unsigned long long V = c->V + 2 * c->C, F = c->F, H = c->H, sum = 0;
+    sum += ccs__region_bytes(c->V, c->F, c->H, c->C, c->X, c->K, c->P, 1);
+    unsigned long long VA = V, FA = F, HA = H, VS = H + 2 * c->C, FS = F, HS = H;
+    for (int l = 0; l < 2; ++l) {
+        sum += ccs__refine_bytes(VA, HA, FA, HA, 0);
+        VA = VA + HA + FA; FA = HA; HA = 4 * HA;
+    }
+    for (int l = 0; l < L; ++l) {
+        sum += ccs__refine_bytes(VS, HS, FS, HS, 1);
+        VS = VS + HS + FS; FS = HS; HS = 4 * HS;
+    }
+    return sum + ccs__union_bytes(VA + VS, FA + FS, HA + HS, 1) + 8 * (VA + VS) + (FA + FS) + 64;
 }
 
 /* In 64 bits: on a 32-bit target the figure may exceed size_t. */
@@ -98,7 +119,7 @@ static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *sch
         sum += ccs__table_total(n);
         budget -= (unsigned long long)n;
     }
-    return sum + 1024;
+    return sum + ccs__region_bound(c, L) + 1024;
 }
 
 ccs_status ccs_surface_memory_bound(const ccs_mesh *mesh, const ccs_scheme *scheme, size_t *out_bytes)
@@ -124,73 +145,122 @@ static size_t boundary_half_edges(const ccs_hemesh *m)
 }
 
 
-/* Exact bytes of the whole build (front and back of the arena) once the
- * level-0 mesh is known, mirroring the allocations below: level sizes
- * follow from the counts (an edge has two half-edges, or one on the
- * boundary, whose half-edges double each step), and the special vertices
- * at the patch level are the level-0 ones plus, after a step, the centres
- * of non-quads, with valences unchanged. */
-static unsigned long long exact_bytes(const ccs_mesh *mesh, const ccs_hemesh *m0, int L, const ccs_scheme *scheme)
-{
+/* What the layout will lay out over one part's patches (faces of part
+ * `part` of a region, every face without): counted from level 0, as the
+ * patch level's special vertices are the level-0 ones and, after a step,
+ * the centres of non-quads, with valences unchanged. */
+typedef struct tally {
+    unsigned long long front, F, evp, evd, fanp, ndata, table_scratch;
+    int maxn, maxk;
+    char used[CCS_VALENCE_HARD_CAP + 1], dused[CCS_FAN_CAP + 1];
+} tally;
+
 #define A8(x) (((unsigned long long)(x) + 7u) & ~7ull)
-    unsigned long long V = (unsigned long long)m0->V, F = (unsigned long long)m0->F, H = (unsigned long long)m0->H;
-    unsigned long long B = boundary_half_edges(m0), P = 0, front = 0, back = 0;
-    for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
-    front += A8(sizeof(ccs_surface)) + A8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1)) + A8(4 * (F + 1));
-    back += ccs__level0_bytes((unsigned long long)mesh->vertex_count, F, H, (unsigned long long)mesh->crease_count,
-                              mesh->crease_count > 0 || mesh->sharp_vertex_count > 0);
-    for (int l = 0; l < L; ++l) {
-        unsigned long long E = (H + B) / 2;
-        back += ccs__refine_bytes(V, E, F, H, l < m0->semi_levels && m0->hsharp);
-        V = V + E + F; F = H; H = 4 * H; B = 2 * B;
+
+static void tally_table(tally *t, const ccs_scheme *scheme, int n)
+{
+    if (n > t->maxn) t->maxn = n;
+    if (t->used[n]) return;
+    t->used[n] = 1;
+    if (!ccs_static_table(scheme, n)) {
+        t->front += ccs__table_total(n);
+        unsigned long long ts = A8(8ull * ccs__table_scratch(n));
+        if (ts > t->table_scratch) t->table_scratch = ts;
     }
-    front += A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * F);
-    back += A8(sizeof(size_t) * V);
-    /* Special vertices at the patch level. */
-    unsigned long long evp = 0, evd = 0, fanp = 0, ndata = 0, table_scratch = 0;
-    int maxn = 4, maxk = 0;
-    char used[CCS_VALENCE_HARD_CAP + 1] = {0}, dused[CCS_FAN_CAP + 1] = {0};
-    for (int pass = 0; pass < 2; ++pass) {
-        int count = pass == 0 ? m0->V : (L ? mesh->face_count : 0);
-        for (int i = 0; i < count; ++i) {
-            int n = pass == 0 ? m0->valence[i] : mesh->face_sizes[i];
-            if (n == 0) continue;
-            int kind = pass == 0 ? ccs__vertex_kind(m0, i) : (n == 4 ? VK_REGULAR : VK_EV);
-            if (kind == VK_FAN) {
-                fanp += (unsigned long long)n;
-                ndata += CCSK_FAN_DOUBLES(n);
-                if (n > maxk) maxk = n;
-                if (pass == 0 && ccs__smooth_dart(m0->vflags[i]) && n <= CCS_FAN_CAP && !dused[n]) {
-                    /* The valence's dart masks, and their scratch. */
-                    dused[n] = 1;
-                    front += A8(8ull * 3 * (2 * (unsigned)n + 1));
-                    unsigned long long ds = A8(8ull * ccsk_dart_masks_work(n));
-                    if (ds > table_scratch) table_scratch = ds;
-                }
-                continue;
-            }
-            if (kind != VK_EV || n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
-            evp += (unsigned long long)n;
-            evd += (unsigned long long)n * CCS_EV_DOUBLES(n);
-            ndata += CCS_RING_DOUBLES(n);
-            if (n > maxn) maxn = n;
-            if (!used[n]) {
-                used[n] = 1;
-                if (!ccs_static_table(scheme, n)) {
-                    front += ccs__table_total(n);
-                    unsigned long long ts = A8(8ull * ccs__table_scratch(n));
-                    if (ts > table_scratch) table_scratch = ts;
-                }
-            }
+}
+
+static void tally_part(const ccs_mesh *mesh, const ccs_hemesh *m0, const unsigned char *inB, int part, int L,
+                       const ccs_scheme *scheme, tally *t)
+{
+    unsigned long long F = 0, evp = 0, fanp = 0;
+    for (int f = 0; f < mesh->face_count; ++f) {
+        if (inB && inB[f] != part) continue;
+        int n = mesh->face_sizes[f];
+        F += n == 4 ? 1ull << (2 * L) : (unsigned long long)n << (2 * (L - 1));
+        if (n == 4 || !L || n > CCS_VALENCE_HARD_CAP) continue;
+        evp += (unsigned)n;  /* the centre */
+        t->evd += (unsigned long long)n * CCS_EV_DOUBLES(n);
+        t->ndata += CCS_RING_DOUBLES(n);
+        tally_table(t, scheme, n);
+    }
+    for (int v = 0; v < m0->V; ++v) {
+        int n = m0->valence[v], kind = n ? ccs__vertex_kind(m0, v) : VK_REGULAR, k = n;
+        if (kind == VK_REGULAR) continue;
+        if (inB) {
+            k = 0;
+            for (int j = 0, h = m0->out_he[v]; j < n && h >= 0; ++j, h = m0->twin[ccs__prev(m0, h)])
+                k += inB[m0->face_of[h]] == part;
         }
+        if (!k) continue;
+        if (kind == VK_FAN) {
+            fanp += (unsigned)k;
+            t->ndata += CCSK_FAN_DOUBLES(n);
+            if (n > t->maxk) t->maxk = n;
+            if (ccs__smooth_dart(m0->vflags[v]) && n <= CCS_FAN_CAP && !t->dused[n]) {
+                /* The valence's dart masks, and their scratch. */
+                t->dused[n] = 1;
+                t->front += A8(8ull * 3 * (2 * (unsigned)n + 1));
+                unsigned long long ds = A8(8ull * ccsk_dart_masks_work(n));
+                if (ds > t->table_scratch) t->table_scratch = ds;
+            }
+            continue;
+        }
+        if (n < 3 || n > CCS_VALENCE_HARD_CAP) continue;
+        evp += (unsigned)k;
+        t->evd += (unsigned long long)k * CCS_EV_DOUBLES(n);
+        t->ndata += CCS_RING_DOUBLES(n);
+        tally_table(t, scheme, n);
     }
-    ndata += 48 * (F - evp - fanp) + evd;
-    front += A8(8 * ndata);
+    t->F += F;
+    t->evp += evp;
+    t->fanp += fanp;
+}
+
+/* Counts of a mesh after L steps, and the bytes of the steps. */
+static unsigned long long chain_bytes(const ccs_hemesh *m0, int L, unsigned long long *V, unsigned long long *F,
+                                      unsigned long long *H)
+{
+    unsigned long long v = (unsigned long long)m0->V, f = (unsigned long long)m0->F, h = (unsigned long long)m0->H;
+    unsigned long long b = boundary_half_edges(m0), sum = 0;
+    for (int l = 0; l < L; ++l) {
+        unsigned long long E = (h + b) / 2;
+        sum += ccs__refine_bytes(v, E, f, h, l < m0->semi_levels && m0->hsharp);
+        v = v + E + f; f = h; h = 4 * h; b = 2 * b;
+    }
+    *V = v; *F = f; *H = h;
+    return sum;
+}
+
+/* Exact bytes of the rest of the build once level 0 (and a region's S)
+ * exist, mirroring the allocations below: the steps, a region's union,
+ * the layout's arrays and tables, the data array and the fill's scratch. */
+static unsigned long long rest_bytes(const ccs_mesh *mesh, const ccs_parts *p, const ccs_scheme *scheme)
+{
+    unsigned long long V, F, H, back = chain_bytes(&p->lv[0], p->L, &V, &F, &H);
+    tally t;
+    memset(&t, 0, sizeof t);
+    t.maxn = 4;
+    if (p->region) {
+        unsigned long long VS, FS, HS;
+        back += chain_bytes(&p->sv[0], p->LB, &VS, &FS, &HS);
+        V += VS; F += FS; H += HS;
+        back += ccs__union_bytes(V, F, H, 1);
+        tally_part(mesh, &p->lv[0], p->rg.inB, 0, p->L, scheme, &t);
+        tally_part(mesh, &p->lv[0], p->rg.inB, 1, p->LB, scheme, &t);
+    } else {
+        tally_part(mesh, &p->lv[0], NULL, 0, p->L, scheme, &t);
+    }
+    unsigned long long P = 0;
+    for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
+    unsigned long long front = t.front + A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * t.F);
+    front += A8(8 * (t.ndata + 48 * (t.F - t.evp - t.fanp) + t.evd));
+    back += A8(sizeof(size_t) * V);
+    int maxn = t.maxn, maxk = t.maxk;
     unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * ccs__fan_work(maxk)) + A8(4ull * CCSK_FAN_NET(maxk)) : 0);
     gather += A8(F);  /* the layout's per-face info, taken after the table scratch is free */
-    return front + back + (table_scratch > gather ? table_scratch : gather);
-#undef A8
+    return front + back + (t.table_scratch > gather ? t.table_scratch : gather);
 }
+#undef A8
 
 static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_arena *a,
                         ccs_surface **out, ccs_error *err)
@@ -199,13 +269,9 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     ccs_surface *s;
     int *base_ptex;
     if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
-
-    ccs_hemesh lv[CCS_MAX_LEVELS + 1];
-    if ((st = ccs__mesh_level0(mesh, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
-    if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
-    int L = ccs__level_count(&lv[0]);
-    if ((st = ccs__check_level_count(&lv[0], L, err)) != ccs_status_ok) return st;
-    unsigned long long need64 = exact_bytes(mesh, &lv[0], L, scheme);
+    ccs_parts p;
+    if ((st = ccs__parts_begin(mesh, scheme, base_ptex, a, &p, err)) != ccs_status_ok) return st;
+    unsigned long long need64 = (unsigned long long)a->front + a->back + rest_bytes(mesh, &p, scheme);
     if (need64 > (unsigned long long)SIZE_MAX) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
                        "this mesh needs more bytes than size_t can hold");
@@ -218,9 +284,9 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
         if (err) err->bytes_needed = need;
         return ccs_status_workspace_too_small;
     }
-    for (int l = 0; l < L; ++l)
-        if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
-    const ccs_hemesh *m = &lv[L];
+    const ccs_hemesh *m;
+    int L;
+    if ((st = ccs__parts_refine(&p, base_ptex, a, &m, &L)) != ccs_status_ok) return st;
 
     ccs_layout lo;
     if ((st = ccs__surface_layout(mesh, scheme, m, L, base_ptex, 0, 0, a, s, &lo, err)) != ccs_status_ok) return st;
@@ -236,6 +302,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     const ccs_patch *patches = CCS_CAT(s, s->off_patches, ccs_patch);
 
     for (int g = 0; g < m->F; ++g) {
+        if (m->drop && m->drop[g]) continue;
         const ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         int kind = lo.info[g] & 3, first = lo.info[g] >> 2 & 1, q = lo.info[g] >> 3;
         if (kind == PK_REGULAR) {
@@ -306,7 +373,8 @@ size_t ccs_surface_analysis_bytes(const ccs_mesh *mesh)
     ccs_counts c;
     if (ccs__read_counts(mesh, 1, &c) != ccs_status_ok) return 0;
     unsigned long long b = ALIGN8(sizeof(ccs_surface)) + ALIGN8(sizeof(ccs_tref) * (CCS_VALENCE_HARD_CAP + 1))
-                         + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H, c.C, c.sharp);
+                         + ALIGN8(4 * ((unsigned long long)c.F + 1)) + ccs__level0_bytes(c.V, c.F, c.H, c.C, c.sharp)
+                         + (c.semi_levels ? ccs__region_bytes(c.V, c.F, c.H, c.C, c.X, c.K, c.P, 1) : 0);
     return b > (unsigned long long)SIZE_MAX ? 0 : (size_t)b;
 }
 

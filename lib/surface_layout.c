@@ -215,11 +215,12 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     ccs_status st;
     lo->table_bytes = 0;
     ccs_tref *tabs = CCS_AT(s, s->off_tables, ccs_tref);
-    int P = base_ptex[mesh->face_count];
+    int P = base_ptex[mesh->face_count], kept = m->F;
+    for (int g = 0; g < m->F && m->drop; ++g) kept -= m->drop[g];
     int *ptex_base = ccs__front(a, sizeof(int) * (size_t)P);
     int *ptex_patch = ccs__front(a, sizeof(int) * ((size_t)P + 1));
     unsigned char *ptex_depth = ccs__front(a, (size_t)P);
-    ccs_patch *patches = ccs__front(a, sizeof(ccs_patch) * (size_t)m->F);
+    ccs_patch *patches = ccs__front(a, sizeof(ccs_patch) * (size_t)kept);
     size_t *ring_of = ccs__back(a, sizeof(size_t) * (size_t)m->V);
     if (a->failed) return ccs_status_workspace_too_small;
     for (int f = 0, p = 0; f < mesh->face_count; ++f) {
@@ -229,9 +230,13 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
             ptex_depth[p] = (unsigned char)(n == 4 ? L : L - 1);
         }
     }
+    /* A region's union: each ptex face at the depth of the part its
+     * patches come from. */
+    for (int g = 0; g < m->F && m->drop; ++g)
+        if (!m->drop[g]) ptex_depth[m->pinfo[g].ptex] = m->pinfo[g].depth;
     ptex_patch[0] = 0;
     for (int p = 0; p < P; ++p) ptex_patch[p + 1] = ptex_patch[p] + (1 << (2 * ptex_depth[p]));
-    if (ptex_patch[P] != m->F) return ccs_status_invalid_argument; /* cannot happen */
+    if (ptex_patch[P] != kept) return ccs_status_invalid_argument; /* cannot happen */
 
     /* Sizes of the data array (the level's positions first); valences
      * and their tables. */
@@ -240,6 +245,7 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     const size_t unseen = (size_t)-1, counted = (size_t)-2;
     for (int v = 0; v < m->V; ++v) ring_of[v] = unseen;
     for (int g = 0; g < m->F; ++g) {
+        if (m->drop && m->drop[g]) continue;
         int q, kind = ccs__patch_kind(m, g, &q);
         if (kind == PK_REGULAR) {
             if (use_grids && ccs__interior_quad(m, g)) ++grids;
@@ -331,6 +337,7 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
         return ccs_status_mesh_too_large;
     }
     for (int g = 0; g < m->F; ++g) {
+        if (m->drop && m->drop[g]) { info[g] = 0; continue; }
         ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         ccs_ptexinfo pi = m->pinfo[g];
         int q, kind = ccs__patch_kind(m, g, &q), first = 0;
@@ -378,7 +385,7 @@ ccs_status ccs__surface_layout(const ccs_mesh *mesh, const ccs_scheme *scheme, c
     s->version = CCS_SURFACE_VERSION;
     s->base_faces = mesh->face_count;
     s->ptex_count = P;
-    s->patch_count = m->F;
+    s->patch_count = kept;
     s->isolation = L;
     if (scheme) s->scheme = *scheme;
     else { s->scheme.rule = ccs_rule_paper; s->scheme.delta = CCS_DELTA_DEFAULT; }

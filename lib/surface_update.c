@@ -86,16 +86,20 @@ static ccs_status begin(const ccs_topology *t, const void *positions, size_t str
         }
     }
     ccs__topology_dups(t, p0);
-    for (int l = 0; l < t->levels; ++l) {
-        ccs_hemesh m;
-        const int *edge_of;
-        ccs__topology_level(t, l, &m, &edge_of);
-        const ccs_tlevel *next = l + 1 < t->levels ? &t->lv[l + 1] : NULL;
-        const float *ch = next && next->hsharp ? CCS_CAT(t, next->hsharp, float) : NULL;
-        const float *cv = next && next->hsharp ? CCS_CAT(t, next->vsharp, float) : NULL;
-        ccs__refine_positions_sharp(&m, ch, cv, edge_of, t->lv[l].E, (const double *)((char *)memory + t->off_pos[l]),
-                                    (double *)((char *)memory + t->off_pos[l + 1]));
-    }
+    if (t->region_levels)
+        ccs__topology_region0(t, p0, (double *)((char *)memory + t->off_rpos[0]));
+    for (int part = 0; part < 2; ++part)
+        for (int l = 0, L = ccs__topology_steps(t, part); l < L; ++l) {
+            ccs_hemesh m;
+            const int *edge_of;
+            ccs__topology_level(t, part, l, &m, &edge_of);
+            const ccs_tlevel *next = l + 1 < L ? ccs__topology_tlevel(t, part, l + 1) : NULL;
+            const float *ch = next && next->hsharp ? CCS_CAT(t, next->hsharp, float) : NULL;
+            const float *cv = next && next->hsharp ? CCS_CAT(t, next->vsharp, float) : NULL;
+            ccs__refine_positions_sharp(&m, ch, cv, edge_of, ccs__topology_tlevel(t, part, l)->E,
+                                        (const double *)((char *)memory + ccs__topology_pos(t, part, l)),
+                                        (double *)((char *)memory + ccs__topology_pos(t, part, l + 1)));
+        }
     *out = s;
     return ccs_status_ok;
 }

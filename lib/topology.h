@@ -19,7 +19,7 @@
 #include <string.h>
 
 #define CCS_TOPOLOGY_MAGIC 0x43435450u /* "CCTP" */
-#define CCS_TOPOLOGY_VERSION 4
+#define CCS_TOPOLOGY_VERSION 5
 
 /* Connectivity of one level (arrays as in ccs_hemesh, offsets in bytes). */
 typedef struct ccs_tlevel {
@@ -65,13 +65,26 @@ struct ccs_topology {
     /* Per EV valence used: its table transposed (ccs__ev_transpose), so
      * that an update fills EV patches row-vectorised; 0: unused. */
     size_t off_tr[CCS_VALENCE_HARD_CAP + 1];
+    /* A semi-sharp region (mesh_region.c), region_levels > 0: S's steps
+     * (rlv, positions at off_rpos, mates as above); its level-0 vertices
+     * repeat the input vertices at off_region_src (int[region_v0]); its
+     * patch level follows the mesh's in the data array, region_at points
+     * in (the mesh's patch-level count). */
+    int region_levels, region_v0;
+    int region_mate_count, pad3;
+    size_t off_region_src, off_region_mate, region_at;
+    ccs_tlevel rlv[CCS_MAX_LEVELS];
+    size_t off_rpos[CCS_MAX_LEVELS + 1];
 };
 
-/* Level l of a topology as a read-only half-edge view (the update's
- * isolation steps; the OpenCL device update's refinement rows). */
-static inline void ccs__topology_level(const ccs_topology *t, int l, ccs_hemesh *m, const int **edge_of)
+/* Level l of a topology's part (0: the mesh, 1: its region's S) as a
+ * read-only half-edge view (the update's steps; the OpenCL device
+ * update's refinement rows). */
+static inline void ccs__topology_level(const ccs_topology *t, int part, int l, ccs_hemesh *m, const int **edge_of)
 {
-    const ccs_tlevel *tl = &t->lv[l];
+    const ccs_tlevel *tl = part ? &t->rlv[l] : &t->lv[l];
+    int mates = part ? t->region_mate_count : t->mate_count;
+    size_t off_mate = part ? t->off_region_mate : t->off_mate;
     memset(m, 0, sizeof *m);
     m->V = tl->V; m->F = tl->F; m->H = tl->H;
     m->vert = CCS_CAT(t, tl->vert, int);
@@ -84,8 +97,8 @@ static inline void ccs__topology_level(const ccs_topology *t, int l, ccs_hemesh 
     if (tl->hsharp) {
         m->hsharp = (float *)CCS_CAT(t, tl->hsharp, float);
         m->vsharp = (float *)CCS_CAT(t, tl->vsharp, float);
-        m->mate = t->mate_count ? CCS_CAT(t, t->off_mate, int) : NULL;
-        m->mate_count = t->mate_count;
+        m->mate = mates ? CCS_CAT(t, off_mate, int) : NULL;
+        m->mate_count = mates;
         m->chaikin = t->chaikin;
     }
     *edge_of = CCS_CAT(t, tl->edge_of, int);
@@ -98,6 +111,24 @@ static inline void ccs__topology_dups(const ccs_topology *t, double *p0)
     const int *src = CCS_CAT(t, t->off_dups, int);
     for (int d = 0; d < t->dup_count; ++d)
         memcpy(p0 + 3 * ((size_t)t->vertex_count + (size_t)d), p0 + 3 * (size_t)src[d], sizeof(double) * 3);
+}
+
+/* A part's steps, level l's stored values, and where its positions are. */
+static inline int ccs__topology_steps(const ccs_topology *t, int part) { return part ? t->region_levels : t->levels; }
+static inline const ccs_tlevel *ccs__topology_tlevel(const ccs_topology *t, int part, int l)
+{
+    return part ? &t->rlv[l] : &t->lv[l];
+}
+static inline size_t ccs__topology_pos(const ccs_topology *t, int part, int l)
+{
+    return part ? t->off_rpos[l] : t->off_pos[l];
+}
+
+/* S's level-0 positions from the mesh's level 0 p0 (the input first). */
+static inline void ccs__topology_region0(const ccs_topology *t, const double *p0, double *r0)
+{
+    const int *src = CCS_CAT(t, t->off_region_src, int);
+    for (int i = 0; i < t->region_v0; ++i) memcpy(r0 + 3 * (size_t)i, p0 + 3 * (size_t)src[i], sizeof(double) * 3);
 }
 
 #endif

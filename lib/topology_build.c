@@ -16,8 +16,9 @@
 /* What a topology is made of, laid out by an arena: the template at its
  * front, the level meshes and the layout's scratch at its back. */
 typedef struct prepared {
-    ccs_hemesh lv[CCS_MAX_LEVELS + 1];
-    int L;
+    ccs_parts pt;
+    const ccs_hemesh *m;  /* the patch level */
+    int depth;
     ccs_surface *s;
     ccs_layout lo;
 } prepared;
@@ -31,20 +32,13 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     ccs_surface *s;
     int *base_ptex;
     if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
-
-    ccs_hemesh *lv = p->lv;
-    if ((st = ccs__mesh_level0(&m0, a, &lv[0], base_ptex, err)) != ccs_status_ok) return st;
-    if ((st = ccs__check_valences(&lv[0], err)) != ccs_status_ok) return st;
-    int L = ccs__level_count(&lv[0]);
-    if ((st = ccs__check_level_count(&lv[0], L, err)) != ccs_status_ok) return st;
-    for (int l = 0; l < L; ++l)
-        if ((st = ccs__refine(&lv[l], base_ptex, a, &lv[l + 1])) != ccs_status_ok) return st;
-    if ((st = ccs__surface_layout(mesh, scheme, &lv[L], L, base_ptex, dry, 1, a, s, &p->lo, err)) != ccs_status_ok)
+    if ((st = ccs__parts_begin(&m0, scheme, base_ptex, a, &p->pt, err)) != ccs_status_ok) return st;
+    if ((st = ccs__parts_refine(&p->pt, base_ptex, a, &p->m, &p->depth)) != ccs_status_ok) return st;
+    if ((st = ccs__surface_layout(mesh, scheme, p->m, p->depth, base_ptex, dry, 1, a, s, &p->lo, err)) != ccs_status_ok)
         return st;
     /* The template is the front so far; the data array follows it. */
     s->off_data = a->front + (dry ? p->lo.table_bytes : 0);
     s->bytes = s->off_data + sizeof(double) * p->lo.ndata;
-    p->L = L;
     p->s = s;
     return ccs_status_ok;
 }
@@ -56,13 +50,14 @@ typedef struct emitted { size_t J, N; unsigned char used[CCS_VALENCE_HARD_CAP + 
  * they read the level's positions through the template's grid ids. */
 static void emit(const prepared *p, ccs_job *jobs, int *ids, emitted *c)
 {
-    const ccs_hemesh *m = &p->lv[p->L];
+    const ccs_hemesh *m = p->m;
     const ccs_surface *s = p->s;
     const ccs_patch *patches = CCS_CAT(s, s->off_patches, ccs_patch);
     int tmp[CCS_NET_SIZE(CCS_VALENCE_HARD_CAP)];  /* >= 36 and >= a fan net */
     size_t J = 0, N = 0;
     memset(c->used, 0, sizeof c->used);
     for (int g = 0; g < m->F; ++g) {
+        if (m->drop && m->drop[g]) continue;
         const ccs_patch *pt = patches + ccs__patch_of(s, m, g);
         int kind = p->lo.info[g] & 3, first = p->lo.info[g] >> 2 & 1, q = p->lo.info[g] >> 3;
         if (kind == PK_REGULAR) {
@@ -118,21 +113,31 @@ typedef struct sizes {
     emitted e;
 } sizes;
 
+/* Region: the input vertex each of S's level-0 vertices repeats. */
+static int region_v0(const prepared *p) { return p->pt.region ? p->pt.sv[0].V : 0; }
+
 static void measure_sizes(const prepared *p, sizes *z)
 {
+    const ccs_parts *pt = &p->pt;
     emit(p, NULL, NULL, &z->e);
     unsigned long long t = A8(sizeof(ccs_topology)) + p->s->off_data;
-    for (int l = 0; l < p->L; ++l) t += level_bytes(&p->lv[l]);
-    if (p->lv[0].hsharp) t += A8(sizeof(int) * (unsigned)p->lv[0].mate_count);
-    t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N) + A8(sizeof(int) * (unsigned)p->lv[0].dups);
+    for (int l = 0; l < pt->L; ++l) t += level_bytes(&pt->lv[l]);
+    for (int l = 0; l < pt->LB; ++l) t += level_bytes(&pt->sv[l]);
+    if (pt->lv[0].hsharp) t += A8(sizeof(int) * (unsigned)pt->lv[0].mate_count);
+    if (pt->region) {
+        t += A8(sizeof(int) * (unsigned)region_v0(p));
+        if (pt->sv[0].hsharp) t += A8(sizeof(int) * (unsigned)pt->sv[0].mate_count);
+    }
+    t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N) + A8(sizeof(int) * (unsigned)pt->lv[0].dups);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n)
         if (z->e.used[n]) t += A8(sizeof(double) * ccs__ev_transpose_doubles(n));
     z->topology = t;
     z->surface = p->s->bytes;
-    /* Levels before the last after the surface; the last one is the
-     * start of its data array. */
+    /* Levels before the patch level after the surface; the patch level is
+     * the start of its data array. */
     unsigned long long u = z->surface;
-    for (int l = 0; l < p->L; ++l) u += A8(24ull * (unsigned)p->lv[l].V);
+    for (int l = 0; l < pt->L; ++l) u += A8(24ull * (unsigned)pt->lv[l].V);
+    for (int l = 0; l < pt->LB; ++l) u += A8(24ull * (unsigned)pt->sv[l].V);
     z->update = u;
 }
 
@@ -185,7 +190,7 @@ size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh)
     size_t nmax = c.maxface > c.H ? c.maxface : c.H;
     if (nmax > CCS_VALENCE_HARD_CAP) nmax = CCS_VALENCE_HARD_CAP;
     if (nmax < 3) nmax = 3;
-    unsigned long long total = front + back + A8(8ull * ccs__table_scratch((int)nmax)) + 1024;
+    unsigned long long total = front + back + A8(8ull * ccs__table_scratch((int)nmax)) + ccs__region_bound(&c, L) + 1024;
     return total > (unsigned long long)SIZE_MAX ? 0 : (size_t)total;
 }
 
@@ -263,36 +268,52 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     memset(t, 0, head);
     t->off_template = head;
     t->static_bytes = p.s->off_data;
-    for (int l = 0; l < p.L; ++l) {
-        const ccs_hemesh *m = &p.lv[l];
-        ccs_tlevel *tl = &t->lv[l];
-        int *edge_of = ccs__back(&a, sizeof(int) * (size_t)m->H);
-        if (!edge_of) return scratch_short(scratch_bytes, err);
-        tl->V = m->V; tl->F = m->F; tl->H = m->H;
-        tl->E = ccs__edge_ids(m, edge_of);
-        tl->vert = put(&a, t, m->vert, sizeof(int) * (size_t)m->H);
-        tl->face_start = put(&a, t, m->face_start, sizeof(int) * ((size_t)m->F + 1));
-        tl->face_of = put(&a, t, m->face_of, sizeof(int) * (size_t)m->H);
-        tl->twin = put(&a, t, m->twin, sizeof(int) * (size_t)m->H);
-        tl->valence = put(&a, t, m->valence, sizeof(int) * (size_t)m->V);
-        tl->out_he = put(&a, t, m->out_he, sizeof(int) * (size_t)m->V);
-        tl->vflags = put(&a, t, m->vflags, (size_t)m->V);
-        tl->edge_of = put(&a, t, edge_of, sizeof(int) * (size_t)m->H);
-        if (m->hsharp) {
-            tl->hsharp = put(&a, t, m->hsharp, sizeof(float) * (size_t)m->H);
-            tl->vsharp = put(&a, t, m->vsharp, sizeof(float) * (size_t)m->V);
+    const ccs_parts *pt = &p.pt;
+    for (int part = 0; part < 1 + pt->region; ++part)
+        for (int l = 0; l < (part ? pt->LB : pt->L); ++l) {
+            const ccs_hemesh *m = part ? &pt->sv[l] : &pt->lv[l];
+            ccs_tlevel *tl = part ? &t->rlv[l] : &t->lv[l];
+            int *edge_of = ccs__back(&a, sizeof(int) * (size_t)m->H);
+            if (!edge_of) return scratch_short(scratch_bytes, err);
+            tl->V = m->V; tl->F = m->F; tl->H = m->H;
+            tl->E = ccs__edge_ids(m, edge_of);
+            tl->vert = put(&a, t, m->vert, sizeof(int) * (size_t)m->H);
+            tl->face_start = put(&a, t, m->face_start, sizeof(int) * ((size_t)m->F + 1));
+            tl->face_of = put(&a, t, m->face_of, sizeof(int) * (size_t)m->H);
+            tl->twin = put(&a, t, m->twin, sizeof(int) * (size_t)m->H);
+            tl->valence = put(&a, t, m->valence, sizeof(int) * (size_t)m->V);
+            tl->out_he = put(&a, t, m->out_he, sizeof(int) * (size_t)m->V);
+            tl->vflags = put(&a, t, m->vflags, (size_t)m->V);
+            tl->edge_of = put(&a, t, edge_of, sizeof(int) * (size_t)m->H);
+            if (m->hsharp) {
+                tl->hsharp = put(&a, t, m->hsharp, sizeof(float) * (size_t)m->H);
+                tl->vsharp = put(&a, t, m->vsharp, sizeof(float) * (size_t)m->V);
+            }
         }
+    t->chaikin = mesh->crease_method == ccs_crease_chaikin;
+    if (pt->lv[0].hsharp) {
+        t->mate_count = pt->lv[0].mate_count;
+        t->off_mate = put(&a, t, pt->lv[0].mate, sizeof(int) * (size_t)pt->lv[0].mate_count);
     }
-    if (p.lv[0].hsharp) {
-        t->mate_count = p.lv[0].mate_count;
-        t->chaikin = p.lv[0].chaikin;
-        t->off_mate = put(&a, t, p.lv[0].mate, sizeof(int) * (size_t)p.lv[0].mate_count);
+    if (pt->region) {
+        const ccs_hemesh *s0 = &pt->sv[0];
+        int nv = pt->rg.mesh.vertex_count;
+        t->region_v0 = s0->V;
+        t->off_region_src = put(&a, t, NULL, sizeof(int) * (size_t)s0->V);
+        if (!a.failed) {
+            int *src = CCS_AT(t, t->off_region_src, int);
+            for (int i = 0; i < s0->V; ++i) src[i] = pt->rg.vsrc[i < nv ? i : s0->dup_src[i - nv]];
+        }
+        if (s0->hsharp) {
+            t->region_mate_count = s0->mate_count;
+            t->off_region_mate = put(&a, t, s0->mate, sizeof(int) * (size_t)s0->mate_count);
+        }
     }
     t->job_count = z.e.J;
     t->off_jobs = put(&a, t, NULL, sizeof(ccs_job) * z.e.J);
     t->off_ids = put(&a, t, NULL, sizeof(int) * z.e.N);
-    t->dup_count = p.lv[0].dups;
-    t->off_dups = put(&a, t, p.lv[0].dup_src, sizeof(int) * (size_t)p.lv[0].dups);
+    t->dup_count = pt->lv[0].dups;
+    t->off_dups = put(&a, t, pt->lv[0].dup_src, sizeof(int) * (size_t)pt->lv[0].dups);
     for (int n = 3; n <= CCS_VALENCE_HARD_CAP; ++n) {
         if (!z.e.used[n]) continue;
         t->off_tr[n] = put(&a, t, NULL, sizeof(double) * ccs__ev_transpose_doubles(n));
@@ -306,16 +327,23 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     emit(&p, CCS_AT(t, t->off_jobs, ccs_job), CCS_AT(t, t->off_ids, int), &e);
 
     t->vertex_count = mesh->vertex_count;
-    t->levels = p.L;
+    t->levels = pt->L;
+    t->region_levels = pt->region ? pt->LB : 0;
     t->ptex_count = p.s->ptex_count;
     t->surface_bytes = (size_t)z.surface;
     t->update_bytes = (size_t)z.update;
     size_t at = (size_t)z.surface;
-    for (int l = 0; l < p.L; ++l) {
+    for (int l = 0; l < pt->L; ++l) {
         t->off_pos[l] = at;
-        at += (size_t)A8(24ull * (unsigned)p.lv[l].V);
+        at += (size_t)A8(24ull * (unsigned)pt->lv[l].V);
     }
-    t->off_pos[p.L] = p.s->off_data;
+    t->off_pos[pt->L] = p.s->off_data;
+    for (int l = 0; l < t->region_levels; ++l) {
+        t->off_rpos[l] = at;
+        at += (size_t)A8(24ull * (unsigned)pt->sv[l].V);
+    }
+    t->region_at = (size_t)pt->lv[pt->L].V;
+    t->off_rpos[t->region_levels] = p.s->off_data + 24 * t->region_at;
     t->bytes = tbytes;
     t->magic = CCS_TOPOLOGY_MAGIC;
     t->version = CCS_TOPOLOGY_VERSION;

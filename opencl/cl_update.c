@@ -325,6 +325,9 @@ struct ccs_cl_topology {
     unsigned char *tmpl;          /* the surface's static part (host copy) */
     int wide;                     /* levels in double (CCS_CL_FLOAT_LEVELS) */
     cl_mem pos[CCS_MAX_LEVELS];   /* positions of levels 0 .. levels-1 */
+    int rlevels;                  /* a semi-sharp region's steps (topology.h) */
+    cl_mem rpos[CCS_MAX_LEVELS];  /* its levels' positions */
+    dcsr rlev[CCS_MAX_LEVELS], rgather; /* its steps; its level 0 from the mesh's */
     cl_mem in32, patch;           /* wide: the frame's float positions, and
                                      the patch level's points in double */
     int patch_v;                  /* the patch level's point count */
@@ -382,10 +385,11 @@ void ccs_cl_topology_release(ccs_cl_topology *t)
 {
     if (!t) return;
     cl_mem all[] = {t->extra.out, t->extra.start, t->extra.col, t->extra.w, t->ids, t->mat, t->gjobs, t->rings,
-                    t->fans, t->tan, t->in32, t->patch};
+                    t->fans, t->tan, t->in32, t->patch, t->rgather.out, t->rgather.start, t->rgather.col, t->rgather.w};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i) if (all[i]) clReleaseMemObject(all[i]);
     for (int l = 0; l < CCS_MAX_LEVELS; ++l) {
-        cl_mem lv[] = {t->pos[l], t->lev[l].out, t->lev[l].start, t->lev[l].col, t->lev[l].w};
+        cl_mem lv[] = {t->pos[l], t->lev[l].out, t->lev[l].start, t->lev[l].col, t->lev[l].w,
+                       t->rpos[l], t->rlev[l].out, t->rlev[l].start, t->rlev[l].col, t->rlev[l].w};
         for (size_t i = 0; i < sizeof lv / sizeof lv[0]; ++i) if (lv[i]) clReleaseMemObject(lv[i]);
     }
     for (int i = 0; i < t->nkinds; ++i) free(t->kinds[i].jobs.v);
@@ -425,11 +429,12 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     if (ndata > (size_t)INT32_MAX / 2)
         return ccs__cl_fail(err, ccs_cl_status_surface_too_large, 0, "surface data of %zu reals exceeds 32-bit device offsets", ndata);
     ccs_cl_topology *t = calloc(1, sizeof *t);
-    csr lev[CCS_MAX_LEVELS], extra;
+    csr lev[CCS_MAX_LEVELS], rlev[CCS_MAX_LEVELS], rgather, extra;
     dvec mat;
     dvec tanv;
     ivec gjobs, rings, fans;
-    memset(lev, 0, sizeof lev); memset(&extra, 0, sizeof extra); memset(&mat, 0, sizeof mat);
+    memset(lev, 0, sizeof lev); memset(rlev, 0, sizeof rlev); memset(&rgather, 0, sizeof rgather);
+    memset(&extra, 0, sizeof extra); memset(&mat, 0, sizeof mat);
     memset(&tanv, 0, sizeof tanv);
     memset(&gjobs, 0, sizeof gjobs); memset(&rings, 0, sizeof rings); memset(&fans, 0, sizeof fans);
     ccs_cl_status st = ccs_cl_status_ok;
@@ -445,16 +450,30 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     if (!t->tmpl || !t->stage || !t->dups) { st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory (device update)"); goto done; }
     memcpy(t->tmpl, tmpl, topo->static_bytes);
 
-    /* Isolation steps. */
-    for (int l = 0; l < topo->levels; ++l) {
-        ccs_hemesh m;
-        const int *edge_of;
-        ccs__topology_level(topo, l, &m, &edge_of);
-        t->level_v[l] = m.V;
-        const ccs_tlevel *next = l + 1 < topo->levels ? &topo->lv[l + 1] : NULL;
-        const float *ch = next && next->hsharp ? CCS_CAT(topo, next->hsharp, float) : NULL;
-        const float *cv = next && next->hsharp ? CCS_CAT(topo, next->vsharp, float) : NULL;
-        refine_rows(&lev[l], &m, ch, cv, edge_of, topo->lv[l].E);
+    /* Isolation steps; a region's, its last into the patch level after
+     * the mesh's points. */
+    t->rlevels = topo->region_levels;
+    for (int part = 0; part < 2; ++part)
+        for (int l = 0, L = ccs__topology_steps(topo, part); l < L; ++l) {
+            ccs_hemesh m;
+            const int *edge_of;
+            ccs__topology_level(topo, part, l, &m, &edge_of);
+            if (!part) t->level_v[l] = m.V;
+            const ccs_tlevel *next = l + 1 < L ? ccs__topology_tlevel(topo, part, l + 1) : NULL;
+            const float *ch = next && next->hsharp ? CCS_CAT(topo, next->hsharp, float) : NULL;
+            const float *cv = next && next->hsharp ? CCS_CAT(topo, next->vsharp, float) : NULL;
+            csr *rows = part ? &rlev[l] : &lev[l];
+            refine_rows(rows, &m, ch, cv, edge_of, ccs__topology_tlevel(topo, part, l)->E);
+            if (part && l + 1 == L)
+                for (size_t r = 0; r < rows->out.n; ++r) rows->out.v[r] += 3 * (int)topo->region_at;
+        }
+    if (t->rlevels) {
+        const int *src = CCS_CAT(topo, topo->off_region_src, int);
+        for (int i = 0; i < topo->region_v0; ++i) {
+            row_begin(&rgather, 3ll * i);
+            row_add(&rgather, src[i], 1.0);
+            row_end(&rgather);
+        }
     }
     /* Pieces. */
     const ccs_job *jobs = CCS_CAT(topo, topo->off_jobs, ccs_job);
@@ -511,7 +530,8 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
         else fans.v[4 * f + 2] = (int)tan;
     }
     int lev_bad = 0;
-    for (int l = 0; l < CCS_MAX_LEVELS; ++l) lev_bad |= csr_bad(&lev[l]);
+    for (int l = 0; l < CCS_MAX_LEVELS; ++l) lev_bad |= csr_bad(&lev[l]) | csr_bad(&rlev[l]);
+    lev_bad |= csr_bad(&rgather);
     if (lev_bad || csr_bad(&extra) || mat.bad || tanv.bad || gjobs.bad || rings.bad ||
         fans.bad) {
         st = ccs__cl_fail(err, ccs_cl_status_out_of_host_memory, 0, "out of host memory or 32-bit overflow (device update)");
@@ -520,14 +540,23 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     /* Past CCS_CL_FLOAT_LEVELS steps, where the device has fp64, the levels,
      * the patch level's points and the matrices are double (ccs_update.cl
      * says why). */
-    t->wide = c->fp64 && topo->levels > CCS_CL_FLOAT_LEVELS;
+    t->wide = c->fp64 && (topo->levels > CCS_CL_FLOAT_LEVELS || topo->region_levels > CCS_CL_FLOAT_LEVELS);
     size_t acc = t->wide ? sizeof(double) : sizeof(float);
     const ccs_tlevel *last = topo->levels ? &topo->lv[topo->levels - 1] : NULL;
     t->patch_v = last ? last->V + last->E + last->F : t->v0;
+    if (t->rlevels) {
+        const ccs_tlevel *rl = &topo->rlv[t->rlevels - 1];
+        t->patch_v = (int)topo->region_at + rl->V + rl->E + rl->F;
+    }
     for (int l = 0; l < topo->levels; ++l) {
         t->pos[l] = put(t, NULL, acc * 3 * (size_t)(l ? t->level_v[l] : t->v0), CL_MEM_READ_WRITE, err, &st);
         put_csr(t, &lev[l], t->wide, &t->lev[l], err, &st);
     }
+    for (int l = 0; l < t->rlevels; ++l) {
+        t->rpos[l] = put(t, NULL, acc * 3 * (size_t)topo->rlv[l].V, CL_MEM_READ_WRITE, err, &st);
+        put_csr(t, &rlev[l], t->wide, &t->rlev[l], err, &st);
+    }
+    if (t->rlevels) put_csr(t, &rgather, t->wide, &t->rgather, err, &st);
     if (t->wide) {
         t->in32 = put(t, NULL, sizeof(float) * 3 * (size_t)t->v0, CL_MEM_READ_WRITE, err, &st);
         t->patch = put(t, NULL, sizeof(double) * 3 * (size_t)t->patch_v, CL_MEM_READ_WRITE, err, &st);
@@ -545,7 +574,8 @@ ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo
     t->nrings = (unsigned)(rings.n / 2);
     t->nfans = (unsigned)(fans.n / 4);
 done:
-    for (int l = 0; l < CCS_MAX_LEVELS; ++l) csr_free(&lev[l]);
+    for (int l = 0; l < CCS_MAX_LEVELS; ++l) { csr_free(&lev[l]); csr_free(&rlev[l]); }
+    csr_free(&rgather);
     csr_free(&extra);
     free(mat.v); free(tanv.v); free(gjobs.v); free(rings.v); free(fans.v);
     if (st != ccs_cl_status_ok) { ccs_cl_topology_release(t); return st; }
@@ -669,12 +699,16 @@ static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t st
     /* Float positions in; when wide, widened for the levels and the patch
      * level kept in double beside its float copy in data. */
     int wide = t->wide;
-    cl_mem in = !t->levels ? data : wide ? t->in32 : t->pos[0];
     cl_mem patch = wide ? t->patch : data;
+    cl_mem lvl0 = t->levels ? t->pos[0] : patch;  /* level 0, in the steps' precision */
+    cl_mem in = wide ? t->in32 : lvl0;
     cl_int e = bytes ? clEnqueueWriteBuffer(t->c->queue, in, CL_TRUE, 0, bytes, t->stage, 0, NULL, NULL) : CL_SUCCESS;
-    if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_widen, in, t->pos[0], 3 * (size_t)t->v0);
+    if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_widen, in, lvl0, 3 * (size_t)t->v0);
     for (int l = 0; l < t->levels && e == CL_SUCCESS; ++l)
         e = run_csr(t, t->c->k_level[wide], &t->lev[l], t->pos[l], l + 1 < t->levels ? t->pos[l + 1] : patch);
+    if (e == CL_SUCCESS && t->rlevels) e = run_csr(t, t->c->k_level[wide], &t->rgather, lvl0, t->rpos[0]);
+    for (int l = 0; l < t->rlevels && e == CL_SUCCESS; ++l)
+        e = run_csr(t, t->c->k_level[wide], &t->rlev[l], t->rpos[l], l + 1 < t->rlevels ? t->rpos[l + 1] : patch);
     if (e == CL_SUCCESS && wide) e = run_convert(t, t->c->k_narrow, patch, data, 3 * (size_t)t->patch_v);
     if (e == CL_SUCCESS) e = run_csr(t, t->c->k_level[0], &t->extra, data, data);
     if (e == CL_SUCCESS) e = run_pieces(t, patch, data);
