@@ -1,10 +1,9 @@
-/* The region a semi-sharp value needs: the rule that refining only part of
- * the mesh (docs/creases.md, "Cost") would rest on, checked through the
- * public API before anyone builds it.
+/* The region a semi-sharp value needs: the rule the build's local
+ * refinement (lib/mesh_region.c, docs/creases.md "Cost") rests on, checked
+ * through the public API with this test's own region and submesh.
  *
- * Today a semi-sharp edge or vertex value (0 < s < 10) makes the build
- * refine the WHOLE mesh ceil(max s) steps, 4^ceil(s) patches per face.
- * The region rule, for a mesh M, a scheme, a boundary mode and a crease
+ * A semi-sharp edge or vertex value (0 < s < 10) needs ceil(s) steps. The
+ * region rule, for a mesh M, a scheme, a boundary mode and a crease
  * method:
  *   1. touched vertices: both ends of every semi-sharp edge, every vertex
  *      with a semi-sharp vertex value;
@@ -23,18 +22,16 @@
  *      M's over the B faces, to rounding. A vertex where S's faces form
  *      several fans (only on S's outer boundary) becomes one vertex per
  *      fan.
+ *   5. off B, M's surface is M0's, M without its semi-sharp values (every
+ *      rule: the library refines the rest of the mesh without them).
  * Measured on a 7 x 7 grid of every ptex face of every B face: |dP| over
  * the bounding-box diagonal, |dSu|, |dSv| over max(|Su|, |Sv|), the angle
  * between the normals; the flags equal. Printed with the face counts of S
  * and M, their levels (ccs_surface_isolation_level) and surface bytes.
- * The composite a region refinement would make (M over B, M0 = M without
- * its semi-sharp values over the other faces) must hold together at B's
- * border: both sides of every border edge within 1e-13 of the diagonal
- * (every rule). Printed, not checked beyond cc: M against M0 off B (0 to
- * rounding under cc, the premise test_creases checks; under paper and
- * tuned today's whole-mesh surface at extraordinary vertices outside S
- * moves with the semi-sharp depth: 2.8e-4 and 3.6e-4 of the diagonal at
- * s = 2.5, 0 at s = 1, so a region refinement would change it there).
+ * The composite (M over B, M0 over the other faces) must hold together at
+ * B's border: both sides of every border edge within 1e-13 of the
+ * diagonal, and M must equal M0 off B within that (every rule). M's
+ * surface must be local: no more bytes than S's and M0's together.
  * Negative controls (the rule is not loose):
  *   (a) S less one ring face (one that shares only a vertex with the B
  *       faces where there is one) must move the B faces' surface by more
@@ -501,7 +498,7 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
         z->off[r] = fmax(z->off[r], off);
         z->gap[r] = fmax(z->gap[r], gap);
         CHECK_MSG(gap <= TOL_GAP, "%s: the composite (M on B, M0 elsewhere) opens by %.3g at B's border", what, gap);
-        CHECK_MSG(r != 0 || off <= TOL_GAP, "%s: cc, off B: M and M0 differ by %.3g", what, off);
+        CHECK_MSG(off <= TOL_GAP, "%s: off B, M and M0 differ by %.3g", what, off);
     }
     subsurf u = {0};
     int ok = subsurf_build(c, T, S, boundary, method, sch, &u, what);
@@ -511,6 +508,8 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
         compare(sm, u.s, T, B, u.fmap, diag, &e);
         int LM = ccs_surface_isolation_level(sm), LS = ccs_surface_isolation_level(u.s), nb = 0;
         for (int f = 0; f < T->nf; ++f) nb += B[f];
+        size_t bm = ccs_surface_bytes(sm), bs = ccs_surface_bytes(u.s), b0 = s0 ? ccs_surface_bytes(s0) : 0;
+        CHECK_MSG(!s0 || bm <= bs + b0, "%s: M's surface (%zu bytes) is not local: S %zu and M0 %zu", what, bm, bs, b0);
         CHECK_MSG(e.P <= TOL_P && e.D <= TOL_D && e.N <= TOL_N && !e.flags_differ,
                   "%s: S differs from M on the B faces: P %.3g D %.3g N %.3g flags %d (levels M %d S %d)", what,
                   e.P, e.D, e.N, e.flags_differ, LM, LS);
