@@ -100,7 +100,7 @@ std::string LoadedMesh::semi_sharp_hint() const
     while (steps < 10 && static_cast<float>(steps) < static_cast<float>(top)) ++steps;
     char value[32];
     std::snprintf(value, sizeof value, "%g", top);
-    return std::string("; the semi-sharp value ") + value + " at " + where + " refines the whole mesh " +
+    return std::string("; the semi-sharp value ") + value + " at " + where + " refines the faces around it " +
            std::to_string(steps) + " steps (4^" + std::to_string(steps) + " patches a face): lower it, or mark the crease "
            "infinitely sharp (10)";
 }
@@ -135,9 +135,10 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
 
     ccs_error e;
     std::memset(&e, 0, sizeof e);
-    // Sizing: the bound from the counts; should the build still find it too
-    // small it says how many bytes this mesh needs (bytes_needed), and is
-    // run once more with that.
+    // Sizing: a first build in the analysis bytes reads the topology and
+    // says how many bytes this mesh needs (bytes_needed; a semi-sharp
+    // value's region, not the whole mesh, refined deeply), and is run once
+    // more with that. The bound from the counts caps it (and is reported).
     size_t bound = 0;
     ccs_status st = ccs_surface_memory_bound(&mesh, scheme.get(), &bound);
     if (!CCS_SUCCEEDED(st)) {
@@ -145,9 +146,12 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
         err = path_ + ": " + ccs_status_string(st) + ": cannot size the surface";
         return false;
     }
+    bound_bytes_ = bound;
+    size_t first = ccs_surface_analysis_bytes(&mesh);
+    if (first == 0 || first > bound) first = bound;
     ccs_surface *surface = nullptr;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-        bound_bytes_ = bound;
+    for (size_t attempt = 0, size = first; attempt < 2; ++attempt) {
+        bound = size;
         std::free(memory_);
         memory_ = std::malloc(bound ? bound : 1);
         if (!memory_) {
@@ -160,7 +164,7 @@ bool LoadedMesh::build(const SchemeChoice &scheme, std::string &err,
         std::memset(&e, 0, sizeof e);
         st = ccs_surface_build(&mesh, scheme.get(), memory_, bound, &surface, &e);
         if (st != ccs_status_workspace_too_small || attempt > 0 || e.bytes_needed <= bound) break;
-        bound = e.bytes_needed;
+        size = e.bytes_needed;
     }
     if (status_out) *status_out = st;
     if (!CCS_SUCCEEDED(st) || !surface) {

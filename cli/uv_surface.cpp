@@ -505,6 +505,10 @@ void UvSurface::build(const ccs_obj &obj, UvInterpolation mode, int boundary, co
     ccs_status st = ccs_surface_memory_bound(&m, &cc, &bound);
     if (!CCS_SUCCEEDED(st)) return fail(std::string("the UV mesh cannot be sized (") + ccs_status_string(st) + ")");
     ccs_error e;
+    // As the position surface (surface_loader.cpp): the exact figure from a
+    // first build in the analysis bytes, the bound as the cap.
+    size_t first = ccs_surface_analysis_bytes(&m);
+    if (first != 0 && first < bound) bound = first;
     for (int attempt = 0; attempt < 2; ++attempt) {
         std::free(memory_);
         memory_ = std::malloc(bound ? bound : 1);

@@ -162,7 +162,7 @@ static void bench_semi(size_t n, double ratio[SEMI_RUNS][2])
     printf("semi-sharp: torus %dx%d quads, one crease loop of sharpness s (%d faces touch it), default scheme\n", S, S,
            nline);
     printf("  s    steps  surface bytes  topology bytes  ns/sample loop  interior  (ratio)   set: loop  interior  (ratio)"
-           "  interior vs no crease\n");
+           "  interior vs no crease  bytes per face touching\n");
     printf("  none  %d     %10zu                     %7.1f   %7.1f             %7.1f   %7.1f\n",
            ccs_surface_isolation_level(s0), ccs_surface_bytes(s0), 1e9 * t0[0][0], 1e9 * t0[0][0], 1e9 * t0[0][1],
            1e9 * t0[0][1]);
@@ -182,9 +182,12 @@ static void bench_semi(size_t n, double ratio[SEMI_RUNS][2])
         bench_pair(s, faces, nline, n, q, out, t);
         ratio[r][0] = t[1][0] / t[0][0];
         ratio[r][1] = t[1][1] / t[0][1];
-        printf("  %-4g  %d     %10zu  %14zu  %7.1f        %7.1f  (%5.2fx)   %7.1f    %7.1f  (%5.2fx)  %5.2fx / %5.2fx\n",
+        /* The region refines the faces touching the crease and their ring:
+         * what it adds, per face touching it (docs/creases.md, "Cost"). */
+        double per = ((double)ccs_surface_bytes(s) - (double)ccs_surface_bytes(s0)) / nline;
+        printf("  %-4g  %d     %10zu  %14zu  %7.1f        %7.1f  (%5.2fx)   %7.1f    %7.1f  (%5.2fx)  %5.2fx / %5.2fx  %10.0f\n",
                semi_s[r], ccs_surface_isolation_level(s), ccs_surface_bytes(s), tb, 1e9 * t[1][0], 1e9 * t[0][0],
-               ratio[r][0], 1e9 * t[1][1], 1e9 * t[0][1], ratio[r][1], t[0][0] / t0[0][0], t[0][1] / t0[0][1]);
+               ratio[r][0], 1e9 * t[1][1], 1e9 * t[0][1], ratio[r][1], t[0][0] / t0[0][0], t[0][1] / t0[0][1], per);
         free(mem);
     }
     free(mem0); free(q); free(out);

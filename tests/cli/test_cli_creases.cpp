@@ -692,8 +692,13 @@ void test_semi_sharp_memory(const TempDir &dir)
             obj += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + n + 2) + " " +
                    std::to_string(a + n + 1) + "\n";
         }
-    const int c = 30 * (n + 1) + 31, line = (n + 1) * (n + 1) + n * n + 1;
-    obj += "t crease 2/1/0 " + std::to_string(c - 1) + " " + std::to_string(c) + " 6.5\n";
+    // A crease across the grid: its region (the faces around it and their
+    // ring, some 300 of the 3600) needs gigabytes at 7 steps.
+    const int row = 30 * (n + 1), line = (n + 1) * (n + 1) + n * n + 1;
+    obj += "t crease " + std::to_string(2 * n) + "/" + std::to_string(n) + "/0";
+    for (int i = 0; i < n; ++i) obj += " " + std::to_string(row + i) + " " + std::to_string(row + i + 1);
+    for (int i = 0; i < n; ++i) obj += " 6.5";
+    obj += "\n";
     const std::string path = dir / "semi_big.obj", glb = dir / "semi_big.glb";
     write_file(path, obj);
     // A sanitizer build cannot start under the limit (its shadow memory).
@@ -703,7 +708,7 @@ void test_semi_sharp_memory(const TempDir &dir)
     }
     RunResult r = run({"sh", "-c", "ulimit -v 524288 && exec \"$0\" tessellate \"$1\" -o \"$2\"", g_tool, path, glb});
     const std::string want = "the semi-sharp value 6.5 at " + path + ":" + std::to_string(line) +
-                             " refines the whole mesh 7 steps (4^7 patches a face)";
+                             " refines the faces around it 7 steps (4^7 patches a face)";
     CHECK_MSG(r.status != 0 && contains(r.err, "out of memory") && contains(r.err, want) && !file_exists(glb),
               "semi-sharp out of memory: exit %d: %s", r.status, r.err.c_str());
 }

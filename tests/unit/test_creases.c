@@ -144,6 +144,30 @@ static ccs_surface *build(const ccs_mesh *cm, void **mem, ccs_error *err)
     return s;
 }
 
+/* A semi-sharp mesh's build sizes itself exactly, as any other's: from
+ * ccs_surface_analysis_bytes it names the bytes it needs, which are
+ * enough, and 8 fewer are not (the region's S is built before the figure,
+ * lib/mesh_region.c); the bound covers it. */
+static void check_exact_size(const ccs_mesh *cm, const char *name)
+{
+    ccs_scheme sch = {ccs_rule_paper, CCS_DELTA_DEFAULT};
+    ccs_error err;
+    ccs_surface *s = NULL;
+    size_t a = ccs_surface_analysis_bytes(cm), bound = 0;
+    CHECK(ccs_surface_memory_bound(cm, &sch, &bound) == ccs_status_ok);
+    void *mem = malloc(bound);
+    ccs_status st = ccs_surface_build(cm, &sch, mem, a, &s, &err);
+    if (st == ccs_status_ok) { free(mem); return; }  /* a small mesh: those bytes are enough */
+    CHECK_MSG(st == ccs_status_workspace_too_small && err.bytes_needed > a && err.bytes_needed <= bound,
+              "%s: %zu analysis bytes: %s, needs %zu (bound %zu)", name, a, ccs_status_string(st), err.bytes_needed, bound);
+    size_t need = err.bytes_needed;
+    CHECK_MSG(ccs_surface_build(cm, &sch, mem, need, &s, &err) == ccs_status_ok, "%s: %zu bytes named: %s", name, need,
+              err.message);
+    CHECK_MSG(ccs_surface_build(cm, &sch, mem, need - 8, &s, &err) == ccs_status_workspace_too_small,
+              "%s: %zu bytes (8 fewer than named) suffice", name, need - 8);
+    free(mem);
+}
+
 /* ---- the mesh cut by this test ------------------------------------------ */
 
 static int is_sharp(const cfg *c, int a, int b)
@@ -528,6 +552,7 @@ int main(void)
             }
             check_update_and_set(c, bmode);
             if (c->semi > 0 && !c->cube) check_semi_locality(c, bmode);
+            if (c->semi > 0) check_exact_size(&cm, c->name);
             if (c->semi > 0) printf("  %-38s %d steps: update, sample set and grid checked\n", c->name, ccs_surface_isolation_level(s));
             free(mem);
             uu_mesh_free(&m);

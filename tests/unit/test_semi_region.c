@@ -31,7 +31,9 @@
  * The composite (M over B, M0 over the other faces) must hold together at
  * B's border: both sides of every border edge within 1e-13 of the
  * diagonal, and M must equal M0 off B within that (every rule). M's
- * surface must be local: no more bytes than S's and M0's together.
+ * surface must be local: no more bytes than S's and M0's together; and
+ * (under paper) sized exactly: the bytes a build names from
+ * ccs_surface_analysis_bytes suffice and 8 fewer do not.
  * Negative controls (the rule is not loose):
  *   (a) S less one ring face (one that shares only a vertex with the B
  *       faces where there is one) must move the B faces' surface by more
@@ -320,6 +322,28 @@ static ccs_surface *build(const ccs_mesh *cm, const ccs_scheme *sch, void **mem,
     return s;
 }
 
+/* Exact sizing (under paper, the closure's rule): the bytes a build names
+ * from ccs_surface_analysis_bytes are enough, 8 fewer are not. */
+static void check_exact_size(const ccs_mesh *cm, const ccs_scheme *sch, const char *what)
+{
+    size_t a = ccs_surface_analysis_bytes(cm), bound = 0;
+    ccs_error err;
+    ccs_surface *s = NULL;
+    if (ccs_surface_memory_bound(cm, sch, &bound) != ccs_status_ok) return;
+    void *mem = malloc(bound);
+    ccs_status st = ccs_surface_build(cm, sch, mem, a, &s, &err);
+    if (st == ccs_status_ok) { free(mem); return; }  /* a small mesh: those bytes are enough */
+    CHECK_MSG(st == ccs_status_workspace_too_small && err.bytes_needed > a && err.bytes_needed <= bound,
+              "%s: at %zu analysis bytes: %s, names %zu (bound %zu)", what, a, ccs_status_string(st), err.bytes_needed,
+              bound);
+    size_t need = err.bytes_needed;
+    CHECK_MSG(ccs_surface_build(cm, sch, mem, need, &s, &err) == ccs_status_ok, "%s: the %zu bytes named: %s", what,
+              need, err.message);
+    CHECK_MSG(ccs_surface_build(cm, sch, mem, need - 8, &s, &err) == ccs_status_workspace_too_small,
+              "%s: 8 bytes fewer than the %zu named suffice", what, need);
+    free(mem);
+}
+
 typedef struct errs { double P, D, N; long samples, identical; int flags_differ; } errs;
 
 #define Q 7
@@ -470,6 +494,7 @@ static void run_config(const rcase *c, topo *T, int method, int boundary, int r,
     void *mm;
     ccs_surface *sm = build(&cm, sch, &mm, what);
     if (!sm) { printf("  %-58s skipped: M does not build\n", what); ++z->skipped; tags_free(&tm); return; }
+    if (r == 1) check_exact_size(&cm, sch, what);
     double diag = uu_bbox_diag(&c->m);
     unsigned char *B = malloc((size_t)T->nf + 1), *S = malloc((size_t)T->nf + 1);
     region_B(c, T, r != 0, B);
