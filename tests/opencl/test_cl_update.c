@@ -236,6 +236,53 @@ static void run_files(ccs_cl_context *ctx, const char *dir, char **names, int nn
     }
 }
 
+/* A mesh whose semi-sharp region refines deeper than the rest, which
+ * takes isolation steps of its own (topology.h: both parts on the device):
+ * a 9 x 9 grid of quads, wavy, one quad split into two triangles three
+ * faces from a semi-sharp crease of 3 edges (s = 2.5, 3 steps against 2).
+ * Both crease methods, every rule and boundary mode. */
+static void run_region(ccs_cl_context *ctx, stats *z)
+{
+    enum { N = 9, NV = (N + 1) * (N + 1) };
+    static double pos[3 * NV];
+    static int sizes[N * N + 1], verts[4 * N * N + 2], cv[6];
+    static double cs[3];
+    int nf = 0, nidx = 0;
+    for (int j = 0; j <= N; ++j)
+        for (int i = 0; i <= N; ++i) {
+            double *p = pos + 3 * (j * (N + 1) + i);
+            p[0] = i; p[1] = j; p[2] = 0.3 * sin(0.9 * i) * cos(0.7 * j);
+        }
+    for (int j = 0; j < N; ++j)
+        for (int i = 0; i < N; ++i) {
+            int a = j * (N + 1) + i, b = a + 1, c = a + N + 2, d = a + N + 1;
+            if (i == 7 && j == 7) {
+                sizes[nf++] = 3; verts[nidx++] = a; verts[nidx++] = b; verts[nidx++] = c;
+                sizes[nf++] = 3; verts[nidx++] = a; verts[nidx++] = c; verts[nidx++] = d;
+            } else {
+                sizes[nf++] = 4; verts[nidx++] = a; verts[nidx++] = b; verts[nidx++] = c; verts[nidx++] = d;
+            }
+        }
+    for (int k = 0; k < 3; ++k) {
+        cv[2 * k] = 3 * (N + 1) + 2 + k; cv[2 * k + 1] = cv[2 * k] + 1; cs[k] = 2.5;
+    }
+    ccs_obj o;
+    memset(&o, 0, sizeof o);
+    o.vertex_count = NV; o.positions = pos; o.face_count = nf; o.face_sizes = sizes; o.face_vertices = verts;
+    o.crease_count = 3; o.crease_vertices = cv; o.crease_sharpness = cs;
+    const ccs_scheme schemes[3] = {{ccs_rule_catmull_clark, 1.0}, {ccs_rule_paper, CCS_DELTA_DEFAULT}, {ccs_rule_tuned, 0.0}};
+    int before = z->semi;
+    for (int method = 0; method < 2; ++method) {
+        o.crease_method = method;
+        for (int b = 0; b < 2; ++b)
+            for (int r = 0; r < 3; ++r)
+                run(ctx, method ? "region grid (chaikin)" : "region grid", &o, &schemes[r],
+                    b ? ccs_boundary_edge_only : ccs_boundary_edge_and_corner, 2, z);
+    }
+    printf("%d configurations of a mesh whose semi-sharp region refines 3 steps, the rest 2\n", z->semi - before);
+    CHECK(z->semi - before == 12);
+}
+
 int main(void)
 {
     ccs_cl_context *ctx = NULL;
@@ -271,6 +318,7 @@ int main(void)
     CHECK(z.creased >= 60);
     printf("%d configurations with the files' semi-sharp creases as written (up to %d levels)\n", z.semi, z.deepest);
     CHECK(z.semi >= 30);
+    run_region(ctx, &z);
 
     /* The float-only path (a device without fp64, as many GPUs have):
      * plain Catmull-Clark and edge-only boundaries (one-face fan vertices),
