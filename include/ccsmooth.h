@@ -343,8 +343,9 @@ typedef struct ccs_mesh {
      * infinitely sharp edge is a crease: the limit along it is the cubic
      * B-spline of the crease polygon, as on a boundary. Values in between
      * (semi-sharp, read as float like OpenSubdiv) decay by 1 a step: the
-     * build refines the whole mesh ceil(max s) steps first, so memory grows
-     * about 4x per step (ccs_surface_memory_bound counts it). */
+     * build refines the faces around them and their ring ceil(max s) steps
+     * first, so their memory grows about 4x per step (a build's named
+     * size and ccs_topology_measure count it exactly). */
     int crease_count;
     const int *crease_vertices;      /* 2 per crease: ends of a mesh edge */
     const double *crease_sharpness;  /* 1 per crease */
@@ -422,9 +423,10 @@ CCS_API int ccs_surface_ptex_face_count(const ccs_surface *surface);
 CCS_API int ccs_surface_ptex_base_face(const ccs_surface *surface, int ptex);
 CCS_API int ccs_surface_ptex_first(const ccs_surface *surface, int base_face);
 
-/* Steps the build applied to the whole mesh before forming patches: plain
- * Catmull–Clark isolation steps (0..2), or ceil(max s) steps under the
- * semi-sharp rules if more (at most 10). */
+/* Steps the build applied before forming patches, in its deepest part:
+ * plain Catmull–Clark isolation steps (0..2), or ceil(max s) steps under
+ * the semi-sharp rules if more (at most 10), which only the faces around
+ * the semi-sharp values and their ring take (docs/creases.md). */
 CCS_API int ccs_surface_isolation_level(const ccs_surface *surface);
 
 /* Deforming meshes: topology once, positions every frame.

@@ -16,6 +16,7 @@
  * vertex order; a vertex where S's faces form several fans (only on S's
  * outer boundary) becomes one vertex per fan. */
 #include "surface.h"
+#include "fan_kernels.h"
 
 #include <string.h>
 
@@ -32,6 +33,28 @@ unsigned long long ccs__region_bytes(unsigned long long V, unsigned long long F,
        + A8(4 * H) + (positions ? A8(24 * H) : 0);
     /* S's level 0: at most H vertices, C creases */
     return b + ccs__level0_bytes(H, F, H, C, 1);
+}
+
+unsigned long long ccs__region_bound(const ccs_counts *c, int L)
+{
+    if (!c->semi_levels) return 0;
+    /* The region's S and its level 0; the mesh's isolation steps (at most
+     * 2) besides S's L (S has at most H + 2C vertices); their union, and
+     * the layout's per-vertex and per-face scratch over it; a second ring
+     * or fan record for a vertex with patches in both parts. */
+    unsigned long long V = c->V + 2 * c->C, F = c->F, H = c->H, sum = 0;
+    sum += ccs__region_bytes(c->V, c->F, c->H, c->C, c->X, c->K, c->P, 1);
+    unsigned long long VA = V, FA = F, HA = H, VS = H + 2 * c->C, FS = F, HS = H;
+    for (int l = 0; l < 2; ++l) {
+        sum += ccs__refine_bytes(VA, HA, FA, HA, 0);
+        VA = VA + HA + FA; FA = HA; HA = 4 * HA;
+    }
+    for (int l = 0; l < L; ++l) {
+        sum += ccs__refine_bytes(VS, HS, FS, HS, 1);
+        VS = VS + HS + FS; FS = HS; HS = 4 * HS;
+    }
+    sum += 8 * (6 * V + 3 * (2 * 2 * H + V)) + 8 * (CCSK_FAN_DOUBLES(0) * V + (CCSK_FAN_DOUBLES(1) - CCSK_FAN_DOUBLES(0)) * H);
+    return sum + ccs__union_bytes(VA + VS, FA + FS, HA + HS, 1) + 8 * (VA + VS) + (FA + FS) + 64;
 }
 
 static int find_root(int *par, int x)

@@ -58,26 +58,6 @@ static int has_static(const ccs_scheme *scheme, int n)
     return n <= CCS_MAX_STATIC_VALENCE && ccs_static_table(scheme, n) != NULL;
 }
 
-unsigned long long ccs__region_bound(const ccs_counts *c, int L)
-{
-    if (!c->semi_levels) return 0;
-    /* The region's S and its level 0; the mesh's isolation steps (at most
-     * 2) besides S's L (S has at most H + 2C vertices); their union, and
-     * the layout's per-vertex and per-face scratch over it. */
-    unsigned long long V = c->V + 2 * c->C, F = c->F, H = c->H, sum = 0;
-    sum += ccs__region_bytes(c->V, c->F, c->H, c->C, c->X, c->K, c->P, 1);
-    unsigned long long VA = V, FA = F, HA = H, VS = H + 2 * c->C, FS = F, HS = H;
-    for (int l = 0; l < 2; ++l) {
-        sum += ccs__refine_bytes(VA, HA, FA, HA, 0);
-        VA = VA + HA + FA; FA = HA; HA = 4 * HA;
-    }
-    for (int l = 0; l < L; ++l) {
-        sum += ccs__refine_bytes(VS, HS, FS, HS, 1);
-        VS = VS + HS + FS; FS = HS; HS = 4 * HS;
-    }
-    return sum + ccs__union_bytes(VA + VS, FA + FS, HA + HS, 1) + 8 * (VA + VS) + (FA + FS) + 64;
-}
-
 /* In 64 bits: on a 32-bit target the figure may exceed size_t. */
 static unsigned long long bound_bytes(const ccs_counts *c, const ccs_scheme *scheme)
 {
@@ -176,8 +156,9 @@ static void tally_part(const ccs_mesh *mesh, const ccs_hemesh *m0, const unsigne
     for (int f = 0; f < mesh->face_count; ++f) {
         if (inB && inB[f] != part) continue;
         int n = mesh->face_sizes[f];
+        if (n != 4 && !L) continue;  /* cannot be: a non-quad takes a step */
         F += n == 4 ? 1ull << (2 * L) : (unsigned long long)n << (2 * (L - 1));
-        if (n == 4 || !L || n > CCS_VALENCE_HARD_CAP) continue;
+        if (n == 4 || n > CCS_VALENCE_HARD_CAP) continue;
         evp += (unsigned)n;  /* the centre */
         t->evd += (unsigned long long)n * CCS_EV_DOUBLES(n);
         t->ndata += CCS_RING_DOUBLES(n);
