@@ -454,7 +454,11 @@ CCS_API int ccs_surface_isolation_level(const ccs_surface *surface);
 typedef struct ccs_topology ccs_topology;
 
 /* Scratch bytes for ccs_topology_measure() and ccs_topology_build(), from
- * the counts and face sizes only (0 when the counts are invalid). */
+ * the counts and face sizes only (0 when the counts are invalid): a bound
+ * that assumes a semi-sharp value's steps for the whole mesh. Tighter:
+ * measure in ccs_surface_analysis_bytes() of scratch, which answers
+ * ccs_status_workspace_too_small with what it takes in err->bytes_needed
+ * (enough for the measure and the build). */
 CCS_API size_t ccs_topology_scratch_bytes(const ccs_mesh *mesh);
 
 /* Validates the mesh (positions are not read; mesh->positions may be

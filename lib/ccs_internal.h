@@ -372,6 +372,11 @@ typedef struct ccs_parts {
 /* Level 0, its checks, and the region's S where there is one. */
 ccs_status ccs__parts_begin(const ccs_mesh *mesh, const ccs_scheme *scheme, int *base_ptex, ccs_arena *a,
                             ccs_parts *p, ccs_error *err);
+/* The bytes the rest of a build takes once ccs__parts_begin is done,
+ * exactly (surface_build.c); with `topology`, an upper bound of the rest
+ * of a topology's scratch (its measure's and its build's). */
+unsigned long long ccs__parts_rest_bytes(const ccs_mesh *mesh, const ccs_parts *p, const ccs_scheme *scheme,
+                                         int topology);
 /* The steps (and the union): *out the patch level, *depth its deepest
  * steps. */
 ccs_status ccs__parts_refine(ccs_parts *p, const int *base_ptex, ccs_arena *a, const ccs_hemesh **out, int *depth);

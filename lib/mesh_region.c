@@ -305,14 +305,15 @@ ccs_status ccs__parts_begin(const ccs_mesh *mesh, const ccs_scheme *scheme, int 
     if ((st = ccs__mesh_level0(mesh, a, m0, base_ptex, err)) != ccs_status_ok) return st;
     if ((st = ccs__check_valences(m0, err)) != ccs_status_ok) return st;
     p->L = ccs__level_count(m0);
-    if ((st = ccs__check_level_count(m0, p->L, err)) != ccs_status_ok) return st;
     int iso = ccs__isolation_level(m0);
+    /* The fans' valences, and the mesh's own steps (the region's are S's). */
+    if ((st = ccs__check_level_count(m0, iso, err)) != ccs_status_ok) return st;
     if (m0->semi_levels <= iso) return ccs_status_ok;  /* the steps a mesh takes anyway */
     ccs_rule_params rp;
     if ((st = ccs__rule_params(scheme, 5, &rp)) != ccs_status_ok) return st;
     p->region = ccs__region_make(mesh, m0, base_ptex, rp.rule != ccs_rule_catmull_clark, a, &p->rg);
     if (p->region < 0) return ccs_status_workspace_too_small;
-    if (!p->region) return ccs_status_ok;
+    if (!p->region) return ccs__check_level_count(m0, p->L, err);
     if ((st = ccs__region_level0(&p->rg, base_ptex, a, &p->sv[0], err)) != ccs_status_ok) return st;
     p->LB = ccs__level_count(&p->sv[0]);
     if ((st = ccs__check_level_count(&p->sv[0], p->LB, err)) != ccs_status_ok) return st;

@@ -130,7 +130,7 @@ static size_t boundary_half_edges(const ccs_hemesh *m)
  * patch level's special vertices are the level-0 ones and, after a step,
  * the centres of non-quads, with valences unchanged. */
 typedef struct tally {
-    unsigned long long front, F, evp, evd, fanp, ndata, table_scratch;
+    unsigned long long tables, darts, F, evp, evd, fanp, ndata, table_scratch;
     int maxn, maxk;
     char used[CCS_VALENCE_HARD_CAP + 1], dused[CCS_FAN_CAP + 1];
 } tally;
@@ -143,7 +143,7 @@ static void tally_table(tally *t, const ccs_scheme *scheme, int n)
     if (t->used[n]) return;
     t->used[n] = 1;
     if (!ccs_static_table(scheme, n)) {
-        t->front += ccs__table_total(n);
+        t->tables += ccs__table_total(n);
         unsigned long long ts = A8(8ull * ccs__table_scratch(n));
         if (ts > t->table_scratch) t->table_scratch = ts;
     }
@@ -180,7 +180,7 @@ static void tally_part(const ccs_mesh *mesh, const ccs_hemesh *m0, const unsigne
             if (ccs__smooth_dart(m0->vflags[v]) && n <= CCS_FAN_CAP && !t->dused[n]) {
                 /* The valence's dart masks, and their scratch. */
                 t->dused[n] = 1;
-                t->front += A8(8ull * 3 * (2 * (unsigned)n + 1));
+                t->darts += A8(8ull * 3 * (2 * (unsigned)n + 1));
                 unsigned long long ds = A8(8ull * ccsk_dart_masks_work(n));
                 if (ds > t->table_scratch) t->table_scratch = ds;
             }
@@ -197,35 +197,35 @@ static void tally_part(const ccs_mesh *mesh, const ccs_hemesh *m0, const unsigne
     t->fanp += fanp;
 }
 
-/* Counts of a mesh after L steps, and the bytes of the steps. */
+/* Counts of a mesh after L steps, the bytes of the steps and (edges) of
+ * each stored level's edge ids. */
 static unsigned long long chain_bytes(const ccs_hemesh *m0, int L, unsigned long long *V, unsigned long long *F,
-                                      unsigned long long *H)
+                                      unsigned long long *H, unsigned long long *edges)
 {
     unsigned long long v = (unsigned long long)m0->V, f = (unsigned long long)m0->F, h = (unsigned long long)m0->H;
     unsigned long long b = boundary_half_edges(m0), sum = 0;
     for (int l = 0; l < L; ++l) {
         unsigned long long E = (h + b) / 2;
         sum += ccs__refine_bytes(v, E, f, h, l < m0->semi_levels && m0->hsharp);
+        *edges += A8(4 * h);
         v = v + E + f; f = h; h = 4 * h; b = 2 * b;
     }
     *V = v; *F = f; *H = h;
     return sum;
 }
 
-/* Exact bytes of the rest of the build once level 0 (and a region's S)
- * exist, mirroring the allocations below: the steps, a region's union,
- * the layout's arrays and tables, the data array and the fill's scratch. */
-static unsigned long long rest_bytes(const ccs_mesh *mesh, const ccs_parts *p, const ccs_scheme *scheme)
+unsigned long long ccs__parts_rest_bytes(const ccs_mesh *mesh, const ccs_parts *p, const ccs_scheme *scheme,
+                                         int topology)
 {
-    unsigned long long V, F, H, back = chain_bytes(&p->lv[0], p->L, &V, &F, &H);
+    unsigned long long V, F, H, edges = 0, back = chain_bytes(&p->lv[0], p->L, &V, &F, &H, &edges);
     tally t;
     memset(&t, 0, sizeof t);
     t.maxn = 4;
     if (p->region) {
         unsigned long long VS, FS, HS;
-        back += chain_bytes(&p->sv[0], p->LB, &VS, &FS, &HS);
+        back += chain_bytes(&p->sv[0], p->LB, &VS, &FS, &HS, &edges);
         V += VS; F += FS; H += HS;
-        back += ccs__union_bytes(V, F, H, 1);
+        back += ccs__union_bytes(V, F, H, !topology);
         tally_part(mesh, &p->lv[0], p->rg.inB, 0, p->L, scheme, &t);
         tally_part(mesh, &p->lv[0], p->rg.inB, 1, p->LB, scheme, &t);
     } else {
@@ -233,9 +233,11 @@ static unsigned long long rest_bytes(const ccs_mesh *mesh, const ccs_parts *p, c
     }
     unsigned long long P = 0;
     for (int f = 0; f < mesh->face_count; ++f) P += mesh->face_sizes[f] == 4 ? 1u : (unsigned long long)mesh->face_sizes[f];
-    unsigned long long front = t.front + A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * t.F);
-    front += A8(8 * (t.ndata + 48 * (t.F - t.evp - t.fanp) + t.evd));
+    unsigned long long front = A8(4 * P) + A8(4 * (P + 1)) + A8(P) + A8(sizeof(ccs_patch) * t.F) + t.darts;
     back += A8(sizeof(size_t) * V);
+    if (topology)  /* run-time tables only sized; grid ids for every regular patch at most */
+        return front + A8(64 * (t.F - t.evp - t.fanp)) + back + A8(F) + edges + t.table_scratch;
+    front += t.tables + A8(8 * (t.ndata + 48 * (t.F - t.evp - t.fanp) + t.evd));
     int maxn = t.maxn, maxk = t.maxk;
     unsigned long long gather = A8(4 * CCS_NET_SIZE(maxn)) + A8(48 * CCS_NET_SIZE(maxn)) + (maxk ? A8(8ull * ccs__fan_work(maxk)) + A8(4ull * CCSK_FAN_NET(maxk)) : 0);
     gather += A8(F);  /* the layout's per-face info, taken after the table scratch is free */
@@ -252,7 +254,7 @@ static ccs_status build(const ccs_mesh *mesh, const ccs_scheme *scheme, ccs_aren
     if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
     ccs_parts p;
     if ((st = ccs__parts_begin(mesh, scheme, base_ptex, a, &p, err)) != ccs_status_ok) return st;
-    unsigned long long need64 = (unsigned long long)a->front + a->back + rest_bytes(mesh, &p, scheme);
+    unsigned long long need64 = (unsigned long long)a->front + a->back + ccs__parts_rest_bytes(mesh, &p, scheme, 0);
     if (need64 > (unsigned long long)SIZE_MAX) {
         ccs__set_error(err, ccs_status_mesh_too_large, -1, -1, -1, -1,
                        "this mesh needs more bytes than size_t can hold");

@@ -16,6 +16,7 @@
 /* What a topology is made of, laid out by an arena: the template at its
  * front, the level meshes and the layout's scratch at its back. */
 typedef struct prepared {
+    unsigned long long need;  /* the scratch it takes (0: not known yet) */
     ccs_parts pt;
     const ccs_hemesh *m;  /* the patch level */
     int depth;
@@ -32,7 +33,9 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     ccs_surface *s;
     int *base_ptex;
     if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
+    p->need = 0;
     if ((st = ccs__parts_begin(&m0, scheme, base_ptex, a, &p->pt, err)) != ccs_status_ok) return st;
+    p->need = (unsigned long long)a->front + a->back + ccs__parts_rest_bytes(&m0, &p->pt, scheme, 1);
     if ((st = ccs__parts_refine(&p->pt, base_ptex, a, &p->m, &p->depth)) != ccs_status_ok) return st;
     if ((st = ccs__surface_layout(mesh, scheme, p->m, p->depth, base_ptex, dry, 1, a, s, &p->lo, err)) != ccs_status_ok)
         return st;
@@ -160,10 +163,16 @@ static ccs_status check_args(const ccs_mesh *mesh, const ccs_scheme *scheme, voi
     return ccs_status_ok;
 }
 
-static ccs_status scratch_short(size_t have, ccs_error *err)
+/* Too little scratch: the bytes it takes once the mesh's level 0 (and a
+ * semi-sharp region's S) exist, else those ccs_topology_scratch_bytes
+ * gives from the counts. */
+static ccs_status scratch_short(const ccs_mesh *mesh, size_t have, unsigned long long need, ccs_error *err)
 {
+    size_t n = need > SIZE_MAX ? SIZE_MAX : (size_t)need;
+    if (n <= have) n = ccs_topology_scratch_bytes(mesh);
     ccs__set_error(err, ccs_status_workspace_too_small, -1, -1, -1, -1,
-                   "scratch of %zu bytes is too small (ccs_topology_scratch_bytes gives the size)", have);
+                   "scratch of %zu bytes is too small: this mesh needs %zu", have, n);
+    if (err) err->bytes_needed = n;
     return ccs_status_workspace_too_small;
 }
 
@@ -205,8 +214,9 @@ ccs_status ccs_topology_measure(const ccs_mesh *mesh, const ccs_scheme *scheme, 
     }
     ccs_arena a = {(char *)scratch, scratch ? scratch_bytes & ~(size_t)7u : 0, 0, 0, 0, NULL, 0};
     prepared p;
+    p.need = 0;
     st = prepare(mesh, scheme, 1, &a, &p, err);
-    if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(scratch_bytes, err);
+    if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(mesh, scratch_bytes, p.need, err);
     if (st != ccs_status_ok) return st;
     sizes z;
     measure_sizes(&p, &z);
@@ -259,8 +269,9 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     size_t head = (size_t)A8(sizeof(ccs_topology));
     ccs_arena a = {(char *)scratch, scratch_bytes & ~(size_t)7u, 0, 0, 0, (char *)memory + head, tbytes - head};
     prepared p;
+    p.need = 0;
     st = prepare(mesh, scheme, 0, &a, &p, err);
-    if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(scratch_bytes, err);
+    if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(mesh, scratch_bytes, p.need, err);
     if (st != ccs_status_ok) return st;
     sizes z;
     measure_sizes(&p, &z);
@@ -274,7 +285,7 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
             const ccs_hemesh *m = part ? &pt->sv[l] : &pt->lv[l];
             ccs_tlevel *tl = part ? &t->rlv[l] : &t->lv[l];
             int *edge_of = ccs__back(&a, sizeof(int) * (size_t)m->H);
-            if (!edge_of) return scratch_short(scratch_bytes, err);
+            if (!edge_of) return scratch_short(mesh, scratch_bytes, p.need, err);
             tl->V = m->V; tl->F = m->F; tl->H = m->H;
             tl->E = ccs__edge_ids(m, edge_of);
             tl->vert = put(&a, t, m->vert, sizeof(int) * (size_t)m->H);

@@ -443,6 +443,79 @@ static void check_semi_locality(const cfg *c, int boundary)
     uu_mesh_free(&m);
 }
 
+/* A large mesh with one short semi-sharp crease: only its region takes
+ * the 6 steps. Refining the whole of this 260 x 260 grid would pass the
+ * 32-bit indices (and take some 100 GB); the build and the topology size
+ * themselves from the figures they name, and an update equals the build
+ * bit for bit near the crease. */
+static void check_large_region(void)
+{
+    enum { N = 260 };
+    uu_mesh m;
+    uu_mesh_alloc(&m, (N + 1) * (N + 1), N * N, 4 * N * N, "grid260");
+    for (int j = 0; j <= N; ++j)
+        for (int i = 0; i <= N; ++i) {
+            double *p = m.pos + 3 * (j * (N + 1) + i);
+            p[0] = i; p[1] = j; p[2] = 0.1 * sin(0.3 * i + 0.2 * j);
+        }
+    for (int j = 0, f = 0; j < N; ++j)
+        for (int i = 0; i < N; ++i, ++f) {
+            int a = j * (N + 1) + i;
+            m.sizes[f] = 4;
+            m.verts[4 * f] = a; m.verts[4 * f + 1] = a + 1; m.verts[4 * f + 2] = a + N + 2; m.verts[4 * f + 3] = a + N + 1;
+        }
+    int c0 = 130 * (N + 1) + 130, cv[4] = {c0, c0 + 1, c0 + 1, c0 + 2};
+    double cs[2] = {5.5, 5.5};
+    ccs_mesh cm = uu_ccs_mesh(&m);
+    cm.crease_count = 2; cm.crease_vertices = cv; cm.crease_sharpness = cs;
+    ccs_scheme sch = {ccs_rule_catmull_clark, 1.0};
+    ccs_error err;
+    ccs_surface *s = NULL, *u = NULL;
+    size_t a = ccs_surface_analysis_bytes(&cm);
+    void *mem = malloc(a);
+    ccs_status st = ccs_surface_build(&cm, &sch, mem, a, &s, &err);
+    CHECK_MSG(st == ccs_status_workspace_too_small && err.bytes_needed > a, "large region: %s", err.message);
+    size_t need = err.bytes_needed;
+    free(mem);
+    mem = malloc(need);
+    st = ccs_surface_build(&cm, &sch, mem, need, &s, &err);
+    CHECK_MSG(st == ccs_status_ok, "large region: build in %zu bytes: %s", need, err.message);
+    if (st != ccs_status_ok) { free(mem); uu_mesh_free(&m); return; }
+    CHECK(ccs_surface_isolation_level(s) == 6);
+    void *scr = malloc(a);
+    size_t tb = 0, ub = 0;
+    st = ccs_topology_measure(&cm, &sch, scr, a, &tb, &ub, &err);
+    CHECK_MSG(st == ccs_status_workspace_too_small && err.bytes_needed > a, "large region: measure: %s", err.message);
+    size_t sneed = err.bytes_needed;
+    free(scr);
+    scr = malloc(sneed);
+    CHECK(ccs_topology_measure(&cm, &sch, scr, sneed, &tb, &ub, &err) == ccs_status_ok);
+    void *tmem = malloc(tb), *umem = malloc(ub);
+    ccs_topology *t = NULL;
+    CHECK_MSG(ccs_topology_build(&cm, &sch, tmem, tb, scr, sneed, &t, &err) == ccs_status_ok, "large region: %s",
+              err.message);
+    CHECK(t && ccs_surface_update(t, m.pos, 0, umem, ub, &u, &err) == ccs_status_ok);
+    printf("  large region: %d quads, build %zu bytes (surface %zu), topology %zu, scratch %zu\n", N * N, need,
+           ccs_surface_bytes(s), tb, sneed);
+    CHECK(need < (size_t)256 << 20 && tb < (size_t)64 << 20 && sneed < (size_t)256 << 20);  /* the whole: ~100 GB */
+    if (u) {
+        enum { K = 64 };
+        ccs_sample q[K];
+        double P1[3 * K], P2[3 * K];
+        ccs_outputs o1 = {0}, o2 = {0};
+        o1.P = P1; o2.P = P2;
+        for (int k = 0; k < K; ++k) {
+            q[k].face = (129 + k / 16) * N + 128 + (k / 4) % 4;
+            q[k].u = (k % 4) / 3.0; q[k].v = 0.37;
+        }
+        CHECK(ccs_surface_evaluate(s, q, K, &o1, &err) == ccs_status_ok);
+        CHECK(ccs_surface_evaluate(u, q, K, &o2, &err) == ccs_status_ok);
+        CHECK_MSG(memcmp(P1, P2, sizeof P1) == 0, "large region: update differs from the build");
+    }
+    free(mem); free(scr); free(tmem); free(umem);
+    uu_mesh_free(&m);
+}
+
 static void check_errors(void)
 {
     uu_mesh m;
@@ -559,5 +632,6 @@ int main(void)
         }
     }
     check_errors();
+    check_large_region();
     return TEST_RESULT();
 }

@@ -876,6 +876,31 @@ static void check_topology_memory(const ccs_mesh *m, const ccs_scheme *sc, const
                   ccs_status_string(st));
         CHECK_MSG(guard_ok(small + 16), "%s: 16 scratch bytes overrun", ctx);
     }
+    {
+        /* The scratch a measure names from ccs_surface_analysis_bytes
+         * (its level 0 then exists) is enough for it and the build, and no
+         * more than ccs_topology_scratch_bytes. */
+        size_t a = ccs_surface_analysis_bytes(&mc);
+        memset(&err, 0, sizeof err);
+        st = ccs_topology_measure(&mc, sc, scr, a, &tb, &sb, &err);
+        if (st == ccs_status_workspace_too_small) {
+            size_t need = err.bytes_needed;
+            CHECK_MSG(need > a && need <= tp->scratch, "%s: measure in %zu scratch bytes names %zu (bound %zu)", ctx, a,
+                      need, tp->scratch);
+            if (need <= tp->scratch) {
+                set_guard(scr + need);
+                st = ccs_topology_measure(&mc, sc, scr, need, &tb, &sb, &err);
+                CHECK_MSG(st == ccs_status_ok && tb == tp->tbytes, "%s: measure in the %zu named bytes: %s", ctx, need,
+                          err.message);
+                st = ccs_topology_build(&mc, sc, mem, tp->tbytes, scr, need, &t, &err);
+                CHECK_MSG(st == ccs_status_ok, "%s: build in the %zu named scratch bytes: %s", ctx, need, err.message);
+                CHECK_MSG(guard_ok(scr + need), "%s: the %zu named scratch bytes overrun", ctx, need);
+                set_guard(scr + tp->scratch);
+            }
+        } else {
+            CHECK_MSG(st == ccs_status_ok, "%s: measure in %zu scratch bytes: %s", ctx, a, ccs_status_string(st));
+        }
+    }
     st = ccs_topology_build(&mc, sc, mem + 4, tp->tbytes, scr, tp->scratch, &t, &err);
     CHECK_MSG(st == ccs_status_invalid_argument, "%s: ccs_topology_build into memory at 4 mod 8: %s", ctx,
               ccs_status_string(st));
