@@ -128,11 +128,11 @@ int ccs__region_make(const ccs_mesh *mesh, const ccs_hemesh *m0, const int *base
     for (int f = 0; f < F; ++f)
         if (inB[f])
             for (int h = m0->face_start[f]; h < m0->face_start[f + 1]; ++h) vb[fv[h]] = 1;
-    int FS = 0, HS = 0;
+    int FS = 0;
     for (int f = 0; f < F; ++f) {
         S[f] = inB[f];
         for (int h = m0->face_start[f]; h < m0->face_start[f + 1] && !S[f]; ++h) S[f] = vb[fv[h]];
-        if (S[f]) { ++FS; HS += m0->face_start[f + 1] - m0->face_start[f]; }
+        FS += S[f];
     }
     for (int f = 0; f < F; ++f)
         for (int p = base_ptex[f]; p < base_ptex[f + 1]; ++p) r->ptexB[p] = inB[f];
@@ -222,7 +222,6 @@ int ccs__region_make(const ccs_mesh *mesh, const ccs_hemesh *m0, const int *base
     sm->crease_count = nc; sm->crease_vertices = cv; sm->crease_sharpness = cs;
     sm->sharp_vertex_count = nx; sm->sharp_vertices = sv; sm->vertex_sharpness = vs;
     sm->crease_method = mesh->crease_method;
-    (void)HS;
     return 1;
 }
 

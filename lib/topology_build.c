@@ -32,8 +32,8 @@ static ccs_status prepare(const ccs_mesh *mesh, const ccs_scheme *scheme, int dr
     m0.positions = NULL;  /* never read */
     ccs_surface *s;
     int *base_ptex;
-    if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
     p->need = 0;
+    if ((st = ccs__surface_begin(mesh, a, &s, &base_ptex)) != ccs_status_ok) return st;
     if ((st = ccs__parts_begin(&m0, scheme, base_ptex, a, &p->pt, err)) != ccs_status_ok) return st;
     p->need = (unsigned long long)a->front + a->back + ccs__parts_rest_bytes(&m0, &p->pt, scheme, 1);
     if ((st = ccs__parts_refine(&p->pt, base_ptex, a, &p->m, &p->depth)) != ccs_status_ok) return st;
@@ -116,9 +116,6 @@ typedef struct sizes {
     emitted e;
 } sizes;
 
-/* Region: the input vertex each of S's level-0 vertices repeats. */
-static int region_v0(const prepared *p) { return p->pt.region ? p->pt.sv[0].V : 0; }
-
 static void measure_sizes(const prepared *p, sizes *z)
 {
     const ccs_parts *pt = &p->pt;
@@ -128,7 +125,7 @@ static void measure_sizes(const prepared *p, sizes *z)
     for (int l = 0; l < pt->LB; ++l) t += level_bytes(&pt->sv[l]);
     if (pt->lv[0].hsharp) t += A8(sizeof(int) * (unsigned)pt->lv[0].mate_count);
     if (pt->region) {
-        t += A8(sizeof(int) * (unsigned)region_v0(p));
+        t += A8(sizeof(int) * (unsigned)pt->sv[0].V);  /* the input vertex each of S's level-0 vertices repeats */
         if (pt->sv[0].hsharp) t += A8(sizeof(int) * (unsigned)pt->sv[0].mate_count);
     }
     t += A8(sizeof(ccs_job) * z->e.J) + A8(sizeof(int) * z->e.N) + A8(sizeof(int) * (unsigned)pt->lv[0].dups);
@@ -214,7 +211,6 @@ ccs_status ccs_topology_measure(const ccs_mesh *mesh, const ccs_scheme *scheme, 
     }
     ccs_arena a = {(char *)scratch, scratch ? scratch_bytes & ~(size_t)7u : 0, 0, 0, 0, NULL, 0};
     prepared p;
-    p.need = 0;
     st = prepare(mesh, scheme, 1, &a, &p, err);
     if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(mesh, scratch_bytes, p.need, err);
     if (st != ccs_status_ok) return st;
@@ -269,7 +265,6 @@ ccs_status ccs_topology_build(const ccs_mesh *mesh, const ccs_scheme *scheme, vo
     size_t head = (size_t)A8(sizeof(ccs_topology));
     ccs_arena a = {(char *)scratch, scratch_bytes & ~(size_t)7u, 0, 0, 0, (char *)memory + head, tbytes - head};
     prepared p;
-    p.need = 0;
     st = prepare(mesh, scheme, 0, &a, &p, err);
     if (st == ccs_status_workspace_too_small && a.failed) return scratch_short(mesh, scratch_bytes, p.need, err);
     if (st != ccs_status_ok) return st;
