@@ -228,13 +228,18 @@ ccs_status ccs_sample_set_build(const ccs_surface *s, const ccs_sample *samples,
 #if defined(__GNUC__) || defined(__clang__)
 #  define SET_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
 #  define SET_PREFETCHW(p) __builtin_prefetch((const void *)(p), 1, 3)
+/* A function of prefetches alone is "const" to GCC's IPA (pure-const), and
+ * a call to it whose result is unused is deleted with its prefetches: GCC
+ * 12 -O2 kept one prefetch of this file's ten. The helpers are inlined. */
+#  define SET_PF_FN static inline __attribute__((always_inline))
 #else
 #  define SET_PREFETCH(p) ((void)(p))
 #  define SET_PREFETCHW(p) ((void)(p))
+#  define SET_PF_FN static inline
 #endif
 
 /* The first lines of a patch's data (its record is then read). */
-static void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
+SET_PF_FN void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
 {
     const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
     if (CCS_REC_IS_GRID(pt->word)) {
@@ -248,7 +253,7 @@ static void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
 
 /* The output lines of entry f (the sample 8 ahead: the scattered writes
  * of the caller's order), when there is one. */
-static void prefetch_outputs(char *const pw[4], size_t pstride, const ccs_set_entry *f)
+SET_PF_FN void prefetch_outputs(char *const pw[4], size_t pstride, const ccs_set_entry *f)
 {
     if (!f) return;
     for (int w = 0; w < 4; ++w)

@@ -56,13 +56,17 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
  * only: no effect on results. */
 #if defined(__GNUC__) || defined(__clang__)
 #  define CCS_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
+/* A function of prefetches alone is "const" to GCC's IPA, and a call to
+ * it whose result is unused may be deleted: the helpers are inlined. */
+#  define CCS_PF_FN static inline __attribute__((always_inline))
 #else
 #  define CCS_PREFETCH(p) ((void)(p))
+#  define CCS_PF_FN static inline
 #endif
 #define CCS_PF_DIST 4
 
 /* A grid patch's 16 points, its ids read (stage 1). */
-static void prefetch_points(const ccs_surface *s, const ccs_sample *q)
+CCS_PF_FN void prefetch_points(const ccs_surface *s, const ccs_sample *q)
 {
     int d;
     double a, b;
@@ -77,7 +81,7 @@ static void prefetch_points(const ccs_surface *s, const ccs_sample *q)
  * boundary regular patch's 384 bytes, or the four rows of its cell in the
  * 45-point net of an EV sample's level (levels 1..3 hold 63/64 of the
  * patch). */
-static void prefetch_data(const ccs_surface *s, const ccs_sample *q)
+CCS_PF_FN void prefetch_data(const ccs_surface *s, const ccs_sample *q)
 {
     int d;
     double a, b;
