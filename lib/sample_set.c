@@ -225,39 +225,26 @@ ccs_status ccs_sample_set_build(const ccs_surface *s, const ccs_sample *samples,
     return ccs_status_ok;
 }
 
-#if defined(__GNUC__) || defined(__clang__)
-#  define SET_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
-#  define SET_PREFETCHW(p) __builtin_prefetch((const void *)(p), 1, 3)
-/* A function of prefetches alone is "const" to GCC's IPA (pure-const), and
- * a call to it whose result is unused is deleted with its prefetches: GCC
- * 12 -O2 kept one prefetch of this file's ten. The helpers are inlined. */
-#  define SET_PF_FN static inline __attribute__((always_inline))
-#else
-#  define SET_PREFETCH(p) ((void)(p))
-#  define SET_PREFETCHW(p) ((void)(p))
-#  define SET_PF_FN static inline
-#endif
-
 /* The first lines of a patch's data (its record is then read). */
-SET_PF_FN void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
+CCS_PF_FN void prefetch_patch(const ccs_surface *s, const ccs_patch *pt)
 {
     const double *p = CCS_CAT(s, s->off_data, double) + pt->data;
     if (CCS_REC_IS_GRID(pt->word)) {
         const int *ids = CCS_CAT(s, s->off_grid, int) + pt->ring;
-        for (int k = 0; k < 16; ++k) SET_PREFETCH(p + 3 * ids[k]);
+        for (int k = 0; k < 16; ++k) CCS_PREFETCH(p + 3 * ids[k]);
     } else if (CCS_REC_REGULAR(pt->word)) {
-        for (int k = 0; k < 48; k += 8) SET_PREFETCH(p + k);
-        SET_PREFETCH(p + 47);
+        for (int k = 0; k < 48; k += 8) CCS_PREFETCH(p + k);
+        CCS_PREFETCH(p + 47);
     }
 }
 
 /* The output lines of entry f (the sample 8 ahead: the scattered writes
  * of the caller's order), when there is one. */
-SET_PF_FN void prefetch_outputs(char *const pw[4], size_t pstride, const ccs_set_entry *f)
+CCS_PF_FN void prefetch_outputs(char *const pw[4], size_t pstride, const ccs_set_entry *f)
 {
     if (!f) return;
     for (int w = 0; w < 4; ++w)
-        if (pw[w]) SET_PREFETCHW(pw[w] + (size_t)f->index * pstride);
+        if (pw[w]) CCS_PREFETCHW(pw[w] + (size_t)f->index * pstride);
 }
 
 /* A sample's outputs in ptex scaling (depth d), its normal unit, and out. */
@@ -352,7 +339,7 @@ static ccs_status set_evaluate(const ccs_surface *s, const ccs_sample_set *set, 
     for (size_t g = 0; g < set->group_count; ++g) {
         const ccs_set_entry *e = E + gs[g], *end = E + gs[g + 1];
         /* The group after next: its record; the next: its data. */
-        if (g + 2 < set->group_count) SET_PREFETCH(patches + E[gs[g + 2]].patch);
+        if (g + 2 < set->group_count) CCS_PREFETCH(patches + E[gs[g + 2]].patch);
         if (g + 1 < set->group_count) prefetch_patch(s, patches + E[gs[g + 1]].patch);
         const ccs_patch *pt = patches + e->patch;
         ccsk_patchv pv;

@@ -41,6 +41,20 @@ struct ccs_surface {
                                      topology's surfaces of one mesh */
 };
 
+/* Prefetch hints (no effect on results). A function of prefetches alone
+ * is "const" to GCC's IPA (pure-const), and a call to it whose result is
+ * unused is deleted with its prefetches (GCC 12 -O2 kept one of
+ * sample_set.c's ten): prefetch helpers are CCS_PF_FN, always inlined. */
+#if defined(__GNUC__) || defined(__clang__)
+#  define CCS_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
+#  define CCS_PREFETCHW(p) __builtin_prefetch((const void *)(p), 1, 3)
+#  define CCS_PF_FN static inline __attribute__((always_inline))
+#else
+#  define CCS_PREFETCH(p) ((void)(p))
+#  define CCS_PREFETCHW(p) ((void)(p))
+#  define CCS_PF_FN static inline
+#endif
+
 #define CCS_AT(s, off, type) ((type *)((char *)(s) + (off)))
 #define CCS_CAT(s, off, type) ((const type *)((const char *)(s) + (off)))
 

@@ -54,15 +54,6 @@ static unsigned eval_one(const ccs_surface *s, int face, double u, double v, int
  * record points to at i + 2D (a grid patch's ids, or the data), then a
  * grid patch's points at i + D, whose ids are then already near. Hints
  * only: no effect on results. */
-#if defined(__GNUC__) || defined(__clang__)
-#  define CCS_PREFETCH(p) __builtin_prefetch((const void *)(p), 0, 3)
-/* A function of prefetches alone is "const" to GCC's IPA, and a call to
- * it whose result is unused may be deleted: the helpers are inlined. */
-#  define CCS_PF_FN static inline __attribute__((always_inline))
-#else
-#  define CCS_PREFETCH(p) ((void)(p))
-#  define CCS_PF_FN static inline
-#endif
 #define CCS_PF_DIST 4
 
 /* A grid patch's 16 points, its ids read (stage 1). */

@@ -203,16 +203,11 @@ static ccs_sample_set *make_set(const ccs_surface *s, const ccs_sample *q, size_
 static int compare(const ccs_surface *s, const ccs_sample_set *set, const ccs_sample *q, size_t n, const char *ctx) {
     static const unsigned masks[3] = {255u, 7u | 128u, 64u};
     int ok = 1;
-    /* Every output wanted: the library's scalar kernels for every sample
-     * (second derivatives take no SIMD lanes), the reference that the lane
-     * engine's values (no second derivatives) must equal bit for bit. */
+    /* The evaluation of masks[0] (every output wanted: the scalar kernels
+     * for every sample, second derivatives take no SIMD lanes), the
+     * reference that the set's values under the other masks (its lanes)
+     * must equal bit for bit. */
     outs full;
-    outs_alloc(&full, n);
-    {
-        ccs_error e;
-        ccs_outputs vf = outs_view(&full, 255u);
-        CHECK(ccs_surface_evaluate(s, q, n, &vf, &e) == ccs_status_ok);
-    }
     for (int mi = 0; mi < 3; ++mi) {
         outs a, b;
         ccs_error e;
@@ -227,7 +222,7 @@ static int compare(const ccs_surface *s, const ccs_sample_set *set, const ccs_sa
         snprintf(c2, sizeof c2, "%s mask %#x", ctx, masks[mi]);
         if (!outs_equal(&b, &a, NULL, masks[mi], c2)) ok = 0;
         snprintf(c2, sizeof c2, "%s mask %#x against every output (scalar kernels)", ctx, masks[mi]);
-        if (!outs_equal(&a, &full, NULL, masks[mi], c2)) ok = 0;
+        if (mi > 0 && !outs_equal(&b, &full, NULL, masks[mi], c2)) ok = 0;
         /* Grouped: position j holds the sample the set's order names. */
         outs c;
         outs_alloc(&c, n);
@@ -248,7 +243,8 @@ static int compare(const ccs_surface *s, const ccs_sample_set *set, const ccs_sa
         free(perm);
         free(seen);
         outs_free(&c);
-        outs_free(&a);
+        if (mi == 0) full = a;
+        else outs_free(&a);
         outs_free(&b);
     }
     outs_free(&full);
