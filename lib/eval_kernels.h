@@ -84,7 +84,7 @@ CCSK_FN void ccsk_ev_net45(CCSK_G const ccsk_real *net45, int m, int cu, int cv,
 {
     CCSK_C const signed char *idx = CCSK_CELL_POINTS[cv][cu];
     if (!(want & CCS_WANT_D2)) {
-        ccsk_bspline16_at(net45, idx, s, t, out);
+        CCSK_BSPLINE16_AT(net45, idx, s, t, out);
     } else {
         ccsk_real pts[48];
         for (int k = 0; k < 16; ++k)
@@ -259,11 +259,13 @@ CCSK_FN unsigned ccsk_eval_patch(const ccsk_patchv *pv, const ccsk_tablev *tv, i
         }
 #else
         if (pv->grid && !(want & CCS_WANT_D2)) {
-            ccsk_bspline16_ids(pv->data, pv->grid, a, b, o);
+            CCSK_BSPLINE16_IDS(pv->data, pv->grid, a, b, o);
         } else if (pv->grid) {
             ccsk_real pts[48];
             ccsk_regular_points(pv, pts);
             ccsk_bspline16(pts, a, b, want, o);
+        } else if (!(want & CCS_WANT_D2)) {
+            CCSK_BSPLINE16_PTS(pv->data, a, b, o);
         } else {
             ccsk_bspline16(pv->data, a, b, want, o);
         }

@@ -221,6 +221,36 @@ CCSK_FN void ccsk_bspline16_ids(CCSK_G const ccsk_real *base, CCSK_G const int *
     }
 }
 
+/* The C core's kernel for P + Su + Sv through indices: lib/bspline_simd.c
+ * (AVX2 where the machine has it, the same bits) on x86-64 Linux with GCC,
+ * elsewhere (OpenCL, float patch level, other targets) the portable one
+ * inline. Not under ThreadSanitizer: its runtime is not up when the loader
+ * runs an ifunc resolver. */
+#if !defined(__OPENCL_VERSION__) && !defined(CCSK_C_FLOAT) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__linux__) && !defined(CCS_NO_TARGET_CLONES) && !defined(__SANITIZE_THREAD__)
+#  define CCSK_SIMD_X86 1
+void ccs__bspline16_ids(const double *base, const int *ids, double s, double t, double *out);
+void ccs__bspline16_at(const double *base, const signed char *idx, double s, double t, double *out);
+void ccs__bspline16_pts(const double *pts, double s, double t, double *out);
+#  define CCSK_BSPLINE16_PTS ccs__bspline16_pts
+#  define CCSK_BSPLINE16_IDS ccs__bspline16_ids
+#  define CCSK_BSPLINE16_AT ccs__bspline16_at
+#else
+#  define CCSK_SIMD_X86 0
+#  define CCSK_BSPLINE16_PTS(p, s, t, o) ccsk_bspline16(p, s, t, CCS_WANT_P | CCS_WANT_D1, o)
+#  define CCSK_BSPLINE16_IDS ccsk_bspline16_ids
+#  define CCSK_BSPLINE16_AT ccsk_bspline16_at
+#endif
+
+#ifndef __OPENCL_VERSION__
+/* For tests: the SIMD level the loader chose (2: AVX2, 0: portable), and
+ * the kernel of a given level (through ids, or idx when ids is NULL, or
+ * on base's own 16 points when both are). */
+int ccs__bspline16_simd_level(void);
+void ccs__bspline16_variant(int level, const double *base, const int *ids, const signed char *idx, double s,
+                            double t, double *out);
+#endif
+
 #ifdef __OPENCL_VERSION__
 /* A regular patch's 16 points in their own order, for ccsk_bspline16_at. */
 __constant signed char ccsk_identity16[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};

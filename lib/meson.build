@@ -53,6 +53,7 @@ core_sources = files(
   'surface_grid.c',
   'surface_curvature.c',
   'sample_set.c',
+  'bspline_simd.c',
 )
 if real == 'float'
   # The patch level in float (static tables in float).

@@ -14,6 +14,7 @@ unit_tests = {
   'test_threads': {'timeout': 120, 'deps': [threads_dep]},
   'test_update': {'timeout': 300, 'deps': [threads_dep]},
   'test_sample_set': {'timeout': 300, 'deps': [threads_dep]},
+  'test_bspline_simd': {'timeout': 60},
   'test_creases': {'timeout': 120},
   'test_semi_region': {'timeout': 300},
 }
