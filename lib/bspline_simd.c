@@ -2,8 +2,9 @@
  * or of 16 read through indices (a grid patch's ids into the positions, a
  * cell of a level net): the kernel of nearly every random sample
  * (kernel_base.h ccsk_bspline16 without second derivatives,
- * ccsk_bspline16_ids, ccsk_bspline16_at). With AVX2 on x86-64, chosen when the program
- * loads (a GNU ifunc), each point is one xyz_ vector: the four points of a
+ * ccsk_bspline16_ids, ccsk_bspline16_at). With AVX2 on x86-64 (chosen at
+ * each call from the CPU's features), each point is one xyz_ vector: the
+ * four points of a
  * column are contracted along v into two vectors, the columns then along
  * u into P, Su and Sv. Every lane adds the same products in the portable
  * kernel's order, with no FMA (none is written, and ISO C mode does not
@@ -88,40 +89,31 @@ static void pts_portable(const double *base, double s, double t, double *out)
     ccsk_bspline16(base, s, t, CCS_WANT_P | CCS_WANT_D1, out);
 }
 
-typedef void ids_fn(const double *, const int *, double, double, double *);
-typedef void at_fn(const double *, const signed char *, double, double, double *);
-typedef void pts_fn(const double *, double, double, double *);
-
-/* Resolvers, run by the loader before any constructor. */
-static ids_fn *resolve_ids(void)
-{
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? ids_avx2 : ids_portable;
-}
-
-static at_fn *resolve_at(void)
-{
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? at_avx2 : at_portable;
-}
-
-static pts_fn *resolve_pts(void)
-{
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? pts_avx2 : pts_portable;
-}
+/* The machine's choice, each call: __builtin_cpu_supports reads the
+ * features libgcc's constructor found before main (a load and a test; an
+ * ifunc resolver, run by the loader before the sanitizers' runtimes are
+ * up, crashed ASan builds). */
+#define HAS_AVX2() __builtin_cpu_supports("avx2")
 
 void ccs__bspline16_ids(const double *base, const int *ids, double s, double t, double *out)
-    __attribute__((ifunc("resolve_ids")));
-void ccs__bspline16_pts(const double *pts, double s, double t, double *out) __attribute__((ifunc("resolve_pts")));
-void ccs__bspline16_at(const double *base, const signed char *idx, double s, double t, double *out)
-    __attribute__((ifunc("resolve_at")));
-
-int ccs__bspline16_simd_level(void)
 {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? 2 : 0;
+    if (HAS_AVX2()) ids_avx2(base, ids, s, t, out);
+    else ids_portable(base, ids, s, t, out);
 }
+
+void ccs__bspline16_at(const double *base, const signed char *idx, double s, double t, double *out)
+{
+    if (HAS_AVX2()) at_avx2(base, idx, s, t, out);
+    else at_portable(base, idx, s, t, out);
+}
+
+void ccs__bspline16_pts(const double *pts, double s, double t, double *out)
+{
+    if (HAS_AVX2()) pts_avx2(pts, s, t, out);
+    else pts_portable(pts, s, t, out);
+}
+
+int ccs__bspline16_simd_level(void) { return HAS_AVX2() ? 2 : 0; }
 
 void ccs__bspline16_variant(int level, const double *base, const int *ids, const signed char *idx, double s,
                             double t, double *out)

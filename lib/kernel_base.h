@@ -221,13 +221,12 @@ CCSK_FN void ccsk_bspline16_ids(CCSK_G const ccsk_real *base, CCSK_G const int *
     }
 }
 
-/* The C core's kernel for P + Su + Sv through indices: lib/bspline_simd.c
- * (AVX2 where the machine has it, the same bits) on x86-64 Linux with GCC,
- * elsewhere (OpenCL, float patch level, other targets) the portable one
- * inline. Not under ThreadSanitizer: its runtime is not up when the loader
- * runs an ifunc resolver. */
+/* The C core's kernel for P + Su + Sv (own points, or through indices):
+ * lib/bspline_simd.c (AVX2 where the machine has it, the same bits) on
+ * x86-64 with GCC, elsewhere (OpenCL, the float patch level, other targets
+ * and compilers, -DCCS_NO_TARGET_CLONES) the portable one inline. */
 #if !defined(__OPENCL_VERSION__) && !defined(CCSK_C_FLOAT) && defined(__x86_64__) && defined(__GNUC__) && \
-    !defined(__clang__) && defined(__linux__) && !defined(CCS_NO_TARGET_CLONES) && !defined(__SANITIZE_THREAD__)
+    !defined(__clang__) && !defined(CCS_NO_TARGET_CLONES)
 #  define CCSK_SIMD_X86 1
 void ccs__bspline16_ids(const double *base, const int *ids, double s, double t, double *out);
 void ccs__bspline16_at(const double *base, const signed char *idx, double s, double t, double *out);
