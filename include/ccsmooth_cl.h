@@ -205,6 +205,47 @@ CCS_API ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *surface,
                                       const ccs_cl_outputs *out,
                                       ccs_cl_timing *timing, ccs_cl_error *err);
 
+/* ---- Prepared sample sets on the device ----
+ * A ccs_sample_set (ccsmooth.h) uploaded once and evaluated on any device
+ * surface of the same patch layout (every frame of a deforming mesh).
+ * The device keeps the set's order: each group's samples that share one
+ * 16-point patch (a regular patch, or a cell of an extraordinary patch's
+ * stored levels) run 8 at a time in float8 vectors, the rest one by one. */
+typedef struct ccs_cl_sample_set ccs_cl_sample_set;
+
+/* Copies `set` (built by ccs_sample_set_build on a surface of the same
+ * layout as `surface`'s) to the device: 20 bytes a sample plus 16 per
+ * chunk of 8. The ccs_sample_set may be freed afterwards. Sets of more
+ * than 2^32 - 1 samples are refused. */
+CCS_API ccs_cl_status ccs_cl_sample_set_upload(ccs_cl_surface *surface,
+                                               const ccs_sample_set *set,
+                                               ccs_cl_sample_set **out_set,
+                                               ccs_cl_error *err);
+
+/* Device bytes of an uploaded set. */
+CCS_API size_t ccs_cl_sample_set_bytes(const ccs_cl_sample_set *set);
+
+CCS_API void ccs_cl_sample_set_release(ccs_cl_sample_set *set);
+
+/* Evaluates every sample of the set, outputs as ccs_cl_evaluate's (count
+ * = the set's samples), in the caller's order: output i is the i-th
+ * sample given to ccs_sample_set_build. The whole set runs as one launch:
+ * each output must fit one device buffer (ccs_cl_status_out_of_device_memory
+ * otherwise). timing may be NULL. */
+CCS_API ccs_cl_status ccs_cl_sample_set_evaluate(ccs_cl_surface *surface,
+                                                 const ccs_cl_sample_set *set,
+                                                 const ccs_cl_outputs *out,
+                                                 ccs_cl_timing *timing,
+                                                 ccs_cl_error *err);
+
+/* The same, outputs in the set's order (ccs_sample_set_order gives the
+ * caller index of each position): written in sequence, no scatter. */
+CCS_API ccs_cl_status ccs_cl_sample_set_evaluate_grouped(ccs_cl_surface *surface,
+                                                         const ccs_cl_sample_set *set,
+                                                         const ccs_cl_outputs *out,
+                                                         ccs_cl_timing *timing,
+                                                         ccs_cl_error *err);
+
 #ifdef __cplusplus
 }
 #endif

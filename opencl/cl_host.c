@@ -66,6 +66,8 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+double ccs__cl_now(void) { return now_s(); }
+
 /* ---- device selection ---------------------------------------------------- */
 
 typedef struct devinfo {
@@ -332,6 +334,10 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
     cl_kernel uk[9] = {c->k_ring, c->k_level[0], c->k_gemv[0], c->k_fan[0],
                        c->k_level[1], c->k_gemv[1], c->k_fan[1], c->k_widen, c->k_narrow};
     for (int u = 0; u < 9; ++u) if (uk[u]) clReleaseKernel(uk[u]);
+    for (int u = 0; u < 2; ++u) {
+        if (c->k_set_lanes[u]) clReleaseKernel(c->k_set_lanes[u]);
+        if (c->k_set_other[u]) clReleaseKernel(c->k_set_other[u]);
+    }
     if (c->program) clReleaseProgram(c->program);
     if (c->queue) clReleaseCommandQueue(c->queue);
     if (c->ctx) clReleaseContext(c->ctx);
@@ -409,9 +415,18 @@ ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **
         *uk[u] = clCreateKernel(c->program, upd[u], &st);
         if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel (update)"); }
     }
+    c->k_set_lanes[0] = clCreateKernel(c->program, "ccs_set_lanes", &st);
+    if (st == CL_SUCCESS) c->k_set_other[0] = clCreateKernel(c->program, "ccs_set_other", &st);
+    if (st != CL_SUCCESS) { ccs_cl_context_destroy(c); return cl_fail(err, st, "clCreateKernel (sample sets)"); }
     if (fp64) {
         c->kernel_f64 = clCreateKernel(c->program, "ccs_eval_f64", &st);
         if (st != CL_SUCCESS) c->kernel_f64 = NULL;  /* f64 outputs then convert on the host */
+        c->k_set_lanes[1] = clCreateKernel(c->program, "ccs_set_lanes_f64", &st);
+        if (st == CL_SUCCESS) c->k_set_other[1] = clCreateKernel(c->program, "ccs_set_other_f64", &st);
+        if (st != CL_SUCCESS) {
+            if (c->k_set_lanes[1]) clReleaseKernel(c->k_set_lanes[1]);
+            c->k_set_lanes[1] = c->k_set_other[1] = NULL;
+        }
     }
     size_t wg = 0;
     clGetKernelWorkGroupInfo(c->kernel, c->device, CL_KERNEL_WORK_GROUP_SIZE, sizeof wg, &wg, NULL);
@@ -505,6 +520,8 @@ ccs_cl_status ccs__cl_surface_make(ccs_cl_context *c, const ccs_surface *surf, c
     }
     s->c = c;
     s->ptex_count = nptex;
+    s->patch_count = np;
+    s->layout_id = surf->layout_id;
     for (int p = 0; p < nptex; ++p) { pinfo[2 * p] = ptex_patch[p]; pinfo[2 * p + 1] = depth[p]; }
     cl_int taboff[CCS_VALENCE_HARD_CAP + 1];
     size_t at = 0;

@@ -1,4 +1,4 @@
-/* Private to the OpenCL host files (cl_host.c, cl_update.c): the context
+/* Private to the OpenCL host files (cl_host.c, cl_update.c, cl_set.c): the context
  * and device surface, and the helpers both use. */
 #ifndef CCS_CL_INTERNAL_H
 #define CCS_CL_INTERNAL_H
@@ -20,6 +20,9 @@ struct ccs_cl_context {
     /* The device update (ccs_update.cl): [0] over float levels, [1] over
      * double ones (fp64 only, as k_widen and k_narrow). */
     cl_kernel k_ring, k_level[2], k_gemv[2], k_fan[2], k_widen, k_narrow;
+    /* Prepared sample sets (ccs_set.cl): [0] float outputs, [1] double
+     * (CPU devices with fp64, else NULL). */
+    cl_kernel k_set_lanes[2], k_set_other[2];
     size_t max_alloc;     /* effective cap on one buffer */
     size_t local_size;    /* work-group size of the launches */
     cl_ulong global_mem;
@@ -34,7 +37,8 @@ struct ccs_cl_context {
 
 struct ccs_cl_surface {
     ccs_cl_context *c;
-    int ptex_count;
+    int ptex_count, patch_count;
+    unsigned long long layout_id;  /* the surface's (a sample set's fingerprint) */
     cl_mem ptex, patches, data, tables, taboff, grid;
     const void *topology; /* the ccs_cl_topology a device update made it from, else NULL */
     size_t bytes;
@@ -45,6 +49,8 @@ struct ccs_cl_surface {
 
 /* err filled with st and a formatted message; returns st. */
 ccs_cl_status ccs__cl_fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...);
+/* Seconds on a monotonic clock (timings). */
+double ccs__cl_now(void);
 /* Status of a failed OpenCL call (allocation failures are device memory). */
 ccs_cl_status ccs__cl_call_fail(ccs_cl_error *err, cl_int code, const char *what);
 /* A device surface of surf's static part; its data array from fdata

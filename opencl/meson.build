@@ -16,12 +16,12 @@ if cl_dep.found() and cc.has_header('CL/cl.h', dependencies: cl_dep, required: o
     dependencies: libm,
     native: false)
   cl_source_c = custom_target('ccs_cl_source',
-    input: ['../lib/eval_kernels.h', 'ccs_eval.cl', 'ccs_update.cl'],
+    input: ['../lib/eval_kernels.h', 'ccs_eval.cl', 'ccs_set.cl', 'ccs_update.cl'],
     depend_files: files('../lib/fan_kernels.h', '../lib/kernel_base.h', '../lib/patch_layout.h',
                         'update_levels.h'),
     output: 'ccs_cl_source.c',
     command: [cl_embed, '@OUTPUT@', '@INPUT@'])
-  libccsmooth_cl = static_library('ccsmooth_cl', 'cl_host.c', 'cl_update.c', cl_source_c, config_h,
+  libccsmooth_cl = static_library('ccsmooth_cl', 'cl_host.c', 'cl_update.c', 'cl_set.c', cl_source_c, config_h,
     include_directories: core_inc,
     link_with: libccsmooth.get_static_lib(),
     dependencies: [cl_dep, libm],

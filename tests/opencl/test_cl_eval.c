@@ -34,6 +34,13 @@
  * there; comparing the function at one parameter separates that from the
  * evaluation error.
  *
+ * The same samples (random, and near EVs with and without second
+ * derivatives) also go through a prepared sample set on the device
+ * (ccs_cl_sample_set_upload of a CPU-built set), at the same tolerances:
+ * outputs in the caller's order, and grouped ones, which mapped back
+ * through ccs_sample_set_order must equal the caller-order ones bit for
+ * bit.
+ *
  * Also: batches of 0, 1 and odd sizes; a batch split in many device
  * allocations (max_alloc_bytes forced small) must equal the unsplit one;
  * f32 host buffers equal the f64 ones rounded; invalid samples, an unknown
@@ -169,6 +176,60 @@ static double d3(const double *a, const double *b)
  * scales tolerances, so the isolation level bounds it. */
 static int depth_bound(const ccs_surface *s) { int L = ccs_surface_isolation_level(s); return L < 0 ? 2 : L; }
 
+/* The device path compare() checks: the one-shot call, or a prepared
+ * sample set of the same samples (built on the CPU, uploaded), its
+ * outputs in the caller's order, or in the set's order mapped back
+ * through ccs_sample_set_order (and then equal, bit for bit, to the
+ * caller-order outputs). */
+enum { PATH_ONE_SHOT, PATH_SET, PATH_SET_GROUPED };
+static int g_path = PATH_ONE_SHOT;
+static const char *const g_path_name[] = {"", " (sample set)", " (sample set, grouped)"};
+
+static ccs_cl_status cl_path(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *q, size_t n,
+                             const ccs_cl_outputs *co, ccs_cl_error *ce)
+{
+    if (g_path == PATH_ONE_SHOT) return ccs_cl_evaluate(cs, q, n, co, NULL, ce);
+    size_t bytes = ccs_sample_set_bytes(s, n);
+    void *mem = malloc(bytes ? bytes : 8);
+    ccs_sample_set *set = NULL;
+    ccs_cl_sample_set *dset = NULL;
+    ccs_error err;
+    ccs_cl_status st = ccs_cl_status_invalid_argument;
+    if (!mem || ccs_sample_set_build(s, q, n, mem, bytes, &set, &err) != ccs_status_ok) {
+        snprintf(ce->message, sizeof ce->message, "ccs_sample_set_build failed");
+        free(mem);
+        return st;
+    }
+    st = ccs_cl_sample_set_upload(cs, set, &dset, ce);
+    if (st == ccs_cl_status_ok) st = ccs_cl_sample_set_evaluate(cs, dset, co, NULL, ce);
+    if (st == ccs_cl_status_ok && g_path == PATH_SET_GROUPED) {
+        /* The grouped outputs, mapped to the caller's order, must be the
+         * caller-order call's bits. */
+        size_t *order = malloc(sizeof(size_t) * (n ? n : 1));
+        double *g = malloc(sizeof(double) * 3 * 7 * (n ? n : 1));
+        unsigned char *gf = malloc(n ? n : 1);
+        ccs_cl_outputs go = *co;
+        void *const src[7] = {co->P, co->Su, co->Sv, co->Suu, co->Suv, co->Svv, co->N};
+        void **dst[7] = {&go.P, &go.Su, &go.Sv, &go.Suu, &go.Suv, &go.Svv, &go.N};
+        for (int k = 0; k < 7; ++k) *dst[k] = src[k] ? g + 3 * (size_t)k * n : NULL;
+        go.flags = co->flags ? gf : NULL;
+        st = ccs_cl_sample_set_evaluate_grouped(cs, dset, &go, NULL, ce);
+        CHECK(ccs_sample_set_order(set, order, NULL) == ccs_status_ok);
+        long differ = 0;
+        for (size_t j = 0; j < n && st == ccs_cl_status_ok; ++j) {
+            for (int k = 0; k < 7; ++k)
+                if (src[k] && memcmp((double *)src[k] + 3 * order[j], g + 3 * ((size_t)k * n + j), 3 * sizeof(double)))
+                    ++differ;
+            if (co->flags && co->flags[order[j]] != gf[j]) ++differ;
+        }
+        CHECK_MSG(differ == 0, "grouped device set: %ld outputs differ from the caller-order ones", differ);
+        free(order); free(g); free(gf);
+    }
+    ccs_cl_sample_set_release(dset);
+    free(mem);
+    return st;
+}
+
 typedef struct maxerr { double P, d1, d2; double d1_rel, d1_abs; } maxerr;
 
 /* Compares CL (f64 host buffers) against CPU on the samples; d2: also
@@ -191,8 +252,8 @@ static long compare(ccs_cl_surface *cs, const ccs_surface *s, const ccs_sample *
     if (d2) { co.Suu = gpu + 9 * n; co.Suv = gpu + 12 * n; co.Svv = gpu + 15 * n; }
     co.flags = fg;
     ccs_cl_error ce;
-    ccs_cl_status cst = ccs_cl_evaluate(cs, q, n, &co, NULL, &ce);
-    CHECK_MSG(cst == ccs_cl_status_ok, "%s: cl: %s", what, ce.message);
+    ccs_cl_status cst = cl_path(cs, s, q, n, &co, &ce);
+    CHECK_MSG(cst == ccs_cl_status_ok, "%s: cl%s: %s", what, g_path_name[g_path], ce.message);
     long bad = 0;
     int dmax = depth_bound(s);
     double s1 = 1e-5 * diag * pow(4.0, dmax + 1), s2 = 1e-5 * diag * pow(16.0, dmax + 1);
@@ -306,7 +367,22 @@ static void test_mesh(ccs_cl_context *ctx, const mesh *m, const ccs_scheme *sch,
     maxerr me3 = {0, 0, 0, 0, 0};
     snprintf(what, sizeof what, "%s [%s] near EVs", m->name, sname);
     if (nn) bad += compare(cs, s, near, nn, diag, 1, what, &me3);
+    /* The same samples through a prepared set on the device, in the
+     * caller's order and grouped (a shuffled order: the samples are
+     * random), against the same CPU results and tolerances. */
+    maxerr ms1 = {0, 0, 0, 0, 0}, ms2 = {0, 0, 0, 0, 0}, ms3 = {0, 0, 0, 0, 0};
+    for (g_path = PATH_SET; g_path <= PATH_SET_GROUPED; ++g_path) {
+        snprintf(what, sizeof what, "%s [%s] random%s", m->name, sname, g_path_name[g_path]);
+        bad += compare(cs, s, q, nrand, diag, 0, what, &ms1);
+        bad += compare(cs, s, q, nrand < 100000 ? nrand : 100000, diag, 1, what, &ms2);
+        snprintf(what, sizeof what, "%s [%s] near EVs%s", m->name, sname, g_path_name[g_path]);
+        if (nn) bad += compare(cs, s, near, nn, diag, 0, what, &ms3);
+        if (nn) bad += compare(cs, s, near, nn, diag, 1, what, &ms3);
+    }
+    g_path = PATH_ONE_SHOT;
     CHECK_MSG(bad == 0, "%s [%s]: %ld violations", m->name, sname, bad);
+    printf("%-24s sample set: max P error %.2e of diag (near EVs %.2e); share of the tolerance used: Su,Sv %.2e, "
+           "2nd %.2e, near EVs %.2e, %.2e\n", m->name, ms1.P, ms3.P, ms1.d1, ms2.d2, ms3.d1, ms3.d2);
     printf("%-24s %-14s %7zu random + %5zu EVs x 65: max P error %.2e of diag (near EVs %.2e); share of the "
            "tolerance used: Su,Sv %.2e, 2nd %.2e, near EVs %.2e, %.2e; max rel. Su,Sv error %.2e\n",
            m->name, sname, nrand, nev, me.P, me3.P, me.d1, me2.d2, me3.d1, me3.d2, me.d1_rel);
@@ -481,6 +557,77 @@ static void test_selectors(void)
     printf("selectors: %d devices, cpu %d, gpu %d\n", n, first_cpu, first_gpu);
 }
 
+/* Prepared device sets: empty, one sample, normals and f32 outputs, a
+ * set of another layout, NULL arguments. */
+static void test_set_edges(ccs_cl_context *ctx, const mesh *m, const mesh *other)
+{
+    ccs_surface *s = build(m, NULL), *s2 = build(other, NULL);
+    CHECK(s != NULL && s2 != NULL);
+    if (!s || !s2) { free(s); free(s2); return; }
+    ccs_cl_surface *cs = NULL;
+    ccs_cl_error ce;
+    CHECK(ccs_cl_surface_upload(ctx, s, &cs, &ce) == ccs_cl_status_ok);
+    enum { NS = 5000 };
+    ccs_sample *q = malloc(sizeof *q * NS);
+    tu_rng r = {0x13198A2E03707344ull};
+    int np = ccs_surface_ptex_face_count(s);
+    for (int i = 0; i < NS; ++i) {
+        q[i].face = (int)(tu_next(&r) % (uint64_t)np);
+        q[i].u = tu_uniform(&r);
+        q[i].v = tu_uniform(&r);
+    }
+    size_t bytes = ccs_sample_set_bytes(s, NS);
+    void *mem = malloc(bytes), *mem2 = malloc(ccs_sample_set_bytes(s2, NS));
+    double *cpu = malloc(sizeof(double) * 6 * NS), *dev = malloc(sizeof(double) * 6 * NS);
+    float *f = malloc(sizeof(float) * 6 * NS);
+    unsigned char *fl = malloc(NS);
+    ccs_sample_set *set = NULL, *set2 = NULL;
+    ccs_cl_sample_set *d = NULL;
+    for (size_t n = 0; n <= NS; n = n ? NS : 1) {
+        CHECK(ccs_sample_set_build(s, q, n, mem, bytes, &set, NULL) == ccs_status_ok);
+        CHECK_MSG(ccs_cl_sample_set_upload(cs, set, &d, &ce) == ccs_cl_status_ok, "upload of %zu: %s", n, ce.message);
+        ccs_outputs o = {cpu, NULL, NULL, NULL, NULL, NULL, cpu + 3 * NS, NULL};
+        CHECK(CCS_SUCCEEDED(ccs_surface_evaluate(s, q, n, &o, NULL)));
+        ccs_cl_outputs co;
+        memset(&co, 0, sizeof co);
+        co.precision = ccs_cl_f64;
+        co.P = dev; co.N = dev + 3 * NS; co.flags = fl;
+        CHECK_MSG(ccs_cl_sample_set_evaluate(cs, d, &co, NULL, &ce) == ccs_cl_status_ok, "%zu: %s", n, ce.message);
+        double eN = 0, eP = 0;
+        for (size_t i = 0; i < n; ++i) {
+            eP = fmax(eP, d3(dev + 3 * i, cpu + 3 * i));
+            eN = fmax(eN, d3(dev + 3 * (NS + i), cpu + 3 * (NS + i)));
+        }
+        CHECK_MSG(eP <= 1e-5 * diag_of(m) && eN <= 1e-3, "set of %zu: P error %.3g, N error %.3g", n, eP, eN);
+        co.precision = ccs_cl_f32;
+        co.P = f; co.N = f + 3 * NS;
+        CHECK(ccs_cl_sample_set_evaluate(cs, d, &co, NULL, &ce) == ccs_cl_status_ok);
+        long differ = 0;
+        for (size_t i = 0; i < 3 * n; ++i) differ += f[i] != (float)dev[i] || f[3 * NS + i] != (float)dev[3 * NS + i];
+        CHECK_MSG(differ == 0, "set of %zu: %ld f32 outputs differ from the f64 ones rounded", n, differ);
+        if (n == NS) printf("device set of %d: P error %.2e, N error %.2e, f32 = f64 rounded\n", NS, eP, eN);
+        ccs_cl_sample_set_release(d);
+        d = NULL;
+        if (n == NS) break;
+    }
+    /* A set of another surface's layout. */
+    for (int i = 0; i < 10; ++i) q[i].face = i % ccs_surface_ptex_face_count(s2);
+    CHECK(ccs_sample_set_build(s2, q, 10, mem2, ccs_sample_set_bytes(s2, NS), &set2, NULL) == ccs_status_ok);
+    CHECK(ccs_cl_sample_set_upload(cs, set2, &d, &ce) == ccs_cl_status_invalid_argument && d == NULL);
+    printf("other layout: %s\n", ce.message);
+    CHECK(ccs_cl_sample_set_upload(NULL, set, &d, &ce) == ccs_cl_status_invalid_argument);
+    CHECK(ccs_cl_sample_set_upload(cs, NULL, &d, &ce) == ccs_cl_status_invalid_argument);
+    ccs_cl_outputs co;
+    memset(&co, 0, sizeof co);
+    co.P = f;
+    CHECK(ccs_cl_sample_set_evaluate(cs, NULL, &co, NULL, &ce) == ccs_cl_status_invalid_argument);
+    CHECK(ccs_cl_sample_set_bytes(NULL) == 0);
+    ccs_cl_sample_set_release(NULL);
+    free(q); free(mem); free(mem2); free(cpu); free(dev); free(f); free(fl);
+    ccs_cl_surface_release(cs);
+    free(s); free(s2);
+}
+
 static void test_errors(void)
 {
     ccs_cl_options opt;
@@ -586,6 +733,7 @@ int main(int argc, char **argv)
     g_ncrease = 0;
     g_fan_rounding = 256;
     test_batches(&ms[0]);
+    test_set_edges(ctx, &ms[1], &ms[0]);
     test_selectors();
     test_errors();
     ccs_cl_context_destroy(ctx);

@@ -15,6 +15,11 @@
 //        the timed call and reported separately, so the OpenSubdiv figure is
 //        its evaluation alone (the most favourable reading for it). Falls back
 //        to Osd::CpuEvaluator when built without OpenMP.
+//   cl set: the same samples as a prepared set (ccs_sample_set_build, then
+//        ccs_cl_sample_set_upload once): ccs_cl_sample_set_evaluate (caller's
+//        order) and _grouped (the set's order), f32 host buffers
+// Line before the last: cl_set_samples_per_s=<caller's order, ev-dense>
+//            cl_set_grouped_samples_per_s=<set's order, ev-dense>
 // Last line: cl_samples_per_s=<end-to-end f32 rate, ev-dense>
 //            ratio_vs_omp=<that / OmpEvaluator rate, ev-dense>
 // Usage: bench_cl [samples=16e6] [osd_level=3]
@@ -53,10 +58,10 @@ static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-struct Result { double cl_e2e, cl_kernel, cl_e2e64, cpu, osd; };
+struct Result { double cl_e2e, cl_kernel, cl_e2e64, cpu, osd, set, set_grouped; };
 
 static Result bench(ccs_cl_context *ctx, const char *label, const Mesh &m, size_t ns, int osd_level) {
-    Result res = {0, 0, 0, 0, 0};
+    Result res = {0, 0, 0, 0, 0, 0, 0};
     int nf = (int)m.sizes.size();
     ccs_mesh cm = {};
     cm.vertex_count = m.nv(); cm.positions = &m.pos[0]; cm.position_stride = 0;
@@ -130,6 +135,37 @@ static Result bench(ccs_cl_context *ctx, const char *label, const Mesh &m, size_
     }
     std::printf("  cpu (ccs_surface_evaluate, 1 thread, f64): %.3f s = %.4g samples/s; max |P_cl - P_cpu| = %.3g of the diagonal\n",
                 tc, res.cpu, gap / diag);
+    // The same samples as a prepared set (built on the CPU, uploaded once):
+    // outputs in the caller's order, and in the set's order.
+    {
+        size_t sb = ccs_sample_set_bytes(s, ns);
+        void *smem = std::malloc(sb);
+        ccs_sample_set *set = 0;
+        ccs_cl_sample_set *dset = 0;
+        t0 = now();
+        if (ccs_sample_set_build(s, &smp[0], ns, smem, sb, &set, &err) != ccs_status_ok) { std::printf("set: %s\n", err.message); std::exit(1); }
+        double tb = now() - t0;
+        t0 = now();
+        if (ccs_cl_sample_set_upload(cs, set, &dset, &ce) != ccs_cl_status_ok) { std::printf("set upload: %s\n", ce.message); std::exit(1); }
+        double tu = now() - t0;
+        double bs = 1e300, bg = 1e300, bks = 1e300, bkg = 1e300;
+        for (int rep = 0; rep < 2; ++rep) {
+            double t1 = now();
+            if (ccs_cl_sample_set_evaluate(cs, dset, &o, &tm, &ce) != ccs_cl_status_ok) { std::printf("cl set: %s\n", ce.message); std::exit(1); }
+            bs = std::min(bs, now() - t1);
+            bks = std::min(bks, tm.kernel_s);
+            t1 = now();
+            if (ccs_cl_sample_set_evaluate_grouped(cs, dset, &o, &tm, &ce) != ccs_cl_status_ok) { std::printf("cl set: %s\n", ce.message); std::exit(1); }
+            bg = std::min(bg, now() - t1);
+            bkg = std::min(bkg, tm.kernel_s);
+        }
+        res.set = ns / bs; res.set_grouped = ns / bg;
+        std::printf("  cl  prepared set (CPU build %.3f s, upload %.3f s, %zu device bytes): caller's order %.4g samples/s "
+                    "(kernels %.4g), set's order %.4g samples/s (kernels %.4g); f32 buffers\n", tb, tu,
+                    ccs_cl_sample_set_bytes(dset), res.set, ns / bks, res.set_grouped, ns / bkg);
+        ccs_cl_sample_set_release(dset);
+        std::free(smem);
+    }
 #ifdef CCS_HAVE_OSD
     {
         using namespace OpenSubdiv;
@@ -223,6 +259,7 @@ int main(int argc, char **argv) {
     bench(ctx, "regular", regular, ns, osd_level);
     Result r = bench(ctx, "ev-dense", dense, ns, osd_level);
     ccs_cl_context_destroy(ctx);
+    std::printf("cl_set_samples_per_s=%.4g cl_set_grouped_samples_per_s=%.4g\n", r.set, r.set_grouped);
     std::printf("cl_samples_per_s=%.4g ratio_vs_omp=%.4g\n", r.cl_e2e, r.osd > 0 ? r.cl_e2e / r.osd : NAN);
     return 0;
 }
