@@ -94,6 +94,20 @@
         if (flags) flags[k / 3] = (uchar)fl;                                                                  \
     }
 
+/* ccsk_basis1 (kernel_base.h) on 8 parameters at once. */
+static inline void ccsk_basis1_8(float8 t, float8 *N, float8 *D)
+{
+    float8 t2 = t * t, t3 = t2 * t, s = 1.0f - t;
+    N[0] = s * s * s * CCSK_SIXTH;
+    N[1] = (3.0f * t3 - 6.0f * t2 + 4.0f) * CCSK_SIXTH;
+    N[2] = (-3.0f * t3 + 3.0f * t2 + 3.0f * t + 1.0f) * CCSK_SIXTH;
+    N[3] = t3 * CCSK_SIXTH;
+    D[0] = -0.5f * s * s;
+    D[1] = 1.5f * t2 - 2.0f * t;
+    D[2] = -1.5f * t2 + t + 0.5f;
+    D[3] = 0.5f * t2;
+}
+
 /* In the caller's order a chunk's outputs are 8 random lines an output
  * array: on CPU devices those of the chunk CCSK_SET_PF ahead are
  * prefetched for writing (the C core's sample set does the same). */
@@ -158,24 +172,20 @@ CCSK_SET_PF_FN(double)
             sv[l] = as_float(e.x); tv[l] = as_float(e.y);                                                     \
         }                                                                                                     \
         float8 s = vload8(0, sv), t = vload8(0, tv);                                                          \
-        float8 t2 = t * t, t3 = t2 * t, ut = 1.0f - t, s2 = s * s, s3 = s2 * s, us = 1.0f - s;                \
-        float8 Nt0 = ut * ut * ut * CCSK_SIXTH, Nt1 = (3.0f * t3 - 6.0f * t2 + 4.0f) * CCSK_SIXTH;            \
-        float8 Nt2 = (-3.0f * t3 + 3.0f * t2 + 3.0f * t + 1.0f) * CCSK_SIXTH, Nt3 = t3 * CCSK_SIXTH;          \
-        float8 Dt0 = -0.5f * ut * ut, Dt1 = 1.5f * t2 - 2.0f * t, Dt2 = -1.5f * t2 + t + 0.5f, Dt3 = 0.5f * t2; \
-        float8 Ns0 = us * us * us * CCSK_SIXTH, Ns1 = (3.0f * s3 - 6.0f * s2 + 4.0f) * CCSK_SIXTH;            \
-        float8 Ns2 = (-3.0f * s3 + 3.0f * s2 + 3.0f * s + 1.0f) * CCSK_SIXTH, Ns3 = s3 * CCSK_SIXTH;          \
-        float8 Ds0 = -0.5f * us * us, Ds1 = 1.5f * s2 - 2.0f * s, Ds2 = -1.5f * s2 + s + 0.5f, Ds3 = 0.5f * s2; \
+        float8 Ns[4], Ds[4], Nt[4], Dt[4];                                                                    \
+        ccsk_basis1_8(s, Ns, Ds);                                                                             \
+        ccsk_basis1_8(t, Nt, Dt);                                                                             \
         float8 O[9];                                                                                          \
         for (int x = 0; x < 3; ++x) {                                                                         \
             float8 q0[4], q1[4];                                                                              \
             for (int a = 0; a < 4; ++a) {                                                                     \
                 float p0 = p[3 * a + x], p1 = p[12 + 3 * a + x], p2 = p[24 + 3 * a + x], p3 = p[36 + 3 * a + x]; \
-                q0[a] = Nt0 * p0 + Nt1 * p1 + Nt2 * p2 + Nt3 * p3;                                            \
-                q1[a] = Dt0 * p0 + Dt1 * p1 + Dt2 * p2 + Dt3 * p3;                                            \
+                q0[a] = Nt[0] * p0 + Nt[1] * p1 + Nt[2] * p2 + Nt[3] * p3;                                    \
+                q1[a] = Dt[0] * p0 + Dt[1] * p1 + Dt[2] * p2 + Dt[3] * p3;                                    \
             }                                                                                                 \
-            O[x] = Ns0 * q0[0] + Ns1 * q0[1] + Ns2 * q0[2] + Ns3 * q0[3];                                     \
-            O[3 + x] = (Ds0 * q0[0] + Ds1 * q0[1] + Ds2 * q0[2] + Ds3 * q0[3]) * d1;                          \
-            O[6 + x] = (Ns0 * q1[0] + Ns1 * q1[1] + Ns2 * q1[2] + Ns3 * q1[3]) * d1;                          \
+            O[x] = Ns[0] * q0[0] + Ns[1] * q0[1] + Ns[2] * q0[2] + Ns[3] * q0[3];                             \
+            O[3 + x] = (Ds[0] * q0[0] + Ds[1] * q0[1] + Ds[2] * q0[2] + Ds[3] * q0[3]) * d1;                  \
+            O[6 + x] = (Ns[0] * q1[0] + Ns[1] * q1[1] + Ns[2] * q1[2] + Ns[3] * q1[3]) * d1;                  \
         }                                                                                                     \
         /* The patch's rotation back to the cell frame (ccsk_from_patch on \
          * first derivatives), the normal, all 8 lanes at once. */             \

@@ -68,6 +68,11 @@ static double now_s(void)
 
 double ccs__cl_now(void) { return now_s(); }
 
+void ccs__cl_clear_err(ccs_cl_error *err)
+{
+    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+}
+
 /* ---- device selection ---------------------------------------------------- */
 
 typedef struct devinfo {
@@ -346,7 +351,7 @@ void ccs_cl_context_destroy(ccs_cl_context *c)
 
 ccs_cl_status ccs_cl_context_create(const ccs_cl_options *opt, ccs_cl_context **out, ccs_cl_error *err)
 {
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    ccs__cl_clear_err(err);
     if (!out) return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL out_context");
     *out = NULL;
     ccs_cl_options o;
@@ -440,24 +445,30 @@ int ccs_cl_program_from_cache(const ccs_cl_context *c) { return c ? c->from_cach
 
 /* ---- upload --------------------------------------------------------------- */
 
-static cl_mem make_buffer(ccs_cl_surface *s, const void *host, size_t bytes, ccs_cl_error *err, ccs_cl_status *st,
-                          const char *what)
+cl_mem ccs__cl_ro_buffer(ccs_cl_context *c, const void *host, size_t bytes, size_t *total, ccs_cl_status *st,
+                         ccs_cl_error *err, const char *what)
 {
     cl_int e;
     if (*st != ccs_cl_status_ok) return NULL;
-    if (bytes > s->c->max_alloc) {
+    if (bytes > c->max_alloc) {
         *st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0,
-                   "%s needs a buffer of %zu bytes, above the device's allocation limit %zu", what, bytes, s->c->max_alloc);
+                   "%s needs a buffer of %zu bytes, above the device's allocation limit %zu", what, bytes, c->max_alloc);
         return NULL;
     }
     /* An empty array still gets a (4-byte) buffer, but nothing is read
      * from host: there may be no byte there (a topology's template ends
      * where its empty grid-id array starts). */
-    cl_mem m = clCreateBuffer(s->c->ctx, CL_MEM_READ_ONLY | (bytes ? CL_MEM_COPY_HOST_PTR : 0), bytes ? bytes : 4,
+    cl_mem m = clCreateBuffer(c->ctx, CL_MEM_READ_ONLY | (bytes ? CL_MEM_COPY_HOST_PTR : 0), bytes ? bytes : 4,
                               bytes ? (void *)host : NULL, &e);
     if (e != CL_SUCCESS) { *st = cl_fail(err, e, what); return NULL; }
-    s->bytes += bytes;
+    *total += bytes;
     return m;
+}
+
+static cl_mem make_buffer(ccs_cl_surface *s, const void *host, size_t bytes, ccs_cl_error *err, ccs_cl_status *st,
+                          const char *what)
+{
+    return ccs__cl_ro_buffer(s->c, host, bytes, &s->bytes, st, err, what);
 }
 
 void ccs_cl_surface_release(ccs_cl_surface *s)
@@ -473,7 +484,7 @@ size_t ccs_cl_surface_bytes(const ccs_cl_surface *s) { return s ? s->bytes : 0; 
 
 ccs_cl_status ccs_cl_surface_upload(ccs_cl_context *c, const ccs_surface *surf, ccs_cl_surface **out, ccs_cl_error *err)
 {
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    ccs__cl_clear_err(err);
     if (!c || !surf || !out || surf->magic != CCS_SURFACE_MAGIC)
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, surface or out_surface, or not a surface");
     *out = NULL;
@@ -618,7 +629,7 @@ ccs_cl_status ccs_cl_evaluate(ccs_cl_surface *s, const ccs_sample *samples, size
                               ccs_cl_timing *timing, ccs_cl_error *err)
 {
     double t0 = now_s();
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    ccs__cl_clear_err(err);
     if (timing) memset(timing, 0, sizeof *timing);
     if (!s || !out || (count && !samples) || (out->precision != ccs_cl_f32 && out->precision != ccs_cl_f64))
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL surface, outputs or samples, or bad precision");

@@ -49,6 +49,13 @@ struct ccs_cl_surface {
 
 /* err filled with st and a formatted message; returns st. */
 ccs_cl_status ccs__cl_fail(ccs_cl_error *err, ccs_cl_status st, cl_int code, const char *fmt, ...);
+/* err (optional) reset to ok before an entry point's work. */
+void ccs__cl_clear_err(ccs_cl_error *err);
+/* A read-only device copy of `bytes` from host (a 4-byte buffer, nothing
+ * read, when 0), added to *total; NULL with *st set when *st is already a
+ * failure, the copy exceeds the allocation limit or the call fails. */
+cl_mem ccs__cl_ro_buffer(ccs_cl_context *c, const void *host, size_t bytes, size_t *total, ccs_cl_status *st,
+                         ccs_cl_error *err, const char *what);
 /* Seconds on a monotonic clock (timings). */
 double ccs__cl_now(void);
 /* Status of a failed OpenCL call (allocation failures are device memory). */

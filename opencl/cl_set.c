@@ -32,30 +32,6 @@ void ccs_cl_sample_set_release(ccs_cl_sample_set *t)
 
 size_t ccs_cl_sample_set_bytes(const ccs_cl_sample_set *t) { return t ? t->bytes : 0; }
 
-static void clear_err(ccs_cl_error *err)
-{
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
-}
-
-/* A read-only device copy of n bytes (a 4-byte one when n is 0). */
-static cl_mem upload(ccs_cl_sample_set *t, const void *host, size_t n, ccs_cl_status *st, ccs_cl_error *err,
-                     const char *what)
-{
-    cl_int e;
-    if (*st != ccs_cl_status_ok) return NULL;
-    if (n > t->c->max_alloc) {
-        *st = ccs__cl_fail(err, ccs_cl_status_out_of_device_memory, 0,
-                           "sample set %s needs a buffer of %zu bytes, above the device's allocation limit %zu", what, n,
-                           t->c->max_alloc);
-        return NULL;
-    }
-    cl_mem m = clCreateBuffer(t->c->ctx, CL_MEM_READ_ONLY | (n ? CL_MEM_COPY_HOST_PTR : 0), n ? n : 4,
-                              n ? (void *)host : NULL, &e);
-    if (e != CL_SUCCESS) { *st = ccs__cl_call_fail(err, e, what); return NULL; }
-    t->bytes += n;
-    return m;
-}
-
 /* Whether group [first, end) shares one 16-point patch: a regular
  * patch's (its entries are all SK_REGULAR), or one stored-level cell of
  * an EV patch's (a bucket is one level and cell, lib/sample_set.c; a fan
@@ -70,7 +46,7 @@ static int lane_group(const ccs_set_entry *first, const ccs_set_entry *end)
 ccs_cl_status ccs_cl_sample_set_upload(ccs_cl_surface *s, const ccs_sample_set *set, ccs_cl_sample_set **out,
                                        ccs_cl_error *err)
 {
-    clear_err(err);
+    ccs__cl_clear_err(err);
     if (!s || !set || !out || set->magic != CCS_SET_MAGIC || set->version != CCS_SET_VERSION)
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL device surface, out_set, or not a sample set");
     *out = NULL;
@@ -122,10 +98,10 @@ ccs_cl_status ccs_cl_sample_set_upload(ccs_cl_surface *s, const ccs_sample_set *
     t->ptex_count = set->ptex_count;
     t->patch_count = set->patch_count;
     t->fingerprint = set->fingerprint;
-    t->ent = upload(t, ent, sizeof(cl_int) * 4 * n, &st, err, "entries");
-    t->info = upload(t, info, sizeof(cl_uint) * n, &st, err, "entry kinds");
-    t->lanes = upload(t, lanes, sizeof(cl_int) * 4 * nl, &st, err, "chunks");
-    t->other = upload(t, other, sizeof(cl_uint) * no, &st, err, "single entries");
+    t->ent = ccs__cl_ro_buffer(t->c, ent, sizeof(cl_int) * 4 * n, &t->bytes, &st, err, "sample set entries");
+    t->info = ccs__cl_ro_buffer(t->c, info, sizeof(cl_uint) * n, &t->bytes, &st, err, "sample set entry kinds");
+    t->lanes = ccs__cl_ro_buffer(t->c, lanes, sizeof(cl_int) * 4 * nl, &t->bytes, &st, err, "sample set chunks");
+    t->other = ccs__cl_ro_buffer(t->c, other, sizeof(cl_uint) * no, &t->bytes, &st, err, "sample set single entries");
     if (st == ccs_cl_status_ok) {
         cl_int e = clFinish(s->c->queue);
         if (e != CL_SUCCESS) st = ccs__cl_call_fail(err, e, "clFinish (sample set upload)");
@@ -166,7 +142,7 @@ static ccs_cl_status set_evaluate(ccs_cl_surface *s, const ccs_cl_sample_set *t,
                                   int grouped, ccs_cl_timing *timing, ccs_cl_error *err)
 {
     double t0 = ccs__cl_now();
-    clear_err(err);
+    ccs__cl_clear_err(err);
     if (timing) memset(timing, 0, sizeof *timing);
     if (!s || !t || !out || (out->precision != ccs_cl_f32 && out->precision != ccs_cl_f64))
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL device surface, set or outputs, or bad precision");

@@ -420,7 +420,7 @@ static kind *find_kind(ccs_cl_topology *t, int is_fan, int n, int flags, const u
 ccs_cl_status ccs_cl_topology_upload(ccs_cl_context *c, const ccs_topology *topo, ccs_cl_topology **out,
                                      ccs_cl_error *err)
 {
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    ccs__cl_clear_err(err);
     if (!c || !topo || !out || topo->magic != CCS_TOPOLOGY_MAGIC || topo->version != CCS_TOPOLOGY_VERSION)
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL context, topology or out_topology, or not a topology");
     *out = NULL;
@@ -682,7 +682,7 @@ static ccs_cl_status stage(ccs_cl_topology *t, const void *positions, size_t str
 static ccs_cl_status update(ccs_cl_topology *t, const void *positions, size_t stride, int is_float,
                             ccs_cl_surface **inout, ccs_cl_error *err)
 {
-    if (err) { err->status = ccs_cl_status_ok; err->cl_error = 0; err->sample = -1; err->message[0] = 0; err->build_log[0] = 0; }
+    ccs__cl_clear_err(err);
     if (!inout) return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "NULL inout_surface");
     if (t && *inout && (*inout)->topology != t)
         return ccs__cl_fail(err, ccs_cl_status_invalid_argument, 0, "the device surface was not made by this device topology");
